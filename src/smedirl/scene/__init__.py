@@ -1,0 +1,8 @@
+"""Scenes: static geometry, occupancy grids, costmaps, top-down images, shortest paths."""
+
+from smedirl.scene.grid import Grid
+from smedirl.scene.io import load_scene
+from smedirl.scene.model import Door, Obstacle, Scene
+from smedirl.scene.paths import PathField, path_field
+
+__all__ = ["Door", "Grid", "Obstacle", "PathField", "Scene", "load_scene", "path_field"]

@@ -1,0 +1,227 @@
+"""The doorway simulator: RVO2 agents, the human model, termination and logging.
+
+One `Simulation` is one episode run. The robot is a holonomic ORCA agent whose preferred
+velocity points at its policy's waypoint; the human walks its shortest path at its preferred
+speed. Human model "orca": an ORCA agent with right of way that never gives ground: after
+each step the part of its velocity pointing back against its preferred direction is removed
+(sideways sliding stays). Nor does it walk into a robot that blocks it: within
+`human_stop_gap` of the robot the part of its velocity towards the robot is removed too, so
+it stands and waits. (With the first rule alone ORCA's reciprocity lets the human push the
+robot back out of the door, and face-to-face deadlocks almost never form.) A correction that
+would put the human into a wall keeps it in place instead. Human model "invisible": the
+human ignores the robot altogether.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from smedirl.agents.base import Observation, Privileged, Task
+from smedirl.episodes import Episode
+from smedirl.scene import Scene, path_field
+from smedirl.sim.rvo import AgentParams, RVOWorld
+
+HUMAN_MODELS = ("orca", "invisible")
+# columns of the per-step state buffer
+COLUMNS = ("rx", "ry", "rvx", "rvy", "hx", "hy", "hvx", "hvy", "wx", "wy")
+
+
+@dataclass(frozen=True)
+class SimConfig:
+    """Simulator settings (SI units). Defaults follow the paper where it is explicit."""
+
+    dt: float = 0.1  # s, simulator step
+    policy_period: float = 0.2  # s, how often the robot's policy is asked
+    timeout: float = 120.0  # s
+    goal_tolerance: float = 0.2  # m, success when both agents are this close to their goals
+    collision_tolerance: float = 0.05  # m, overlap tolerated (a non-yielding human pushes ~4.5 cm)
+    neighbor_dist: float = 2.5  # m, ORCA's neighbour distance, centre to centre
+    robot_max_speed: float = 1.3  # m/s
+    robot_time_horizon: float = 4.0  # s
+    human_time_horizon: float = 4.0  # s
+    time_horizon_obst: float = 1.0  # s
+    human_model: str = "orca"
+    human_stop_gap: float = 0.15  # m, the "orca" human stops closing in on a robot this near
+
+    def __post_init__(self) -> None:
+        if self.human_model not in HUMAN_MODELS:
+            raise ValueError(f"human_model must be one of {HUMAN_MODELS}, got {self.human_model!r}")
+        ratio = self.policy_period / self.dt
+        if abs(ratio - round(ratio)) > 1e-9 or ratio < 1:
+            raise ValueError("policy_period must be a whole number of steps")
+
+    @property
+    def policy_every(self) -> int:
+        """Steps between two policy calls."""
+        return int(round(self.policy_period / self.dt))
+
+    @property
+    def max_steps(self) -> int:
+        """Steps before the timeout."""
+        return int(round(self.timeout / self.dt))
+
+
+def human_preferred_velocity(field, x: float, y: float, speed: float, dt: float) -> tuple[float, float]:
+    """Towards the human's next waypoint at its preferred speed, slowing to land on the goal."""
+    wx, wy = field.waypoint(x, y)
+    dx, dy = wx - x, wy - y
+    d = math.hypot(dx, dy)
+    if d < 1e-9:
+        return 0.0, 0.0
+    remaining = math.hypot(field.goal[0] - x, field.goal[1] - y)
+    s = min(speed, remaining / dt) / d
+    return dx * s, dy * s
+
+
+class Simulation:
+    """One episode: build the RVO2 world, then `advance` one policy period at a time."""
+
+    def __init__(self, scene: Scene, episode: Episode, config: SimConfig = SimConfig(),
+                 with_robot: bool = True):
+        self.scene, self.episode, self.config = scene, episode, config
+        self.world = RVOWorld(config.dt, [o.vertices for o in scene.obstacles])
+        c = config
+        self.robot = -1
+        if with_robot:
+            self.robot = self.world.add_agent(episode.robot_start, AgentParams(
+                scene.robot_radius, c.robot_max_speed, c.neighbor_dist, 5,
+                c.robot_time_horizon, c.time_horizon_obst))
+        self.human = self.world.add_agent(episode.human_start, AgentParams(
+            scene.human_radius, episode.human_speed, c.neighbor_dist, 5,
+            c.human_time_horizon, c.time_horizon_obst))
+        if c.human_model == "invisible":
+            self.world.set_max_neighbors(self.human, 0)
+        self.human_field = path_field(scene, scene.human_radius, episode.human_goal)
+        self.states = np.zeros((c.max_steps + 1, len(COLUMNS)))
+        self.states[0, 0:2] = episode.robot_start
+        self.states[0, 4:6] = episode.human_start
+        self.states[0, 8:10] = episode.robot_start
+        self.step_index = 0
+        self.status = "running"
+        self.robot_goal_time = math.nan
+        self.human_goal_time = math.nan
+        self._contact = scene.robot_radius + scene.human_radius + c.human_stop_gap
+        self._min_gap = scene.robot_radius + scene.human_radius - c.collision_tolerance
+        self._fine = scene.fine_grid
+        self._fine_clear = scene.fine_clearance
+
+    @property
+    def time(self) -> float:
+        """Seconds since the start."""
+        return self.step_index * self.config.dt
+
+    @property
+    def done(self) -> bool:
+        """Whether the episode has ended (success, collision or timeout)."""
+        return self.status != "running"
+
+    def task(self) -> Task:
+        """What the robot's policy is told at the start."""
+        c = self.config
+        return Task(self.scene, self.episode.robot_start, self.episode.robot_goal,
+                    self.scene.robot_radius, c.robot_max_speed, c.dt, c.policy_period)
+
+    def observation(self, privileged: bool = False) -> Observation:
+        """The current observation (histories are views of the state buffer, not copies)."""
+        s = self.states[: self.step_index + 1]
+        now = s[-1]
+        extra = None
+        if privileged:
+            ep = self.episode
+            extra = Privileged(ep.human_goal, ep.human_speed, ep.human_delay, self.scene.human_radius)
+        return Observation(self.time, self.step_index, now[0:2].copy(), now[2:4].copy(),
+                           now[4:6].copy(), now[6:8].copy(), s[:, 0:2], s[:, 4:6], extra)
+
+    def advance(self, waypoint: tuple[float, float]) -> None:
+        """Run one policy period with the robot heading for `waypoint` (or until the end)."""
+        for _ in range(self.config.policy_every):
+            if self.done:
+                return
+            self._step(float(waypoint[0]), float(waypoint[1]))
+
+    def _step(self, wx: float, wy: float) -> None:
+        c, ep, w = self.config, self.episode, self.world
+        prev = self.states[self.step_index]
+        rx, ry, hx, hy = prev[0], prev[1], prev[4], prev[5]
+        if self.robot >= 0:
+            dx, dy = wx - rx, wy - ry
+            d = math.hypot(dx, dy)
+            s = min(c.robot_max_speed, d / c.policy_period) / d if d > 1e-9 else 0.0
+            w.set_pref_velocity(self.robot, dx * s, dy * s)
+        walking = self.time >= ep.human_delay - 1e-9
+        px, py = human_preferred_velocity(self.human_field, hx, hy, ep.human_speed, c.dt) \
+            if walking else (0.0, 0.0)
+        w.set_pref_velocity(self.human, px, py)
+        w.step()
+        hx2, hy2, hvx, hvy = w.state(self.human)
+        back = hvx * px + hvy * py
+        changed = False
+        if back < 0:  # never give ground: drop the component against the preferred direction
+            k = back / (px * px + py * py)
+            hvx, hvy = hvx - k * px, hvy - k * py
+            changed = True
+        if self.robot >= 0 and c.human_model == "orca":
+            ex, ey = rx - hx, ry - hy
+            gap = math.hypot(ex, ey)
+            toward = (hvx * ex + hvy * ey) / gap if gap > 0 else 0.0
+            if gap < self._contact and toward > 0:
+                hvx, hvy = hvx - toward * ex / gap, hvy - toward * ey / gap
+                changed = True
+        if changed:
+            hx2, hy2 = hx + hvx * c.dt, hy + hvy * c.dt
+            if self._clear(hx2, hy2) < self.scene.human_radius:  # the correction met a wall
+                hx2, hy2, hvx, hvy = hx, hy, 0.0, 0.0
+            w.set_state(self.human, hx2, hy2, hvx, hvy)
+        self.step_index += 1
+        row = self.states[self.step_index]
+        if self.robot >= 0:
+            row[0:4] = w.state(self.robot)
+        row[4:10] = (hx2, hy2, hvx, hvy, wx, wy)
+        self._check_end(row)
+
+    def _check_end(self, row: np.ndarray) -> None:
+        c, ep, t = self.config, self.episode, self.time
+        hx, hy = row[4], row[5]
+        if math.isnan(self.human_goal_time) and \
+                math.hypot(hx - ep.human_goal[0], hy - ep.human_goal[1]) <= c.goal_tolerance:
+            self.human_goal_time = t
+        if self.robot >= 0:
+            rx, ry = row[0], row[1]
+            if math.isnan(self.robot_goal_time) and \
+                    math.hypot(rx - ep.robot_goal[0], ry - ep.robot_goal[1]) <= c.goal_tolerance:
+                self.robot_goal_time = t
+            if math.hypot(rx - hx, ry - hy) < self._min_gap or \
+                    self._clear(rx, ry) < self.scene.robot_radius - c.collision_tolerance or \
+                    self._clear(hx, hy) < self.scene.human_radius - c.collision_tolerance:
+                self.status = "collision"
+                return
+        if self._at_goals(row):
+            self.status = "success"
+        elif self.step_index >= c.max_steps:
+            self.status = "timeout"
+
+    def _at_goals(self, row: np.ndarray) -> bool:
+        ep, tol = self.episode, self.config.goal_tolerance
+        human_ok = math.hypot(row[4] - ep.human_goal[0], row[5] - ep.human_goal[1]) <= tol
+        if self.robot < 0:
+            return human_ok
+        return human_ok and math.hypot(row[0] - ep.robot_goal[0], row[1] - ep.robot_goal[1]) <= tol
+
+    def _clear(self, x: float, y: float) -> float:
+        g = self._fine
+        j = int((x - g.x0) // g.resolution)
+        i = int((y - g.y0) // g.resolution)
+        if 0 <= i < g.rows and 0 <= j < g.cols:
+            return self._fine_clear[i, j]
+        return -1.0
+
+
+def human_solo_time(scene: Scene, episode: Episode, config: SimConfig = SimConfig()) -> float:
+    """Time the same human needs to reach its goal with no robot in the scene (s)."""
+    sim = Simulation(scene, episode, config, with_robot=False)
+    while not sim.done:
+        sim.advance((0.0, 0.0))
+    return sim.human_goal_time

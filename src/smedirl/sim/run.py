@@ -1,0 +1,53 @@
+"""Running a policy through one episode and turning the run into a `TrajectoryLog`."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+from smedirl.agents.base import Policy
+from smedirl.episodes import Episode, jittered, run_rng
+from smedirl.scene import Scene
+from smedirl.sim.core import SimConfig, Simulation, human_solo_time
+from smedirl.sim.log import TrajectoryLog, headings
+
+
+def run_episode(scene: Scene, episode: Episode, policy: Policy, config: SimConfig = SimConfig(),
+                seed: int = 0, run: int = 0, jitter: float = 1.0) -> TrajectoryLog:
+    """Simulate `policy` on `episode` as run `run` of seed `seed`; deterministic in both."""
+    ep = jittered(episode, scene, run_rng(seed, run, episode.id), jitter)
+    sim = Simulation(scene, ep, config)
+    policy.reset(sim.task())
+    while not sim.done:
+        sim.advance(policy.act(sim.observation(policy.privileged)))
+    return make_log(sim, policy.name, seed, run)
+
+
+def make_log(sim: Simulation, policy_name: str, seed: int, run: int) -> TrajectoryLog:
+    """Package a finished simulation's state buffer and outcome as a log."""
+    s = sim.states[: sim.step_index + 1]
+    ep, scene = sim.episode, sim.scene
+    dt = sim.config.dt
+    goal_dir = lambda a, b: math.atan2(b[1] - a[1], b[0] - a[0])  # noqa: E731
+    meta = {
+        "episode": ep.to_dict(), "seed": seed, "run": run,
+        "scene": {"name": scene.name, "source": scene.source}, "policy": policy_name,
+        "human_model": sim.config.human_model, "config": dataclasses.asdict(sim.config),
+        "radii": {"robot": scene.robot_radius, "human": scene.human_radius},
+        "outcome": {"status": sim.status, "steps": sim.step_index, "duration": sim.time},
+        "robot_goal_time": _num(sim.robot_goal_time), "human_goal_time": _num(sim.human_goal_time),
+        "human_solo_time": _num(human_solo_time(scene, ep, sim.config)),
+    }
+    return TrajectoryLog(
+        time=np.arange(len(s)) * dt,
+        robot_position=s[:, 0:2].copy(), robot_velocity=s[:, 2:4].copy(),
+        robot_heading=headings(s[:, 2:4], goal_dir(ep.robot_start, ep.robot_goal)),
+        human_position=s[:, 4:6].copy(), human_velocity=s[:, 6:8].copy(),
+        human_heading=headings(s[:, 6:8], goal_dir(ep.human_start, ep.human_goal)),
+        waypoint=s[:, 8:10].copy(), meta=meta)
+
+
+def _num(x: float):
+    return None if math.isnan(x) else float(x)
