@@ -74,11 +74,3 @@ class OrcaBackoffPolicy(OrcaPolicy):
         if self.mode == "back":
             return self.to_start.waypoint(*obs.robot_position)
         return super().act(obs)
-
-
-def make_policy(spec: str):
-    """A policy from its name: "orca" or "orca-backoff" (later issues register more)."""
-    policies = {"orca": OrcaPolicy, "orca-backoff": OrcaBackoffPolicy}
-    if spec not in policies:
-        raise ValueError(f"unknown policy {spec!r} (known: {sorted(policies)})")
-    return policies[spec]()

@@ -10,6 +10,7 @@ import torch
 #: bench target -> "module:function" returning {figure name: value}; each runs on one thread.
 TARGETS = {
     "sim": "smedirl.sim.bench:bench_sim",
+    "irl": "smedirl.irl.bench:bench_irl",
 }
 
 
@@ -27,6 +28,6 @@ def run(args: argparse.Namespace) -> int:
     figures = getattr(importlib.import_module(module), func)()
     width = max(len(k) for k in figures)
     for name, value in figures.items():
-        shown = f"{value:.4g}" if isinstance(value, float) else str(value)
+        shown = (f"{value:,.0f}" if abs(value) >= 1e4 else f"{value:.4g}") if isinstance(value, float) else str(value)
         print(f"{name:<{width}}  {shown}")
     return 0

@@ -15,7 +15,9 @@ equation it implements, numbered as follows (finite horizon T, undiscounted, rew
     (8)  dL/dr       = (E[mu] - mu_D) / (T + 1),  L = -log P(tau) / (T + 1)   (paper eq. gradient)
 
 (6) and (7) give the test oracle E[mu] = dV_0(s_0)/dr. Backups run in log space, visitation in
-probabilities and without gradient (reference notes section 3).
+probabilities and without gradient (reference notes section 3). Masked moves use the finite
+MASKED = -1e9 (no all -inf row, so no NaN), which holds while (T + 1) * |r| stays far below
+1e9; the reward net's output is bounded by a few units.
 """
 
 from __future__ import annotations
@@ -30,6 +32,8 @@ import torch.nn.functional as F
 MASKED = -1e9
 #: exp() below this is negligible in float32, and the vectorised exp is slow out of range.
 _EXP_FLOOR = -80.0
+#: Batch rows per chunk of the CPU kernel: a chunk's [c, 5, 60, 60] buffers stay in cache.
+_CPU_CHUNK = 16
 
 
 class Action(IntEnum):
@@ -76,24 +80,26 @@ def _check_maps(reward: torch.Tensor, free: torch.Tensor) -> None:
                          f"{list(free.shape)}")
 
 
+def _neighbours(padded: torch.Tensor) -> tuple[torch.Tensor, ...]:
+    """Views of a map padded by one cell: the value at each cell's up, down, left and right
+    neighbour, in Action order."""
+    h, w = padded.shape[-2] - 2, padded.shape[-1] - 2
+    return (
+        padded[..., 0:h, 1 : w + 1],
+        padded[..., 2 : h + 2, 1 : w + 1],
+        padded[..., 1 : h + 1, 0:w],
+        padded[..., 1 : h + 1, 2 : w + 2],
+    )
+
+
 def _successors(value: torch.Tensor, free: torch.Tensor) -> torch.Tensor:
     """[B, 5, H, W]: the value of the cell each action leads to, MASKED where it is invalid.
 
     A move is valid when its destination is on the grid and free, so masking the destination
     map once (and padding the border) masks all four moves; stay reads the unmasked value.
     """
-    h, w = value.shape[-2:]
     dest = F.pad(value.masked_fill(~free, MASKED), (1, 1, 1, 1), value=MASKED)
-    return torch.stack(
-        (
-            value,
-            dest[:, 0:h, 1 : w + 1],  # up: value at (row - 1, col)
-            dest[:, 2 : h + 2, 1 : w + 1],  # down
-            dest[:, 1 : h + 1, 0:w],  # left
-            dest[:, 1 : h + 1, 2 : w + 2],  # right
-        ),
-        dim=1,
-    )
+    return torch.stack((value, *_neighbours(dest)), dim=1)
 
 
 def valid_moves(free: torch.Tensor) -> torch.Tensor:
@@ -103,19 +109,45 @@ def valid_moves(free: torch.Tensor) -> torch.Tensor:
     """
     if free.dim() != 3 or free.dtype != torch.bool:
         raise ValueError(f"free must be a bool [B, H, W] tensor, got {free.dtype} {list(free.shape)}")
-    return _successors(torch.zeros(free.shape, device=free.device), free) > MASKED / 2
+    dest = F.pad(free, (1, 1, 1, 1), value=False)
+    return torch.stack((torch.ones_like(free), *_neighbours(dest)), dim=1)
 
 
-def soft_value_iteration(reward: torch.Tensor, free: torch.Tensor, horizon: int) -> SoftPolicy:
+def soft_value_iteration(
+    reward: torch.Tensor, free: torch.Tensor, horizon: int, *, out: SoftPolicy | None = None
+) -> SoftPolicy:
     """Finite-horizon soft value iteration, eq. (1)-(4), on reward maps [B, H, W].
 
     `free` [B, H, W] bool marks the cells a move may end in. Returns the policy of every step
-    and the soft values. Differentiable w.r.t. `reward` (d V_0(s_0) / d r = E[mu], eq. 6-7);
-    wrap in `torch.no_grad()` when only the policy is needed.
+    and the soft values. Differentiable w.r.t. `reward` when it requires grad
+    (d V_0(s_0) / d r = E[mu], eq. 6-7). Otherwise a faster in-place kernel runs, writing into
+    `out` when given (a SoftPolicy of matching shape, reused to spare fresh allocations).
     """
     _check_maps(reward, free)
     if horizon < 1:
         raise ValueError(f"horizon must be >= 1, got {horizon}")
+    if reward.requires_grad and torch.is_grad_enabled():
+        if out is not None:
+            raise ValueError("out= cannot be used when the reward requires grad")
+        return _soft_vi_autograd(reward, free, horizon)
+    b, h, w = reward.shape
+    if out is None:
+        out = SoftPolicy(
+            policy=reward.new_empty((b, horizon, len(Action), h, w)),
+            value=reward.new_empty((b, horizon + 1, h, w)),
+        )
+    elif out.policy.shape != (b, horizon, len(Action), h, w) or out.policy.dtype != reward.dtype:
+        raise ValueError(f"out must hold a {[b, horizon, len(Action), h, w]} {reward.dtype} policy")
+    chunk = b if reward.is_cuda else _CPU_CHUNK
+    with torch.no_grad():
+        for i in range(0, b, chunk):
+            j = slice(i, i + chunk)
+            _soft_vi_inplace(reward[j], free[j], out.policy[j], out.value[j])
+    return out
+
+
+def _soft_vi_autograd(reward: torch.Tensor, free: torch.Tensor, horizon: int) -> SoftPolicy:
+    """Eq. (1)-(4) with out-of-place ops, so autograd can run through the backups."""
     valid = valid_moves(free).to(reward.dtype)
     b, h, w = reward.shape
     policy = reward.new_empty((b, horizon, len(Action), h, w))
@@ -129,6 +161,38 @@ def soft_value_iteration(reward: torch.Tensor, free: torch.Tensor, horizon: int)
         policy[:, t] = expq / total
         values.append(reward + (top + total.log()).squeeze(1))
     return SoftPolicy(policy=policy, value=torch.stack(values[::-1], dim=1))
+
+
+def _soft_vi_inplace(
+    reward: torch.Tensor, free: torch.Tensor, policy: torch.Tensor, value: torch.Tensor
+) -> None:
+    """Eq. (1)-(4) for one chunk of the batch, written into `policy` and `value` in place.
+
+    The same arithmetic as `_soft_vi_autograd`, but on small preallocated buffers (a chunk's
+    [c, 5, H, W] stays in cache) and on shifted views of one padded map instead of a stack.
+    """
+    c, horizon, _, h, w = policy.shape
+    valid = valid_moves(free).to(reward.dtype)
+    penalty = torch.zeros_like(reward).masked_fill_(~free, MASKED)  # an add beats torch.where
+    dest = reward.new_full((c, h + 2, w + 2), MASKED)
+    inner = dest[:, 1 : h + 1, 1 : w + 1]
+    moves = _neighbours(dest)  # up, down, left, right
+    top = reward.new_empty((c, h, w))
+    total = reward.new_empty((c, 1, h, w))
+    value[:, horizon] = reward
+    for t in reversed(range(horizon)):
+        nxt = value[:, t + 1]
+        torch.add(nxt, penalty, out=inner)
+        torch.maximum(nxt, moves[0], out=top)
+        for move in moves[1:]:
+            torch.maximum(top, move, out=top)
+        step = policy[:, t]
+        for a, succ in enumerate((nxt, *moves)):
+            torch.sub(succ, top, out=step[:, a])
+        step.clamp_(min=_EXP_FLOOR).exp_().mul_(valid)
+        torch.sum(step, dim=1, keepdim=True, out=total)
+        step.div_(total)
+        torch.add(reward, top.add_(total[:, 0].log_()), out=value[:, t])
 
 
 def _start_map(start: torch.Tensor, shape: tuple[int, ...], like: torch.Tensor) -> torch.Tensor:
@@ -166,14 +230,16 @@ def expected_visitation(
         raise ValueError(f"start must be [B, 2] or [B, K, 2] with B = {b}, got {list(start.shape)}")
     dist = _start_map(start.to(policy.device), (h, w), policy)
     total = dist.clone()
-    flow = policy.new_empty((b, start.shape[1], len(Action), h, w))
+    nxt = torch.empty_like(dist)
     for t in range(horizon):
-        torch.mul(policy[:, t].unsqueeze(1), dist.unsqueeze(2), out=flow)
-        dist = flow[:, :, Action.STAY].clone()
-        dist[..., :-1, :] += flow[:, :, Action.UP, 1:, :]
-        dist[..., 1:, :] += flow[:, :, Action.DOWN, :-1, :]
-        dist[..., :, :-1] += flow[:, :, Action.LEFT, :, 1:]
-        dist[..., :, 1:] += flow[:, :, Action.RIGHT, :, :-1]
+        step = policy[:, t].unsqueeze(1)  # [B, 1, 5, H, W], broadcast over the K starts
+        torch.mul(step[:, :, Action.STAY], dist, out=nxt)
+        # Probability that leaves (r, c) by a move lands on its neighbour (eq. 5).
+        nxt[..., :-1, :].addcmul_(step[:, :, Action.UP, 1:, :], dist[..., 1:, :])
+        nxt[..., 1:, :].addcmul_(step[:, :, Action.DOWN, :-1, :], dist[..., :-1, :])
+        nxt[..., :, :-1].addcmul_(step[:, :, Action.LEFT, :, 1:], dist[..., :, 1:])
+        nxt[..., :, 1:].addcmul_(step[:, :, Action.RIGHT, :, :-1], dist[..., :, :-1])
+        dist, nxt = nxt, dist
         total += dist
     return total.squeeze(1) if single else total
 

@@ -1,7 +1,10 @@
 """ROS map_server maps (yaml + pgm) as scenes; obstacle polygons from the grid's contours.
 
 The map yaml's fields follow map_server: image, resolution, origin [x, y, yaw], negate,
-occupied_thresh, free_thresh (mode "trinary"). Unknown cells count as occupied.
+occupied_thresh, free_thresh (mode "trinary"). A pixel's occupancy probability is
+p = (255 - v) / 255 (p = v / 255 with negate: 1); p < free_thresh is free, anything else
+(occupied or unknown) blocks. The image's top row is the map's top edge (largest y) and
+`origin` is the lower-left pixel's corner, so rows are flipped to make grid rows grow with y.
 """
 
 from __future__ import annotations
@@ -10,6 +13,7 @@ from pathlib import Path
 
 import contourpy
 import numpy as np
+from matplotlib.path import Path as MplPath
 from PIL import Image, UnidentifiedImageError
 
 from smedirl.errors import InputError
@@ -18,6 +22,8 @@ from smedirl.scene.grid import Grid
 from smedirl.scene.model import Obstacle, signed_area
 
 WALL_COLOR = (0.3, 0.3, 0.3)
+#: Relative mismatch tolerated between the RGB image's aspect ratio and the map's.
+ASPECT_TOLERANCE = 0.02
 
 
 def load_ros_map(path: Path) -> tuple[tuple[float, ...], tuple[Obstacle, ...], tuple[Grid, np.ndarray]]:
@@ -30,29 +36,37 @@ def load_ros_map(path: Path) -> tuple[tuple[float, ...], tuple[Obstacle, ...], t
     negate = f.integer("negate", 0)
     if negate not in (0, 1):
         raise f.error("negate", f"must be 0 or 1, got {negate}")
-    occ_t = f.number("occupied_thresh")
-    free_t = f.number("free_thresh")
-    if not 0 <= free_t < occ_t <= 1:
-        raise f.error("free_thresh", "need 0 <= free_thresh < occupied_thresh <= 1")
+    occ_t = _threshold(f, "occupied_thresh")
+    free_t = _threshold(f, "free_thresh")
+    if not free_t < occ_t:
+        raise f.error("free_thresh", f"must be below occupied_thresh ({free_t} >= {occ_t})")
     mode = f.text("mode", "trinary")
     if mode != "trinary":
         raise f.error("mode", f"only 'trinary' maps are supported, got {mode!r}")
     image_path = path.parent / f.text("image")
     f.done()
-    pixels = _read_gray(image_path)
+    pixels = _read_gray(image_path, f)
     p = pixels / 255.0 if negate else (255.0 - pixels) / 255.0
     occupied = ~(p < free_t)  # occupied and unknown both block
-    occupied = occupied[::-1]  # image row 0 is the top of the map; grid rows grow with y
+    occupied = np.ascontiguousarray(occupied[::-1])  # image row 0 is the map's top edge
     grid = Grid(float(origin[0]), float(origin[1]), resolution, *occupied.shape)
     bounds = (grid.x0, grid.x0 + grid.cols * resolution, grid.y0, grid.y0 + grid.rows * resolution)
     return bounds, contour_obstacles(grid, occupied), (grid, occupied)
+
+
+def _threshold(f: Fields, key: str) -> float:
+    value = f.number(key)
+    if not 0.0 <= value <= 1.0:
+        raise f.error(key, f"must lie in [0, 1], got {value}")
+    return value
 
 
 def contour_obstacles(grid: Grid, occupied: np.ndarray) -> tuple[Obstacle, ...]:
     """Obstacle loops along the occupied/free boundary, each with the occupied side on its left.
 
     Loops around occupied blobs come out counter-clockwise (solids); loops around free pockets
-    come out clockwise, which RVO2 reads as an enclosing boundary.
+    come out clockwise, which RVO2 reads as an enclosing boundary. Everything outside the grid
+    counts as occupied, so the map's edge is always a wall.
     """
     padded = np.pad(occupied.astype(np.float64), 1, constant_values=1.0)
     lines = contourpy.contour_generator(z=padded).lines(0.5)
@@ -77,28 +91,47 @@ def _drop_collinear(loop: np.ndarray) -> np.ndarray:
 
 
 def _occupied_on_left(loop: np.ndarray, padded: np.ndarray) -> bool:
-    a, b = loop[0], loop[1]
-    mid = (a + b) / 2
-    d = (b - a) / np.linalg.norm(b - a)
-    left = mid + 0.3 * np.array([-d[1], d[0]])
-    col, row = int(round(left[0])), int(round(left[1]))
-    return padded[row, col] > 0.5
+    """Whether the loop (in padded cell coordinates: x = col, y = row) has occupied on its left.
+
+    Every vertex of a 0.5-level contour sits halfway between two cell centres of different
+    occupancy, and the segment between those centres crosses no other contour. So exactly one
+    of the two lies inside the loop, and its occupancy tells whether the loop's interior is
+    occupied. A counter-clockwise loop has its interior on the left.
+    """
+    x, y = loop[0]
+    if abs(x - round(x)) > 0.25:  # halfway along a row: the cells left and right of it
+        a, b = (int(np.floor(x)), int(round(y))), (int(np.ceil(x)), int(round(y)))
+    else:  # halfway along a column: the cells below and above it
+        a, b = (int(round(x)), int(np.floor(y))), (int(round(x)), int(np.ceil(y)))
+    inside = a if MplPath(loop).contains_point(a) else b
+    interior_occupied = padded[inside[1], inside[0]] > 0.5
+    counter_clockwise = signed_area(loop) > 0
+    return interior_occupied == counter_clockwise
 
 
-def _read_gray(path: Path) -> np.ndarray:
+def _read_gray(path: Path, f: Fields) -> np.ndarray:
     try:
         with Image.open(path) as img:
             return np.asarray(img.convert("L"), dtype=np.float64)
-    except (OSError, UnidentifiedImageError):
-        raise InputError(path, None, "cannot read the map image (expected a PGM or PNG)") from None
+    except (OSError, UnidentifiedImageError, ValueError):
+        raise f.error("image", f"cannot read the map image {path} (expected a PGM or PNG)") from None
 
 
 def read_rgb_image(path: Path, grid: Grid, bounds, resolution: float) -> np.ndarray:
-    """A top-down RGB image of the map's extent, resampled to the scene grid ([H, W, 3] in [0, 1])."""
+    """A top-down RGB image of the map's extent, resampled to the scene grid ([H, W, 3] in [0, 1]).
+
+    Image row 0 is the top edge (largest y), as in the map's own image; the image must have
+    the map's aspect ratio (any pixel size).
+    """
     try:
         with Image.open(path) as img:
             rgb = np.asarray(img.convert("RGB"), dtype=np.float32)[::-1] / 255.0
-    except (OSError, UnidentifiedImageError):
-        raise InputError(path, None, "cannot read the RGB image") from None
-    src = Grid(grid.x0, grid.y0, (bounds[1] - bounds[0]) / rgb.shape[1], rgb.shape[0], rgb.shape[1])
-    return src.resample_to(Grid.covering(bounds, resolution), rgb)
+    except (OSError, UnidentifiedImageError, ValueError):
+        raise InputError(path, "rgb_image", "cannot read the RGB image") from None
+    width, height = bounds[1] - bounds[0], bounds[3] - bounds[2]
+    aspect_map, aspect_img = height / width, rgb.shape[0] / rgb.shape[1]
+    if abs(aspect_img / aspect_map - 1) > ASPECT_TOLERANCE:
+        raise InputError(path, "rgb_image", f"image is {rgb.shape[1]}x{rgb.shape[0]} px, but the map "
+                         f"is {width:g} m x {height:g} m: the aspect ratios differ")
+    src = Grid(grid.x0, grid.y0, width / rgb.shape[1], rgb.shape[0], rgb.shape[1])
+    return src.resample_to(Grid.covering(bounds, resolution), np.ascontiguousarray(rgb))

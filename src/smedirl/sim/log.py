@@ -96,26 +96,29 @@ def load_log(path: str | Path) -> TrajectoryLog:
     """Read a log; a wrong format, version, missing array or bad meta names the field."""
     path = Path(path)
     try:
-        data = np.load(path, allow_pickle=False)
-    except (OSError, ValueError, zipfile.BadZipFile):
+        with open(path, "rb") as fh, np.load(fh, allow_pickle=False) as data:
+            meta, arrays = _read_npz(path, data)
+    except (OSError, ValueError, EOFError, zipfile.BadZipFile):
         raise InputError(path, None, "not a readable trajectory log (.npz)") from None
-    with data:
-        for key in ("format", "version", "meta", *ARRAYS):
-            if key not in data.files:
-                raise InputError(path, key, "missing")
-        if str(data["format"]) != LOG_FORMAT:
-            raise InputError(path, "format", f"expected {LOG_FORMAT!r}, got {str(data['format'])!r}")
-        if int(data["version"]) != LOG_VERSION:
-            raise InputError(path, "version", f"unsupported version {int(data['version'])}")
-        try:
-            meta = json.loads(str(data["meta"]))
-        except json.JSONDecodeError:
-            raise InputError(path, "meta", "not valid JSON") from None
-        missing = [k for k in META_KEYS if k not in meta]
-        if missing:
-            raise InputError(path, f"meta.{missing[0]}", "missing")
-        arrays = {name: data[name].astype(np.float64) for name in ARRAYS}
     try:
         return TrajectoryLog(meta=meta, **arrays)
     except ValueError as err:
         raise InputError(path, None, str(err)) from None
+
+
+def _read_npz(path: Path, data) -> tuple[dict, dict]:
+    for key in ("format", "version", "meta", *ARRAYS):
+        if key not in data.files:
+            raise InputError(path, key, "missing")
+    if str(data["format"]) != LOG_FORMAT:
+        raise InputError(path, "format", f"expected {LOG_FORMAT!r}, got {str(data['format'])!r}")
+    if int(data["version"]) != LOG_VERSION:
+        raise InputError(path, "version", f"unsupported version {int(data['version'])}")
+    try:
+        meta = json.loads(str(data["meta"]))
+    except json.JSONDecodeError:
+        raise InputError(path, "meta", "not valid JSON") from None
+    missing = [k for k in META_KEYS if k not in meta]
+    if missing:
+        raise InputError(path, f"meta.{missing[0]}", "missing")
+    return meta, {name: data[name].astype(np.float64) for name in ARRAYS}

@@ -1,0 +1,28 @@
+"""Arguments shared by several sub-commands, and turning them into library objects."""
+
+from __future__ import annotations
+
+import argparse
+
+from smedirl.episodes import Episode, load_suite
+from smedirl.scene import Scene, load_scene
+from smedirl.sim import HUMAN_MODELS, SimConfig
+
+
+def add_world_args(p: argparse.ArgumentParser) -> None:
+    """--scene, --episodes, --runs, --seed, --human-model, --timeout, --workers."""
+    p.add_argument("--scene", default="doorway", help="shipped scene name or scene file")
+    p.add_argument("--episodes", default="test", help="shipped suite (train/val/test) or suite file")
+    p.add_argument("--runs", type=int, default=5, help="runs per episode (jitter seeds)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--human-model", choices=HUMAN_MODELS, default="orca")
+    p.add_argument("--timeout", type=float, default=SimConfig.timeout, help="seconds per run")
+    p.add_argument("--workers", type=int, default=None, help="worker processes (default: cores)")
+
+
+def load_world(args: argparse.Namespace) -> tuple[Scene, list[Episode], SimConfig]:
+    """The scene, the episodes and the simulator config named by the arguments."""
+    scene = load_scene(args.scene)
+    episodes = load_suite(args.episodes, scene)
+    config = SimConfig(timeout=args.timeout, human_model=args.human_model)
+    return scene, episodes, config

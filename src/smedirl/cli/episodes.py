@@ -1,0 +1,48 @@
+"""`smedirl episodes`: draw a suite of random crossings from the episode distribution."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import numpy as np
+
+from smedirl.episodes import load_suite, sample_episode, write_suite
+from smedirl.errors import InputError
+from smedirl.scene import load_scene
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    """Add the `episodes` sub-command."""
+    p = sub.add_parser("episodes", help="draw random episodes into a suite file")
+    p.add_argument("--scene", default="doorway")
+    p.add_argument("--count", type=int, required=True)
+    p.add_argument("--conflicts", type=int, default=None, help="how many conflict (default: all)")
+    p.add_argument("--seed", type=int, required=True)
+    p.add_argument("--prefix", default="ep", help="episode ids are PREFIX-01, PREFIX-02, ...")
+    p.add_argument("--exclude", action="append", default=[],
+                   help="suite(s) whose episodes must not be repeated")
+    p.add_argument("--out", required=True, type=Path)
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Draw the suite and write it."""
+    conflicts = args.count if args.conflicts is None else args.conflicts
+    if args.count < 1 or not 0 <= conflicts <= args.count:
+        raise InputError(None, "--conflicts", "need 1 <= count and 0 <= conflicts <= count")
+    scene = load_scene(args.scene)
+    taken = [e for suite in args.exclude for e in load_suite(suite, scene)]
+    rng = np.random.default_rng(args.seed)
+    flags = np.array([True] * conflicts + [False] * (args.count - conflicts))
+    rng.shuffle(flags)
+    episodes = []
+    for k, conflict in enumerate(flags):
+        while True:
+            ep = sample_episode(scene, rng, f"{args.prefix}-{k + 1:02d}", bool(conflict))
+            if not any(np.allclose(ep.robot_start, t.robot_start) for t in taken + episodes):
+                break
+        episodes.append(ep)
+    write_suite(args.out, scene, episodes)
+    print(f"wrote {len(episodes)} episodes ({conflicts} conflicts) to {args.out}")
+    return 0

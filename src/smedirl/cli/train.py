@@ -1,0 +1,122 @@
+"""`smedirl train`: learn a reward net from a dataset directory into a run directory.
+
+    smedirl train --data DATA --method medirl --out RUN [--epochs N --batch-size B --lr LR
+                  --weight-decay WD --seed S --device cpu|cuda --val-fraction F
+                  --channels 16,32,48,64,96 --convs-per-block 1 --reward-scale 3] [--resume]
+
+RUN receives model.safetensors + config.json (a checkpoint every epoch), metrics.csv and
+curves.png. `--resume` continues RUN's checkpoint with its own settings; only --epochs and
+--device may be given anew.
+"""
+
+from __future__ import annotations
+
+import argparse
+from dataclasses import replace
+from pathlib import Path
+
+import torch
+
+from smedirl.errors import InputError
+from smedirl.irl.data import read_dataset
+from smedirl.irl.trainer import METHODS, TrainConfig, Trainer, resume_config
+
+CURVES_FILE = "curves.png"
+
+#: argparse dest -> TrainConfig field, for the options that map one to one.
+_TRAIN_OPTIONS = {"epochs": "epochs", "batch_size": "batch_size", "lr": "lr",
+                  "weight_decay": "weight_decay", "seed": "seed", "device": "device",
+                  "val_fraction": "val_fraction", "method": "method"}
+_NET_OPTIONS = {"channels": "channels", "convs_per_block": "convs_per_block",
+                "reward_scale": "reward_scale"}
+
+
+def _channels(text: str) -> tuple[int, ...]:
+    try:
+        widths = tuple(int(c) for c in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected comma-separated integers, got {text!r}") from None
+    if not widths or min(widths) < 1:
+        raise argparse.ArgumentTypeError(f"widths must be positive, got {text!r}")
+    return widths
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    """Add the `train` sub-command."""
+    d = TrainConfig()
+    p = sub.add_parser("train", help="learn a reward net with (S-)MEDIRL",
+                       description=__doc__.splitlines()[0])
+    p.add_argument("--data", required=True, type=Path, help="dataset directory")
+    p.add_argument("--out", required=True, type=Path, help="run directory (created)")
+    p.add_argument("--method", choices=sorted(METHODS), help=f"default {d.method}")
+    p.add_argument("--epochs", type=int, help=f"total epochs, default {d.epochs}")
+    p.add_argument("--batch-size", type=int, help=f"default {d.batch_size}")
+    p.add_argument("--lr", type=float, help=f"Adam learning rate, default {d.lr}")
+    p.add_argument("--weight-decay", type=float, help=f"default {d.weight_decay}")
+    p.add_argument("--seed", type=int, help=f"default {d.seed}")
+    p.add_argument("--device", help=f"torch device, default {d.device}")
+    p.add_argument("--val-fraction", type=float, help=f"share of demos held out, default {d.val_fraction}")
+    p.add_argument("--channels", type=_channels, help="U-Net widths per level, default "
+                   + ",".join(map(str, d.net.channels)))
+    p.add_argument("--convs-per-block", type=int, help=f"default {d.net.convs_per_block}")
+    p.add_argument("--reward-scale", type=float, help=f"default {d.net.reward_scale}")
+    p.add_argument("--resume", action="store_true", help="continue the checkpoint in --out")
+    p.add_argument("--no-progress", action="store_true", help="hide the progress bar")
+    p.set_defaults(func=run)
+
+
+def build_config(args: argparse.Namespace) -> TrainConfig:
+    """The TrainConfig the arguments ask for (given options over defaults, or over the
+    checkpoint's settings with --resume)."""
+    given = {f: getattr(args, a) for a, f in _TRAIN_OPTIONS.items() if getattr(args, a) is not None}
+    net = {f: getattr(args, a) for a, f in _NET_OPTIONS.items() if getattr(args, a) is not None}
+    if args.resume:
+        base = resume_config(args.out)
+    else:
+        base = TrainConfig()
+    return replace(base, **given, net=replace(base.net, **net) if net else base.net)
+
+
+def plot_curves(history: list[dict], path: Path) -> None:
+    """Plot NLL (train and held-out) and held-out accuracies per epoch into `path` (PNG)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    epochs = [row["epoch"] for row in history]
+
+    def series(key: str) -> list[float]:
+        return [float("nan") if row.get(key) is None else row[key] for row in history]
+
+    fig, (ax_nll, ax_acc) = plt.subplots(1, 2, figsize=(9, 3.5), constrained_layout=True)
+    ax_nll.plot(epochs, series("train_nll"), "o-", label="train")
+    ax_nll.plot(epochs, series("val_nll"), "s-", label="held-out")
+    ax_nll.set(xlabel="epoch", ylabel="NLL per step (nats)", title="negative log-likelihood")
+    ax_acc.plot(epochs, series("val_accuracy"), "o-", label="next step")
+    ax_acc.plot(epochs, series("val_stay_accuracy"), "s-", label="stay frames")
+    ax_acc.set(xlabel="epoch", ylabel="accuracy", ylim=(-0.02, 1.02), title="held-out accuracy")
+    for ax in (ax_nll, ax_acc):
+        ax.legend()
+        ax.grid(alpha=0.3)
+    tmp = path.with_name(f".{path.name}.tmp.png")
+    fig.savefig(tmp, dpi=100)
+    plt.close(fig)
+    tmp.replace(path)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Train, writing the checkpoint, metrics.csv and curves.png into --out."""
+    dataset = read_dataset(args.data)
+    config = build_config(args)
+    if config.device.startswith("cuda") and not torch.cuda.is_available():
+        raise InputError(None, "--device", f"{config.device} asked for but CUDA is not available")
+    trainer = Trainer(dataset, config, args.out, resume=args.resume, progress=not args.no_progress)
+    history = trainer.fit(on_epoch=lambda h: plot_curves(h, args.out / CURVES_FILE))
+    if history and not (args.out / CURVES_FILE).exists():
+        plot_curves(history, args.out / CURVES_FILE)  # a resumed run that was already done
+    last = history[-1] if history else {}
+    print(f"trained {trainer.epoch} epochs into {args.out}: "
+          + ", ".join(f"{k}={v:.4g}" for k, v in last.items()
+                      if isinstance(v, float) and k != "seconds"))
+    return 0

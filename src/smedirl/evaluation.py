@@ -1,0 +1,110 @@
+"""Evaluating policies: every (policy, episode, run) in worker processes, then the tables.
+
+Writes into an output folder: `metrics.csv` (one row per run: policy, episode, run and every
+metric), `summary.json` (per policy: rates and medians), `summary.md` (the same as a table)
+and `logs/<policy>/<episode>_run<k>.npz` (the trajectory logs).
+"""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import json
+import multiprocessing
+import os
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+from tqdm import tqdm
+
+from smedirl.agents import make_policy
+from smedirl.episodes import Episode, episode_from_dict
+from smedirl.metrics import METRIC_NAMES, EpisodeMetrics, episode_metrics, summarize, summary_markdown
+from smedirl.scene import Scene, load_scene
+from smedirl.sim import SimConfig, run_episode, save_log
+
+
+@dataclass(frozen=True)
+class Job:
+    """One run to simulate; plain data so that it travels to a worker process."""
+
+    scene: str  # scene file path
+    episode: dict  # Episode.to_dict()
+    policy: str  # policy spec, see smedirl.agents.make_policy
+    run: int
+    seed: int
+    config: dict  # SimConfig fields
+    log_path: str | None  # where to save the trajectory log, or None
+
+
+_SCENES: dict[str, Scene] = {}
+
+
+def run_job(job: Job) -> EpisodeMetrics:
+    """Simulate one job (in whatever process) and return its metrics."""
+    if job.scene not in _SCENES:
+        _SCENES[job.scene] = load_scene(job.scene)
+    scene = _SCENES[job.scene]
+    episode = episode_from_dict(job.episode, "<job>")
+    log = run_episode(scene, episode, make_policy(job.policy), SimConfig(**job.config),
+                      seed=job.seed, run=job.run)
+    if job.log_path:
+        save_log(log, job.log_path)
+    return episode_metrics(log)
+
+
+def safe_name(spec: str) -> str:
+    """A policy spec as a folder name (e.g. "irl:runs/a" -> "irl_runs_a")."""
+    return re.sub(r"[^A-Za-z0-9_.-]+", "_", spec).strip("_")
+
+
+def evaluate(scene: Scene, episodes: list[Episode], policies: list[str], runs: int, seed: int,
+             out: Path, config: SimConfig = SimConfig(), workers: int | None = None,
+             progress: bool = True) -> list[EpisodeMetrics]:
+    """Run every (policy, episode, run), write the tables and logs into `out`."""
+    for spec in policies:  # fail fast on an unknown policy, before any worker starts
+        make_policy(spec)
+    jobs = []
+    for spec in policies:
+        folder = out / "logs" / safe_name(spec)
+        folder.mkdir(parents=True, exist_ok=True)
+        for ep in episodes:
+            for run in range(runs):
+                path = folder / f"{safe_name(ep.id)}_run{run}.npz"
+                jobs.append(Job(scene.source, ep.to_dict(), spec, run, seed,
+                                dataclasses.asdict(config), str(path)))
+    results = _map(jobs, workers, progress)
+    write_tables(results, out)
+    return results
+
+
+def _map(jobs: list[Job], workers: int | None, progress: bool) -> list[EpisodeMetrics]:
+    workers = workers or min(len(jobs), os.cpu_count() or 1)
+    bar = tqdm(total=len(jobs), desc="simulating", unit="run", disable=not progress)
+    if workers <= 1:
+        results = []
+        for job in jobs:
+            results.append(run_job(job))
+            bar.update()
+    else:
+        ctx = multiprocessing.get_context("forkserver")
+        with ctx.Pool(workers) as pool:
+            results = []
+            for r in pool.imap(run_job, jobs, chunksize=max(1, len(jobs) // (8 * workers))):
+                results.append(r)
+                bar.update()
+    bar.close()
+    return results
+
+
+def write_tables(results: list[EpisodeMetrics], out: Path) -> None:
+    """Write metrics.csv, summary.json and summary.md."""
+    with open(out / "metrics.csv", "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=METRIC_NAMES)
+        writer.writeheader()
+        for m in results:
+            writer.writerow(m.row())
+    summary = summarize(results)
+    (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+    (out / "summary.md").write_text(summary_markdown(summary))

@@ -1,0 +1,97 @@
+"""Atomic file writes and the safetensors/JSON reading shared by datasets and checkpoints."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import tempfile
+from pathlib import Path
+
+import torch
+from safetensors import SafetensorError
+from safetensors.torch import load as load_tensors
+from safetensors.torch import save as save_tensors
+
+from smedirl.errors import InputError
+
+
+def write_atomic(path: Path, data: bytes) -> None:
+    """Write `data` to a temporary file beside `path`, then rename it over `path`.
+
+    Readers see the old file or the new one, never half of one.
+    """
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def save_tensors_atomic(path: Path, tensors: dict[str, torch.Tensor]) -> str:
+    """Save tensors as safetensors atomically; returns the file's sha256 hex digest."""
+    data = save_tensors({k: v.detach().cpu().contiguous() for k, v in tensors.items()})
+    write_atomic(path, data)
+    return hashlib.sha256(data).hexdigest()
+
+
+def save_json_atomic(path: Path, obj: dict) -> None:
+    """Save a dict as indented JSON atomically."""
+    write_atomic(path, (json.dumps(obj, indent=2, sort_keys=False) + "\n").encode())
+
+
+def read_bytes(path: Path) -> bytes:
+    """The file's bytes, or an InputError naming it if it cannot be read."""
+    try:
+        return path.read_bytes()
+    except FileNotFoundError:
+        raise InputError(path, None, "file not found") from None
+    except OSError as err:
+        raise InputError(path, None, f"cannot be read: {err}") from None
+
+
+def read_tensors(path: Path, sha256: str | None = None) -> dict[str, torch.Tensor]:
+    """Load a safetensors file; checks its sha256 when given. Errors name the file."""
+    data = read_bytes(path)
+    if sha256 is not None and hashlib.sha256(data).hexdigest() != sha256:
+        raise InputError(path, None, "content does not match the sha256 recorded beside it "
+                         "(corrupt, truncated, or replaced)")
+    try:
+        return load_tensors(data)
+    except (SafetensorError, ValueError, RuntimeError) as err:
+        raise InputError(path, None, f"not a readable safetensors file ({err})") from None
+
+
+def read_json(path: Path) -> dict:
+    """Load a JSON object. Errors name the file."""
+    try:
+        obj = json.loads(read_bytes(path).decode())
+    except (UnicodeDecodeError, json.JSONDecodeError) as err:
+        raise InputError(path, None, f"not valid JSON ({err})") from None
+    if not isinstance(obj, dict):
+        raise InputError(path, None, "must hold a JSON object")
+    return obj
+
+
+def require(obj: dict, path: Path, field: str, kind: type | tuple[type, ...]):
+    """obj[field] if present and of type `kind`, else an InputError naming file and field."""
+    if field not in obj:
+        raise InputError(path, field, "missing")
+    value = obj[field]
+    if isinstance(value, bool) and kind in (int, float):
+        raise InputError(path, field, f"must be {kind.__name__}, got {value!r}")
+    if not isinstance(value, kind):
+        names = kind.__name__ if isinstance(kind, type) else " or ".join(k.__name__ for k in kind)
+        raise InputError(path, field, f"must be {names}, got {type(value).__name__}")
+    return value
+
+
+def sha256_of(path: Path) -> str:
+    """The sha256 hex digest of a file."""
+    return hashlib.sha256(read_bytes(path)).hexdigest()

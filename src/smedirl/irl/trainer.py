@@ -1,0 +1,277 @@
+"""Training a reward net with MEDIRL: a thin loop around the pure math of `smedirl.irl.mdp`.
+
+Per batch: reward = net(features); with no gradient, soft value iteration on the reward, the
+expected visitation from every target's start cell and the targets' demonstrated visitation;
+then the MEDIRL surrogate loss (gradient (E[mu] - mu_D) / (T + 1), paper eq. gradient) plus
+the method's extra loss terms, and an Adam step whose weight decay is the prior term
+L_theta. Per epoch: held-out metrics, RUN/metrics.csv, and a checkpoint that `resume`
+continues bit-identically (same seed, same data, same machine).
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+import time
+from dataclasses import asdict, dataclass, field, replace
+from pathlib import Path
+from typing import Callable
+
+import torch
+from tqdm import tqdm
+
+from smedirl.errors import InputError
+from smedirl.irl._io import write_atomic
+from smedirl.irl.checkpoint import CONFIG_FILE, load_checkpoint, restore_optimizer, save_checkpoint
+from smedirl.irl.data import Dataset, Samples
+from smedirl.irl.evaluate import evaluate
+from smedirl.irl.mdp import Action, SoftPolicy, expected_visitation, maxent_loss, soft_value_iteration
+from smedirl.irl.net import RewardNet, RewardNetConfig, count_parameters
+from smedirl.irl.paths import demo_visitation, path_log_likelihood
+
+METRICS_FILE = "metrics.csv"
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """Everything that decides a training run; stored in the checkpoint's config.json."""
+
+    method: str = "medirl"  # a key of METHODS
+    epochs: int = 16  # total epochs (a resumed run continues up to this)
+    batch_size: int = 8  # frames per step
+    lr: float = 5e-4  # Adam learning rate
+    weight_decay: float = 1e-4  # Adam's L2 term: the prior log P(theta)
+    seed: int = 0  # seeds the net's initial weights, the shuffling and the split
+    device: str = "cpu"  # torch device for the net and the math
+    val_fraction: float = 0.2  # share of demonstrations held out (at least one if >= 2 demos)
+    val_demos: tuple[int, ...] | None = None  # explicit held-out demo ids (overrides fraction)
+    net: RewardNetConfig = field(default_factory=RewardNetConfig)
+
+    def to_dict(self) -> dict:
+        """A JSON-ready dict."""
+        d = asdict(self)
+        d["net"] = self.net.to_dict()
+        d["val_demos"] = None if self.val_demos is None else list(self.val_demos)
+        return d
+
+    @classmethod
+    def from_dict(cls, d: dict) -> TrainConfig:
+        """The inverse of `to_dict`; unknown keys raise TypeError."""
+        d = dict(d)
+        d["net"] = RewardNetConfig.from_dict(d.get("net", {}))
+        if d.get("val_demos") is not None:
+            d["val_demos"] = tuple(d["val_demos"])
+        return cls(**d)
+
+
+@dataclass(frozen=True)
+class Batch:
+    """One training batch on the training device; what extra loss terms may look at."""
+
+    features: torch.Tensor  # [B, C, H, W]
+    paths: torch.Tensor  # [B, K, T + 1, 2]
+    weight: torch.Tensor  # [B, K]
+    free: torch.Tensor  # [B, H, W] bool
+
+
+@dataclass(frozen=True)
+class LossTerm:
+    """An extra loss added to the MEDIRL loss: weight * fn(reward [B, H, W], batch)."""
+
+    name: str
+    weight: float
+    fn: Callable[[torch.Tensor, Batch], torch.Tensor]
+
+
+#: method -> the extra loss terms it adds to the MEDIRL loss (S-MEDIRL adds its smoothing).
+METHODS: dict[str, Callable[[TrainConfig], tuple[LossTerm, ...]]] = {
+    "medirl": lambda config: (),
+}
+
+#: TrainConfig fields a resumed run may change.
+_RESUMABLE = {"epochs", "device"}
+
+
+def split_by_demo(demo: torch.Tensor, config: TrainConfig) -> tuple[torch.Tensor, torch.Tensor]:
+    """(train, held-out) frame indices, holding out whole demonstrations."""
+    ids = demo.unique()
+    if config.val_demos is not None:
+        chosen = torch.tensor(config.val_demos, dtype=torch.int64)
+        if not torch.isin(chosen, ids).all():
+            raise ValueError(f"val_demos {list(config.val_demos)} not all among the demos {ids.tolist()}")
+    else:
+        n_val = round(config.val_fraction * len(ids))
+        if config.val_fraction > 0 and len(ids) >= 2:
+            n_val = min(max(n_val, 1), len(ids) - 1)
+        order = torch.randperm(len(ids), generator=torch.Generator().manual_seed(config.seed))
+        chosen = ids[order[:n_val]]
+    held = torch.isin(demo, chosen)
+    return (~held).nonzero()[:, 0], held.nonzero()[:, 0]
+
+
+def write_metrics(path: Path, history: list[dict]) -> None:
+    """Write the per-epoch history as CSV (one row per epoch; empty cell = not measured)."""
+    keys = list(dict.fromkeys(k for row in history for k in row))
+    out = io.StringIO()
+    writer = csv.DictWriter(out, fieldnames=keys, lineterminator="\n")
+    writer.writeheader()
+    for row in history:
+        writer.writerow({k: "" if v is None else v for k, v in row.items()})
+    write_atomic(path, out.getvalue().encode())
+
+
+class Trainer:
+    """Trains a RewardNet on a Dataset into a run directory; `fit()` runs the epochs."""
+
+    def __init__(self, dataset: Dataset, config: TrainConfig, run_dir: str | Path, *,
+                 resume: bool = False, progress: bool = True):
+        if config.method not in METHODS:
+            raise ValueError(f"unknown method {config.method!r} (known: {sorted(METHODS)})")
+        self.samples: Samples = dataset.samples
+        if self.samples.features.shape[1] != config.net.in_channels:
+            raise InputError(dataset.path, "channels", f"{self.samples.features.shape[1]} channels "
+                             f"but the net takes {config.net.in_channels}")
+        self.dataset, self.config, self.run_dir = dataset, config, Path(run_dir)
+        self.progress, self.device = progress, torch.device(config.device)
+        self.terms = METHODS[config.method](config)
+        self.train_index, self.val_index = split_by_demo(self.samples.demo, config)
+        self.val_samples = self.samples.select(self.val_index) if len(self.val_index) else None
+        init = torch.Generator().manual_seed(config.seed)
+        self.net = RewardNet(config.net, generator=init).to(self.device)
+        self.optimizer = torch.optim.Adam(self.net.parameters(), lr=config.lr,
+                                          weight_decay=config.weight_decay)
+        self.generator = torch.Generator().manual_seed(config.seed + 1)  # batch order
+        self.history: list[dict] = []
+        self._workspace: dict[int, SoftPolicy] = {}
+        if resume:
+            self._resume()
+        elif (self.run_dir / CONFIG_FILE).exists():
+            raise InputError(self.run_dir / CONFIG_FILE, None, "a checkpoint is already there: "
+                             "resume it or train into another directory")
+
+    @property
+    def epoch(self) -> int:
+        """Epochs completed."""
+        return len(self.history)
+
+    def _resume(self) -> None:
+        ckpt = load_checkpoint(self.run_dir, self.device)
+        path = self.run_dir / CONFIG_FILE
+        saved = ckpt.config.get("train")
+        if not isinstance(saved, dict):
+            raise InputError(path, "train", "missing: not a checkpoint written by the trainer")
+        mine = self.config.to_dict()
+        for key in mine.keys() - _RESUMABLE:
+            if saved.get(key) != mine[key]:
+                raise InputError(path, f"train.{key}", f"is {saved.get(key)!r} but this run "
+                                 f"asks for {mine[key]!r}")
+        if ckpt.config.get("data_sha256") != self.dataset.sha256:
+            raise InputError(path, "data_sha256", "was trained on other data than "
+                             f"{self.dataset.path}")
+        self.net.load_state_dict(ckpt.net.state_dict())
+        restore_optimizer(self.optimizer, ckpt)
+        if ckpt.generator_state is None:
+            raise InputError(ckpt.path / "model.safetensors", "rng.train", "missing tensor")
+        self.generator.set_state(ckpt.generator_state)
+        self.history = list(ckpt.config.get("history", []))
+        if len(self.history) != ckpt.epoch:
+            raise InputError(path, "history", f"has {len(self.history)} rows for epoch {ckpt.epoch}")
+
+    def _batch(self, index: torch.Tensor) -> Batch:
+        s, d = self.samples, self.device
+        return Batch(features=s.features[index].to(d), paths=s.paths[index].to(d),
+                     weight=s.path_weight[index].to(d), free=s.free[index].to(d))
+
+    def _signal(self, reward: torch.Tensor, batch: Batch) -> tuple[torch.Tensor, ...]:
+        """E[mu] and mu_D [B, K, H, W] and the targets' log-likelihoods [B, K]; no gradient."""
+        b = reward.shape[0]
+        horizon = self.samples.horizon
+        if b not in self._workspace:
+            self._workspace[b] = SoftPolicy(
+                policy=reward.new_empty((b, horizon, len(Action), *reward.shape[1:])),
+                value=reward.new_empty((b, horizon + 1, *reward.shape[1:])))
+        with torch.no_grad():
+            policy = soft_value_iteration(reward.detach(), batch.free, horizon, out=self._workspace[b])
+            expected = expected_visitation(policy, batch.paths[:, :, 0])
+            demo = demo_visitation(batch.paths, self.samples.grid)
+            loglik = path_log_likelihood(reward.detach(), policy.value, batch.paths)
+        return expected, demo, loglik
+
+    def train_step(self, index: torch.Tensor) -> dict[str, float]:
+        """One optimiser step on the frames at `index`; returns its weighted NLL per step
+        and each extra term's value."""
+        batch = self._batch(index)
+        reward = self.net(batch.features)
+        expected, demo, loglik = self._signal(reward, batch)
+        loss = maxent_loss(reward, expected, demo, batch.weight)
+        logs = {}
+        for term in self.terms:
+            value = term.fn(reward, batch)
+            loss = loss + term.weight * value
+            logs[term.name] = value.item()
+        self.optimizer.zero_grad(set_to_none=True)
+        loss.backward()
+        self.optimizer.step()
+        w = batch.weight
+        logs["nll"] = (-(loglik * w).sum(1) / w.sum(1)).mean().item() / self.samples.horizon
+        return logs
+
+    def fit(self, on_epoch: Callable[[list[dict]], None] | None = None) -> list[dict]:
+        """Train up to config.epochs; after each epoch evaluate, write metrics.csv and a
+        checkpoint, then call `on_epoch(history)`. Returns the history."""
+        bs = self.config.batch_size
+        n = len(self.train_index)
+        steps = math.ceil(n / bs)
+        bar = tqdm(total=steps * max(self.config.epochs - self.epoch, 0), disable=not self.progress,
+                   desc="train", unit="batch")
+        while self.epoch < self.config.epochs:
+            start, sums = time.perf_counter(), {}
+            self.net.train()
+            order = torch.randperm(n, generator=self.generator)
+            for i in range(0, n, bs):
+                logs = self.train_step(self.train_index[order[i:i + bs]])
+                for k, v in logs.items():
+                    sums[k] = sums.get(k, 0.0) + v * min(bs, n - i) / n
+                bar.update()
+                bar.set_postfix(epoch=self.epoch + 1, nll=f"{logs['nll']:.3f}")
+            self.history.append(self._epoch_row(sums, time.perf_counter() - start))
+            self._save()
+            if on_epoch is not None:
+                on_epoch(self.history)
+        bar.close()
+        return self.history
+
+    def _epoch_row(self, sums: dict[str, float], seconds: float) -> dict:
+        row = {"epoch": self.epoch + 1, "train_nll": sums["nll"]}
+        row.update({f"train_{k}": v for k, v in sums.items() if k != "nll"})
+        if self.val_samples is not None:
+            val = evaluate(self.net, self.val_samples, device=self.device)
+            row.update({f"val_{k}": (None if math.isnan(v) else v) for k, v in val.items()})
+        row["seconds"] = seconds
+        return row
+
+    def _save(self) -> None:
+        write_metrics(self.run_dir / METRICS_FILE, self.history)
+        val_demos = self.samples.demo[self.val_index].unique().tolist()
+        save_checkpoint(self.run_dir, self.net, {
+            "method": self.config.method,
+            "epoch": self.epoch,
+            "data_sha256": self.dataset.sha256,
+            "data_path": str(self.dataset.path),
+            "channels": list(self.dataset.meta.channels),
+            "horizon": self.samples.horizon,
+            "parameters": count_parameters(self.net),
+            "train": self.config.to_dict(),
+            "split": {"val_demos": val_demos},
+            "history": self.history,
+        }, self.optimizer, self.generator)
+
+
+def resume_config(run_dir: str | Path, **changes) -> TrainConfig:
+    """The TrainConfig of the checkpoint in `run_dir`, with `changes` (e.g. epochs) applied."""
+    ckpt_config = load_checkpoint(run_dir).config
+    try:
+        return replace(TrainConfig.from_dict(ckpt_config["train"]), **changes)
+    except (KeyError, TypeError, ValueError) as err:
+        raise InputError(Path(run_dir) / CONFIG_FILE, "train", f"not a valid train config ({err})") from None

@@ -1,0 +1,307 @@
+"""Animations and time-lapse figures of trajectory logs, drawn with Matplotlib's Agg backend.
+
+An animation frame shows the scene's top-down image, both agents as discs of their true radii
+with a heading tick, their past paths, the robot's current waypoint, both goals as stars and
+the time. The axes fill the whole frame, so world point (x, y) lands on pixel column
+(x - xmin) / (xmax - xmin) * width and row (ymax - y) / (ymax - ymin) * height.
+
+Only `matplotlib.figure.Figure` with `FigureCanvasAgg` is used, never pyplot: no global state,
+no display. The static layer is drawn once per animation; each frame restores it and draws
+the moving artists on top (blitting). Files are written into a temporary folder beside the
+target and renamed into place, so an error never leaves a half-written file.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import importlib.util
+import os
+import shutil
+import tempfile
+from collections.abc import Iterator
+from pathlib import Path
+
+import imageio.v2 as imageio_v2
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.collections import LineCollection
+from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
+from matplotlib.patches import Circle
+from PIL import Image
+
+from smedirl.errors import InputError, SmedirlError
+from smedirl.scene import Scene
+from smedirl.sim.log import TrajectoryLog
+
+ROBOT_COLOR = (0.00, 0.60, 0.90)
+HUMAN_COLOR = (0.95, 0.50, 0.05)
+#: Width of an animation frame in pixels (the height follows the scene's aspect, kept even).
+FRAME_WIDTH = 640
+_DPI = 100
+#: GIF palette entries kept exactly as drawn (the rest come from median cut).
+_EXACT_COLORS = 64
+_TEXT_BOX = dict(boxstyle="round,pad=0.25", facecolor="white", alpha=0.75, edgecolor="none")
+
+
+def frame_rows(n_rows: int, stride: int = 1) -> np.ndarray:
+    """Log rows an animation shows: every `stride`-th row from 0, always ending on the last."""
+    if stride < 1:
+        raise ValueError(f"stride must be >= 1, got {stride}")
+    rows = np.arange(0, n_rows, stride)
+    if rows.size and rows[-1] != n_rows - 1:
+        rows = np.append(rows, n_rows - 1)
+    return rows
+
+
+def _extent(scene: Scene) -> tuple[float, float, float, float]:
+    """World extent of `scene.image` (its grid may overhang the bounds by part of a cell)."""
+    g = scene.grid
+    return (g.x0, g.x0 + g.cols * g.resolution, g.y0, g.y0 + g.rows * g.resolution)
+
+
+def _draw_background(ax, scene: Scene, view=None) -> None:
+    ax.imshow(scene.image, origin="lower", extent=_extent(scene), interpolation="nearest")
+    xmin, xmax, ymin, ymax = view or scene.bounds
+    ax.set_xlim(xmin, xmax)
+    ax.set_ylim(ymin, ymax)
+    ax.set_aspect("auto" if view is None else "equal")
+    ax.set_xticks([])
+    ax.set_yticks([])
+
+
+def _goals(log: TrajectoryLog) -> tuple[np.ndarray, np.ndarray]:
+    ep = log.meta["episode"]
+    return np.asarray(ep["robot"]["goal"], float), np.asarray(ep["human"]["goal"], float)
+
+
+def _draw_goals(ax, log: TrajectoryLog, size: float) -> None:
+    for goal, color in zip(_goals(log), (ROBOT_COLOR, HUMAN_COLOR)):
+        ax.plot([goal[0]], [goal[1]], marker="*", markersize=size, color=color,
+                markeredgecolor="black", markeredgewidth=0.8, linestyle="none", zorder=2)
+
+
+def _radii(log: TrajectoryLog) -> tuple[float, float]:
+    radii = log.meta["radii"]
+    return float(radii["robot"]), float(radii["human"])
+
+
+class _FramePainter:
+    """One figure for a whole animation: a static layer drawn once, moving artists per frame."""
+
+    def __init__(self, log: TrajectoryLog, scene: Scene, width: int = FRAME_WIDTH):
+        xmin, xmax, ymin, ymax = scene.bounds
+        height = 2 * max(1, round(width * (ymax - ymin) / (xmax - xmin) / 2))
+        self.log = log
+        self.fig = Figure(figsize=(width / _DPI, height / _DPI), dpi=_DPI)
+        self.canvas = FigureCanvasAgg(self.fig)
+        ax = self.ax = self.fig.add_axes((0, 0, 1, 1))
+        ax.set_axis_off()
+        _draw_background(ax, scene)
+        _draw_goals(ax, log, size=16)
+        title = f"{log.meta.get('policy', '?')}  |  {log.meta['episode'].get('id', '?')}  |  {log.status}"
+        ax.text(0.99, 0.98, title, transform=ax.transAxes, ha="right", va="top", fontsize=9,
+                bbox=_TEXT_BOX, zorder=8)
+        self.moving = self._moving_artists(_radii(log))
+        self.canvas.draw()
+        self.background = self.canvas.copy_from_bbox(self.fig.bbox)
+
+    def _moving_artists(self, radii: tuple[float, float]) -> dict:
+        ax, a = self.ax, dict(animated=True)
+        artists = {}
+        for who, color, radius in (("robot", ROBOT_COLOR, radii[0]), ("human", HUMAN_COLOR, radii[1])):
+            artists[f"{who}_path"] = ax.add_line(Line2D([], [], color=color, lw=1.6, alpha=0.8, zorder=3, **a))
+            artists[f"{who}_disc"] = ax.add_patch(Circle((0, 0), radius, facecolor=color,
+                                                         edgecolor="black", lw=1.0, zorder=6, **a))
+            artists[f"{who}_tick"] = ax.add_line(Line2D([], [], color="white", lw=1.5, zorder=7, **a))
+        artists["waypoint_link"] = ax.add_line(Line2D([], [], color=ROBOT_COLOR, lw=0.8, ls="--",
+                                                      zorder=4, **a))
+        artists["waypoint"] = ax.add_line(Line2D([], [], marker="X", markersize=8, color=ROBOT_COLOR,
+                                                 markeredgecolor="white", ls="none", zorder=5, **a))
+        artists["time"] = ax.text(0.01, 0.98, "", transform=ax.transAxes, ha="left", va="top",
+                                  fontsize=10, family="monospace", bbox=_TEXT_BOX, zorder=8, **a)
+        return artists
+
+    def _place_agent(self, who: str, positions: np.ndarray, heading: float, i: int) -> None:
+        m = self.moving
+        x, y = positions[i]
+        m[f"{who}_path"].set_data(positions[: i + 1, 0], positions[: i + 1, 1])
+        disc = m[f"{who}_disc"]
+        disc.set_center((x, y))
+        r = disc.get_radius()
+        c, s = np.cos(heading), np.sin(heading)
+        m[f"{who}_tick"].set_data([x + 0.4 * r * c, x + r * c], [y + 0.4 * r * s, y + r * s])
+
+    def frame(self, i: int) -> np.ndarray:
+        """[H, W, 3] uint8 RGB of log row `i`."""
+        log, m = self.log, self.moving
+        self._place_agent("robot", log.robot_position, log.robot_heading[i], i)
+        self._place_agent("human", log.human_position, log.human_heading[i], i)
+        (rx, ry), (wx, wy) = log.robot_position[i], log.waypoint[i]
+        m["waypoint"].set_data([wx], [wy])
+        m["waypoint_link"].set_data([rx, wx], [ry, wy])
+        m["time"].set_text(f"t = {log.time[i]:5.1f} s")
+        self.canvas.restore_region(self.background)
+        for artist in m.values():
+            self.ax.draw_artist(artist)
+        return np.asarray(self.canvas.buffer_rgba())[..., :3].copy()
+
+
+def render_frames(log: TrajectoryLog, scene: Scene, stride: int = 1,
+                  width: int = FRAME_WIDTH) -> Iterator[np.ndarray]:
+    """Yield the animation's frames ([H, W, 3] uint8), one per row of `frame_rows`."""
+    painter = _FramePainter(log, scene, width)
+    for i in frame_rows(len(log.time), stride):
+        yield painter.frame(int(i))
+
+
+def _gif_palette(samples: list[np.ndarray]) -> Image.Image:
+    """One 256-colour palette for every frame: the sample frames' most common colours exactly
+    (floor, furniture, agents), the rest by median cut. A shared palette is ~20x faster than
+    Pillow's per-frame adaptive one and keeps colours steady from frame to frame."""
+    pixels = np.concatenate([f.reshape(-1, 3) for f in samples])
+    packed = (pixels[:, 0].astype(np.uint32) << 16) | (pixels[:, 1].astype(np.uint32) << 8) | pixels[:, 2]
+    values, counts = np.unique(packed, return_counts=True)
+    common = values[np.argsort(counts)[::-1][:_EXACT_COLORS]]
+    exact = np.stack([(common >> 16) & 255, (common >> 8) & 255, common & 255], axis=1)
+    sample = Image.fromarray(np.ascontiguousarray(pixels[None]))
+    rest = sample.quantize(256 - len(exact), method=Image.Quantize.MEDIANCUT).getpalette() or []
+    entries = (exact.astype(np.uint8).ravel().tolist() + rest)[:768]
+    palette = Image.new("P", (1, 1))
+    palette.putpalette(entries + [0] * (768 - len(entries)))
+    return palette
+
+
+def _write_gif(path: Path, painter: "_FramePainter", rows: np.ndarray, fps: int) -> None:
+    """Write with Pillow itself, the writer imageio's pillow plugin wraps: through imageio a
+    shared palette costs a Python loop over 256x256 entries per frame (5x slower overall)."""
+    palette = _gif_palette([painter.frame(int(rows[0])), painter.frame(int(rows[-1]))])
+
+    def indexed(i: int) -> Image.Image:
+        return Image.fromarray(painter.frame(int(i))).quantize(palette=palette, dither=Image.Dither.NONE)
+
+    first = indexed(rows[0])
+    first.save(path, format="GIF", save_all=True, append_images=(indexed(i) for i in rows[1:]),
+               duration=1000.0 / fps, loop=0)
+
+
+def _write_mp4(path: Path, painter: "_FramePainter", rows: np.ndarray, fps: int) -> None:
+    # macro_block_size=2: frames already have even sides, so ffmpeg must not resize them
+    writer = imageio_v2.get_writer(path, format="FFMPEG", mode="I", fps=fps, codec="libx264",
+                                   macro_block_size=2)
+    try:
+        for i in rows:
+            writer.append_data(painter.frame(int(i)))
+    finally:
+        writer.close()
+
+
+@contextlib.contextmanager
+def _atomic_output(out: Path) -> Iterator[Path]:
+    """Yield a path in a fresh temporary folder beside `out`; on success it replaces `out`."""
+    out.parent.mkdir(parents=True, exist_ok=True)
+    folder = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name}.", suffix=".tmp"))
+    try:
+        tmp = folder / f"partial{out.suffix}"
+        yield tmp
+        os.replace(tmp, out)
+    finally:
+        shutil.rmtree(folder, ignore_errors=True)
+
+
+def _check_writer(out: Path):
+    suffix = out.suffix.lower()
+    if suffix == ".gif":
+        return _write_gif
+    if suffix == ".mp4":
+        if importlib.util.find_spec("imageio_ffmpeg") is None:
+            raise SmedirlError(f"{out}: writing .mp4 needs the optional package imageio-ffmpeg "
+                               "(pip install imageio-ffmpeg); write a .gif instead")
+        return _write_mp4
+    raise InputError(out, None, f"unsupported animation type {out.suffix!r}: use .gif or .mp4")
+
+
+def render_log(log: TrajectoryLog, scene: Scene, out: Path, fps: int = 10, stride: int = 1) -> Path:
+    """Animate a run into `out` (.gif; .mp4 where imageio-ffmpeg is installed); returns `out`.
+
+    `stride` shows every stride-th log row (the log's dt is 0.1 s, so fps=10, stride=1 plays
+    in real time and stride=k plays k times faster). The file appears only when complete.
+    """
+    out = Path(out)
+    if fps < 1:
+        raise InputError(out, "fps", f"must be >= 1, got {fps}")
+    if stride < 1:
+        raise InputError(out, "stride", f"must be >= 1, got {stride}")
+    write = _check_writer(out)
+    rows = frame_rows(len(log.time), stride)
+    painter = _FramePainter(log, scene)
+    with _atomic_output(out) as tmp:
+        write(tmp, painter, rows, fps)
+    return out
+
+
+def _row_at(log: TrajectoryLog, t: float) -> int:
+    """The last log row at or before time `t` (the final row past the end)."""
+    return int(np.clip(np.searchsorted(log.time, t + 1e-9, side="right") - 1, 0, len(log.time) - 1))
+
+
+def _fading_path(ax, positions: np.ndarray, color, zorder: int) -> None:
+    """A path whose segments fade from nearly transparent (oldest) to opaque (newest)."""
+    if len(positions) < 2:
+        return
+    segments = np.stack([positions[:-1], positions[1:]], axis=1)
+    rgba = np.tile(np.array([*color, 1.0]), (len(segments), 1))
+    rgba[:, 3] = np.linspace(0.05, 1.0, len(segments)) ** 1.5
+    ax.add_collection(LineCollection(segments, colors=rgba, linewidths=1.8, zorder=zorder))
+
+
+def _draw_snapshot(ax, log: TrajectoryLog, t: float) -> None:
+    i = _row_at(log, t)
+    radii = _radii(log)
+    for positions, color, radius in ((log.robot_position, ROBOT_COLOR, radii[0]),
+                                     (log.human_position, HUMAN_COLOR, radii[1])):
+        _fading_path(ax, positions[: i + 1], color, zorder=3)
+        ax.add_patch(Circle(tuple(positions[i]), radius, facecolor=color, edgecolor="black",
+                            lw=0.8, zorder=6))
+    ax.plot([log.waypoint[i, 0]], [log.waypoint[i, 1]], marker="X", markersize=6, color=ROBOT_COLOR,
+            markeredgecolor="white", ls="none", zorder=5)
+    if t > log.time[-1] + 1e-9:
+        ax.text(0.03, 0.03, f"ended {log.time[-1]:.1f} s ({log.status})", transform=ax.transAxes,
+                fontsize=7, bbox=_TEXT_BOX, zorder=8)
+
+
+def plot_timelapse(logs: dict[str, TrajectoryLog], scene: Scene, times: list[float], out: Path,
+                   view: tuple[float, float, float, float] | None = None, panel_width: float = 2.6,
+                   dpi: int = 150) -> Path:
+    """A grid of snapshots: one row per policy (the dict's keys), one column per time (s).
+
+    Each panel shows both agents at that time with their paths so far fading into the past,
+    the robot's waypoint and both goals. `view` = (xmin, xmax, ymin, ymax) crops every panel
+    (default: the whole scene). The format follows `out`'s suffix (.png, .pdf, .svg);
+    written atomically. Returns `out`.
+    """
+    out = Path(out)
+    if not logs or not times:
+        raise SmedirlError("plot_timelapse needs at least one log and one time")
+    xmin, xmax, ymin, ymax = view or scene.bounds
+    panel_height = panel_width * (ymax - ymin) / (xmax - xmin)
+    rows, cols = len(logs), len(times)
+    fig = Figure(figsize=(cols * panel_width + 0.4, rows * panel_height + 0.4), dpi=dpi)
+    FigureCanvasAgg(fig)
+    axes = fig.subplots(rows, cols, squeeze=False, gridspec_kw=dict(wspace=0.03, hspace=0.03))
+    for r, (name, log) in enumerate(logs.items()):
+        for c, t in enumerate(times):
+            ax = axes[r, c]
+            _draw_background(ax, scene, (xmin, xmax, ymin, ymax))
+            _draw_goals(ax, log, size=9)
+            _draw_snapshot(ax, log, float(t))
+            if r == 0:
+                ax.set_title(f"t = {float(t):.1f} s", fontsize=9)
+            if c == 0:
+                ax.set_ylabel(name, fontsize=9)
+    fmt = out.suffix.lower().lstrip(".")
+    if fmt not in ("png", "pdf", "svg"):
+        raise InputError(out, None, f"unsupported figure type {out.suffix!r}: use .png, .pdf or .svg")
+    with _atomic_output(out) as tmp:
+        fig.savefig(tmp, format=fmt, bbox_inches="tight")
+    return out

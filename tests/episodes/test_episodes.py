@@ -1,0 +1,104 @@
+"""Episode files, shipped suites, validation, jitter and the random-episode distribution."""
+
+import numpy as np
+import pytest
+
+from smedirl.episodes import (Episode, jittered, load_suite, run_rng, sample_episode,
+                              validate_episode, write_suite)
+from smedirl.errors import InputError
+from smedirl.scene import load_scene, path_field
+
+
+@pytest.fixture(scope="module")
+def scene():
+    return load_scene("doorway")
+
+
+def test_shipped_suites_mirror_the_paper(scene):
+    suites = {name: load_suite(name, scene) for name in ("train", "val", "test")}
+    assert [len(suites[n]) for n in ("train", "val", "test")] == [7, 10, 13]
+    assert sum(e.conflict for e in suites["test"]) == 10
+    assert sum(e.conflict for e in suites["val"]) >= 6
+    starts = [tuple(e.robot_start) for s in suites.values() for e in s]
+    assert len(set(starts)) == len(starts)  # no episode repeated across suites
+
+
+def test_conflict_episodes_meet_at_the_door(scene):
+    """Conflicts: the human reaches the door at about the robot's time; non-conflicts much later."""
+    door = scene.door.center
+    for ep in load_suite("test", scene):
+        tr = path_field(scene, 0.3, door).distance_at(ep.robot_start) / 1.3
+        th = ep.human_delay + path_field(scene, 0.3, door).distance_at(ep.human_start) / ep.human_speed
+        assert scene.door.side(ep.robot_start) != scene.door.side(ep.human_start)
+        if ep.conflict:
+            assert -0.3 < th - tr < 0.6
+        else:
+            assert th - tr > 3.5
+
+
+def test_run_jitter_is_seeded_and_small(scene):
+    ep = load_suite("test", scene)[0]
+    a = jittered(ep, scene, run_rng(0, 1, ep.id))
+    b = jittered(ep, scene, run_rng(0, 1, ep.id))
+    c = jittered(ep, scene, run_rng(0, 2, ep.id))
+    assert np.array_equal(a.robot_start, b.robot_start) and a.human_delay == b.human_delay
+    assert not np.array_equal(a.human_start, c.human_start)
+    assert np.linalg.norm(a.human_start - ep.human_start) <= 0.05
+    assert abs(a.human_delay - ep.human_delay) <= 0.3
+    assert jittered(ep, scene, run_rng(0, 1, ep.id), scale=0) is ep
+
+
+def _episode(**kw):
+    base = dict(id="x", robot_start=[-2.5, 0.0], robot_goal=[2.5, 0.0], human_start=[2.5, 0.8],
+                human_goal=[-2.5, 0.8], human_delay=0.0, human_speed=1.0)
+    base.update(kw)
+    return Episode(**base)
+
+
+@pytest.mark.parametrize("kw, field", [
+    (dict(robot_start=[-9.0, 0.0]), "robot.start"),          # outside the world
+    (dict(robot_goal=[0.0, 2.0]), "robot.goal"),              # inside the wall
+    (dict(human_start=[-0.35, 1.5]), "human.start"),          # inside the bookshelf
+    (dict(human_start=[-2.2, 0.2]), "human.start"),           # overlapping the robot
+])
+def test_impossible_episodes_are_rejected(scene, kw, field):
+    with pytest.raises(InputError) as err:
+        validate_episode(_episode(**kw), scene, "suite.yaml", "episodes[0]")
+    assert err.value.field == f"episodes[0].{field}"
+
+
+def test_unreachable_goal_is_rejected(tmp_path):
+    (tmp_path / "closed.yaml").write_text(
+        "format: smedirl-scene\nversion: 1\nname: closed\nresolution: 0.1\n"
+        "bounds: [-3, 3, -3, 3]\nrobot_radius: 0.3\nhuman_radius: 0.3\n"
+        "door: {center: [-2, 0], width: 1.0, wall_direction: [0, 1]}\nobstacles:\n"
+        "  - {name: wall, polygon: [[-0.1, -3], [0.1, -3], [0.1, 3], [-0.1, 3]]}\n")
+    closed = load_scene(tmp_path / "closed.yaml")
+    ep = _episode(robot_start=[-2, 0], robot_goal=[2, 0], human_start=[2, 1], human_goal=[-2, 1])
+    with pytest.raises(InputError, match="unreachable") as err:
+        validate_episode(ep, closed)
+    assert err.value.field == "robot.goal"
+
+
+def test_suite_file_errors(scene, tmp_path):
+    good = [_episode(id="a"), _episode(id="b", human_start=[2.5, -0.6], human_goal=[-2.5, -0.6])]
+    path = tmp_path / "suite.yaml"
+    write_suite(path, scene, good)
+    assert [e.id for e in load_suite(path, scene)] == ["a", "b"]
+    text = path.read_text()
+    for change, field in [(("speed: 1.0", "speed: -1.0"), "episodes[0].human.speed"),
+                          (("delay: 0.0", "delay: soon"), "episodes[0].human.delay"),
+                          (("id: b", "id: a"), "episodes.id"),
+                          (("goal: [2.5, 0.0]", "gaol: [2.5, 0.0]"), "episodes[0].robot.goal")]:
+        path.write_text(text.replace(*change, 1))
+        with pytest.raises(InputError) as err:
+            load_suite(path, scene)
+        assert err.value.field == field, change
+
+
+def test_sampled_episodes_are_valid_and_seeded(scene):
+    a = [sample_episode(scene, np.random.default_rng(5), f"r{k}", True) for k in range(3)]
+    b = [sample_episode(scene, np.random.default_rng(5), f"r{k}", True) for k in range(3)]
+    for x, y in zip(a, b):
+        assert np.array_equal(x.robot_start, y.robot_start) and x.human_delay == y.human_delay
+        validate_episode(x, scene)

@@ -1,0 +1,60 @@
+"""`smedirl train` end to end on a tiny dataset file, through its own parser."""
+
+from __future__ import annotations
+
+import argparse
+import csv
+
+import pytest
+
+from smedirl.cli import train as train_cli
+from smedirl.cli.bench import TARGETS
+from smedirl.errors import InputError
+from smedirl.irl.checkpoint import load_checkpoint
+
+
+def _parse(argv):
+    parser = argparse.ArgumentParser(prog="smedirl")
+    train_cli.register(parser.add_subparsers(dest="command", required=True))
+    return parser.parse_args(["train", *argv])
+
+
+def test_train_end_to_end_then_resume(dataset_dir, tmp_path, capsys):
+    run = tmp_path / "run"
+    common = ["--data", str(dataset_dir), "--out", str(run), "--no-progress"]
+    args = _parse([*common, "--method", "medirl", "--epochs", "1", "--batch-size", "4",
+                   "--lr", "0.01", "--seed", "3", "--channels", "4,8", "--convs-per-block", "1"])
+    assert args.func(args) == 0
+    assert {p.name for p in run.iterdir()} == {"model.safetensors", "config.json", "metrics.csv", "curves.png"}
+    assert (run / "curves.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    ckpt = load_checkpoint(run)
+    assert ckpt.epoch == 1 and ckpt.net.config.channels == (4, 8)
+    assert ckpt.config["train"]["seed"] == 3 and ckpt.config["train"]["batch_size"] == 4
+    assert "trained 1 epochs" in capsys.readouterr().out
+    args = _parse([*common, "--resume", "--epochs", "2"])  # settings come from the checkpoint
+    assert args.func(args) == 0
+    assert load_checkpoint(run).epoch == 2
+    with open(run / "metrics.csv") as f:
+        assert [row["epoch"] for row in csv.DictReader(f)] == ["1", "2"]
+    with pytest.raises(InputError, match="already there"):
+        args = _parse([*common, "--epochs", "1"])
+        args.func(args)
+
+
+def test_bad_arguments_and_bench_target():
+    with pytest.raises(SystemExit):
+        _parse(["--data", "d", "--out", "o", "--method", "nope"])
+    with pytest.raises(SystemExit):
+        _parse(["--data", "d", "--out", "o", "--channels", "4,x"])
+    assert TARGETS["irl"] == "smedirl.irl.bench:bench_irl"
+
+
+def test_cuda_refused_clearly_when_absent(dataset_dir, tmp_path):
+    import torch
+
+    if torch.cuda.is_available():
+        pytest.skip("a CUDA device is present")
+    args = _parse(["--data", str(dataset_dir), "--out", str(tmp_path / "run"), "--device", "cuda"])
+    with pytest.raises(InputError, match="CUDA is not available") as err:
+        args.func(args)
+    assert err.value.field == "--device" and not (tmp_path / "run").exists()

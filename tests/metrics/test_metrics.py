@@ -1,0 +1,79 @@
+"""Metrics from hand-made logs, where every figure is known in advance."""
+
+import math
+
+import numpy as np
+import pytest
+
+from smedirl.metrics import episode_metrics, summarize, summary_markdown
+from smedirl.sim import SimConfig
+from smedirl.sim.log import TrajectoryLog
+
+
+def _log(robot, human, status="success", robot_time=None, human_time=None, solo=2.0, delay=0.0,
+         goals=None):
+    robot, human = np.asarray(robot, float), np.asarray(human, float)
+    n = len(robot)
+    rg, hg = goals if goals is not None else (robot[-1].tolist(), human[-1].tolist())
+    meta = {"episode": {"id": "e", "robot": {"start": robot[0].tolist(), "goal": rg},
+                        "human": {"start": human[0].tolist(), "goal": hg,
+                                  "delay": delay, "speed": 1.0}},
+            "seed": 0, "run": 0, "scene": {"name": "doorway", "source": ""}, "policy": "p",
+            "human_model": "orca", "config": SimConfig().__dict__, "radii": {"robot": 0.3, "human": 0.3},
+            "outcome": {"status": status, "steps": n - 1, "duration": (n - 1) * 0.1},
+            "robot_goal_time": robot_time, "human_goal_time": human_time, "human_solo_time": solo}
+    zeros = np.zeros((n, 2))
+    return TrajectoryLog(np.arange(n) * 0.1, robot, zeros, np.zeros(n), human, zeros, np.zeros(n),
+                         robot.copy(), meta)
+
+
+def test_straight_walk_figures():
+    t = np.arange(31) * 0.1
+    robot = np.stack([t, np.zeros_like(t)], 1)          # 1 m/s along x for 3 s
+    human = np.stack([t, np.full_like(t, 2.0)], 1)      # 2 m away, parallel
+    m = episode_metrics(_log(robot, human, robot_time=3.0, human_time=3.5, solo=3.0))
+    assert m.success and not m.collision and not m.deadlock_ever
+    assert m.robot_path == pytest.approx(3.0)
+    assert m.min_distance == pytest.approx(2.0 - 0.6)
+    assert m.intrusion == 0.0
+    assert m.human_delay == pytest.approx(0.5)
+    assert m.robot_jerk == pytest.approx(0.0, abs=1e-6)
+
+
+def test_intrusion_share_and_min_distance():
+    robot = np.zeros((10, 2))
+    human = np.stack([np.linspace(2.0, 0.7, 10), np.zeros(10)], 1)
+    m = episode_metrics(_log(robot, human))
+    d = np.linspace(2.0, 0.7, 10) - 0.6
+    assert m.intrusion == pytest.approx(np.mean(d < 0.45))
+    assert m.min_distance == pytest.approx(0.1)
+
+
+def test_deadlock_ever_and_at_the_end():
+    still = np.zeros((80, 2))
+    human = np.full((80, 2), 0.8)
+    away = ([5.0, 0.0], [-5.0, 0.0])
+    m = episode_metrics(_log(still + [[-1, 0]], human + [[1, 0]], status="timeout", goals=away))
+    assert m.deadlock_ever and m.deadlock_end and m.timeout and math.isnan(m.robot_time)
+    # stuck for 6 s, then both walk away: ever, but not at the end
+    moving = np.concatenate([np.zeros((60, 2)), np.stack([np.linspace(0, 3, 40), np.zeros(40)], 1)])
+    m = episode_metrics(_log(moving + [[-1, 0]], moving[:, ::-1] + [[1, 0]], goals=away))
+    assert m.deadlock_ever and not m.deadlock_end
+    # standing still at the goal is no deadlock
+    assert not episode_metrics(_log(still, human, status="timeout")).deadlock_ever
+    # standing still while the human has not started yet is no deadlock
+    m = episode_metrics(_log(still + [[-1, 0]], human + [[1, 0]], status="timeout", delay=20.0,
+                             goals=away))
+    assert not m.deadlock_ever
+
+
+def test_summary_rates_and_medians():
+    t = np.arange(31) * 0.1
+    ok = _log(np.stack([t, 0 * t], 1), np.stack([t, 0 * t + 2], 1), robot_time=3.0, human_time=3.0, solo=3.0)
+    bad = _log(np.zeros((60, 2)), np.full((60, 2), 0.7), status="collision")
+    ms = [episode_metrics(ok), episode_metrics(ok), episode_metrics(bad)]
+    s = summarize(ms)["p"]
+    assert s["runs"] == 3 and s["success_rate"] == pytest.approx(2 / 3)
+    assert s["collision_rate"] == pytest.approx(1 / 3)
+    assert s["robot_time"]["median"] == pytest.approx(3.0)
+    assert "| p | 3 | 67 % | 33 % |" in summary_markdown(summarize(ms))

@@ -1,0 +1,136 @@
+"""The Gymnasium env: API conformance, seeded determinism, termination, observation contents."""
+
+from __future__ import annotations
+
+import warnings
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+import smedirl.sim  # noqa: F401  (registers the env)
+from smedirl.episodes import Episode
+from smedirl.scene import load_scene
+from smedirl.sim import ENV_ID, DoorCrossingEnv, SimConfig, register_env
+
+#: The robot crosses first and parks out of the way; the human starts 8 s later.
+FREE = Episode("free", [-3.5, -0.8], [3.5, 0.8], [3.5, -1.0], [-3.5, 0.8], 8.0, 1.0, False)
+HEAD_ON = Episode("head-on", [-2.5, 0.0], [2.5, 0.0], [2.5, 0.0], [-2.5, 0.0], 0.0, 1.0, True)
+#: The only checker warning tolerated: waypoints are metres, not a normalised [-1, 1] box.
+ADVISORY = "recommend using a symmetric and normalized space"
+
+
+@pytest.fixture(scope="module")
+def scene():
+    """The shipped doorway scene, shared so its derived maps are computed once."""
+    return load_scene("doorway")
+
+
+def make(scene, **kwargs) -> gym.Env:
+    """The env through Gymnasium's registry, on the two test episodes."""
+    kwargs = {"scene": scene, "episodes": [FREE, HEAD_ON], "config": SimConfig(timeout=40.0), **kwargs}
+    return gym.make(ENV_ID, **kwargs)
+
+
+def test_env_checker_passes(scene):
+    env = make(scene)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        check_env(env.unwrapped)
+    messages = [str(w.message) for w in caught]
+    assert all(ADVISORY in m for m in messages), messages
+
+
+def test_registration_is_idempotent():
+    register_env()
+    register_env()
+    assert gym.registry[ENV_ID].entry_point == "smedirl.sim.env:DoorCrossingEnv"
+
+
+def rollout(env, seed: int, waypoints: np.ndarray):
+    """Reset with `seed`, step the waypoints: (positions, rewards, last info)."""
+    obs, info = env.reset(seed=seed)
+    trace = [obs["robot_position"], obs["human_position"]]
+    rewards = []
+    for w in waypoints:
+        obs, reward, terminated, truncated, info = env.step(w)
+        trace += [obs["robot_position"], obs["human_position"]]
+        rewards.append(reward)
+        if terminated or truncated:
+            break
+    return np.array(trace), np.array(rewards), info
+
+
+def test_same_seed_same_trajectory(scene):
+    env = make(scene)
+    waypoints = np.random.default_rng(3).uniform([-4, -3], [4, 3], (40, 2)).astype(np.float32)
+    a = rollout(env, 11, waypoints)
+    b = rollout(env, 11, waypoints)
+    np.testing.assert_array_equal(a[0], b[0])
+    np.testing.assert_array_equal(a[1], b[1])
+    assert a[2] == b[2]
+    starts = {tuple(env.reset(seed=s)[0]["human_position"]) for s in range(6)}
+    assert len(starts) > 1  # other seeds jitter the starts (or pick the other episode)
+
+
+def test_episode_index_and_jitter(scene):
+    env = make(scene, jitter=0.0)
+    obs, info = env.reset(seed=0, options={"episode_index": 1})
+    assert info["episode_id"] == "head-on"
+    np.testing.assert_allclose(obs["robot_position"], HEAD_ON.robot_start)
+    with pytest.raises(ValueError, match="episode_index"):
+        env.reset(options={"episode_index": 2})
+
+
+def test_heading_for_the_goal_succeeds_on_a_free_episode(scene):
+    env = make(scene)
+    obs, info = env.reset(seed=5, options={"episode_index": 0})
+    start_distance = info["distance_to_goal"]
+    total, steps = 0.0, 0
+    terminated = truncated = False
+    while not (terminated or truncated):
+        obs, reward, terminated, truncated, info = env.step(obs["robot_goal"])
+        total += reward
+        steps += 1
+    assert terminated and not truncated
+    assert info["status"] == "success" and info["robot_goal_time"] < info["human_goal_time"]
+    assert steps * 0.2 == pytest.approx(info["time"])
+    # the shaping telescopes: -0.2 s per step plus the distance covered along the path
+    assert total == pytest.approx(-0.2 * steps + start_distance - info["distance_to_goal"])
+    with pytest.raises(RuntimeError, match="reset"):
+        env.step(obs["robot_goal"])
+
+
+def test_standing_still_times_out(scene):
+    env = make(scene, config=SimConfig(timeout=3.0), jitter=0.0)
+    obs, _ = env.reset(seed=0, options={"episode_index": 0})
+    done = False
+    while not done:
+        obs, reward, terminated, truncated, info = env.step(obs["robot_position"])
+        done = terminated or truncated
+    assert truncated and not terminated and info["status"] == "timeout"
+    assert obs["time"][0] == pytest.approx(3.0)
+
+
+def test_window_maps_show_the_door(scene):
+    env = DoorCrossingEnv(scene, [FREE])
+    obs, _ = env.reset(seed=0)
+    n = scene.window_cells
+    assert obs["free"].shape == obs["costmap"].shape == (n, n) and obs["rgb"].shape == (n, n, 3)
+    # the window is centred on the door at (0, 0): cell (row, col) centre = (-3 + 0.1 col + 0.05, ...)
+    door, wall = (n // 2, n // 2), (n // 2 + 20, n // 2)  # (0.05, 0.05) and (0.05, 2.05)
+    assert obs["free"][door] == 1.0 and obs["free"][wall] == 0.0
+    assert obs["costmap"][wall] == 1.0 and obs["costmap"][door] < 1.0
+    np.testing.assert_allclose(obs["rgb"][wall], [0.30, 0.30, 0.32], atol=1e-6)
+    np.testing.assert_allclose(obs["rgb"][door], scene.floor_color, atol=1e-6)
+
+
+def test_trajectory_log_of_a_run(scene):
+    env = DoorCrossingEnv(scene, [FREE], SimConfig(timeout=2.0))
+    env.reset(seed=4)
+    for _ in range(3):
+        env.step(np.array(FREE.robot_goal, np.float32))
+    log = env.trajectory_log("scripted")
+    assert len(log.time) == 7 and log.meta["policy"] == "scripted" and log.meta["seed"] == 4
+    np.testing.assert_allclose(log.waypoint[-1], FREE.robot_goal, atol=1e-6)
