@@ -7,11 +7,13 @@ from typing import Callable
 from smedirl.agents.base import Policy
 from smedirl.errors import InputError
 from smedirl.agents.baselines import OrcaBackoffPolicy, OrcaPolicy
+from smedirl.agents.expert import ExpertPolicy
 
 #: name -> factory taking the text after "name:" (empty when absent)
 POLICIES: dict[str, Callable[[str], Policy]] = {
     "orca": lambda arg: OrcaPolicy(),
     "orca-backoff": lambda arg: OrcaBackoffPolicy(),
+    "expert": lambda arg: ExpertPolicy(),
 }
 
 

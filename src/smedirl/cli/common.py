@@ -10,12 +10,14 @@ from smedirl.sim import HUMAN_MODELS, SimConfig
 
 
 def add_world_args(p: argparse.ArgumentParser) -> None:
-    """--scene, --episodes, --runs, --seed, --human-model, --timeout, --workers."""
+    """--scene, --episodes, --runs, --seed, --human-model, --human-stop-gap, --timeout, --workers."""
     p.add_argument("--scene", default="doorway", help="shipped scene name or scene file")
     p.add_argument("--episodes", default="test", help="shipped suite (train/val/test) or suite file")
     p.add_argument("--runs", type=int, default=5, help="runs per episode (jitter seeds)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--human-model", choices=HUMAN_MODELS, default="orca")
+    p.add_argument("--human-stop-gap", type=float, default=SimConfig.human_stop_gap,
+                   help="m; the orca human stops closing in on a robot this near (0: it pushes)")
     p.add_argument("--timeout", type=float, default=SimConfig.timeout, help="seconds per run")
     p.add_argument("--workers", type=int, default=None, help="worker processes (default: cores)")
 
@@ -24,5 +26,6 @@ def load_world(args: argparse.Namespace) -> tuple[Scene, list[Episode], SimConfi
     """The scene, the episodes and the simulator config named by the arguments."""
     scene = load_scene(args.scene)
     episodes = load_suite(args.episodes, scene)
-    config = SimConfig(timeout=args.timeout, human_model=args.human_model)
+    config = SimConfig(timeout=args.timeout, human_model=args.human_model,
+                       human_stop_gap=args.human_stop_gap)
     return scene, episodes, config

@@ -1,10 +1,18 @@
 """`smedirl train`: learn a reward net from a dataset directory into a run directory.
 
-    smedirl train --data DATA --method medirl --out RUN [--epochs N --batch-size B --lr LR
-                  --weight-decay WD --seed S --device cpu|cuda --val-fraction F
-                  --channels 16,32,48,64,96 --convs-per-block 1 --reward-scale 3] [--resume]
+    smedirl train --data DATA --method medirl|s-medirl --out RUN [--epochs N --batch-size B
+                  --lr LR --weight-decay WD --seed S --device cpu|cuda --val-fraction F
+                  --channels 16,32,48,64,96 --convs-per-block 1 --reward-scale 3]
+                  [--[no-]extrapolate --extrapolate-n 6 --extrapolate-radius 5]
+                  [--[no-]counter-stops --stop-threshold 3]
+                  [--[no-]smoothing --smoothing-weight W --smoothing-radius 2 --sigma-s 1
+                  --sigma-c 0.5] [--resume]
 
-RUN receives model.safetensors + config.json (a checkpoint every epoch), metrics.csv and
+`--method s-medirl` turns on extrapolated demonstrations, counter-stops and the bilateral
+smoothing loss, `--method medirl` none of them; the on/off flags override the method, one
+piece at a time, for an ablation. RUN receives model.safetensors + config.json (a checkpoint
+every epoch), epochs/epoch_XXX/ (the weights after each epoch, for model selection),
+metrics.csv (held-out metrics, including the reward's local maxima and total variation) and
 curves.png. `--resume` continues RUN's checkpoint with its own settings; only --epochs and
 --device may be given anew.
 """
@@ -26,7 +34,11 @@ CURVES_FILE = "curves.png"
 #: argparse dest -> TrainConfig field, for the options that map one to one.
 _TRAIN_OPTIONS = {"epochs": "epochs", "batch_size": "batch_size", "lr": "lr",
                   "weight_decay": "weight_decay", "seed": "seed", "device": "device",
-                  "val_fraction": "val_fraction", "method": "method"}
+                  "val_fraction": "val_fraction", "method": "method", "extrapolate": "extrapolate",
+                  "counter_stops": "counter_stops", "smoothing": "smoothing",
+                  "extrapolate_n": "extrapolate_n", "extrapolate_radius": "extrapolate_radius",
+                  "stop_threshold": "stop_threshold", "smoothing_weight": "smoothing_weight",
+                  "smoothing_radius": "smoothing_radius", "sigma_s": "sigma_s", "sigma_c": "sigma_c"}
 _NET_OPTIONS = {"channels": "channels", "convs_per_block": "convs_per_block",
                 "reward_scale": "reward_scale"}
 
@@ -60,9 +72,26 @@ def register(sub: argparse._SubParsersAction) -> None:
                    + ",".join(map(str, d.net.channels)))
     p.add_argument("--convs-per-block", type=int, help=f"default {d.net.convs_per_block}")
     p.add_argument("--reward-scale", type=float, help=f"default {d.net.reward_scale}")
+    _add_smedirl_options(p, d)
     p.add_argument("--resume", action="store_true", help="continue the checkpoint in --out")
     p.add_argument("--no-progress", action="store_true", help="hide the progress bar")
     p.set_defaults(func=run)
+
+
+def _add_smedirl_options(p: argparse.ArgumentParser, d: TrainConfig) -> None:
+    """The S-MEDIRL pieces' on/off flags (default: as --method says) and their settings."""
+    on_off = argparse.BooleanOptionalAction
+    p.add_argument("--extrapolate", action=on_off, help="extrapolated demonstrations as extra targets")
+    p.add_argument("--extrapolate-n", type=int, help=f"extrapolated targets per frame, default {d.extrapolate_n}")
+    p.add_argument("--extrapolate-radius", type=float, help="cells around the robot where they "
+                   f"start, default {d.extrapolate_radius}")
+    p.add_argument("--counter-stops", action=on_off, help="cut targets at the robot's next stop")
+    p.add_argument("--stop-threshold", type=float, help=f"seconds a stop must last, default {d.stop_threshold}")
+    p.add_argument("--smoothing", action=on_off, help="add the bilateral loss on the reward map")
+    p.add_argument("--smoothing-weight", type=float, help=f"default {d.smoothing_weight}")
+    p.add_argument("--smoothing-radius", type=int, help=f"window (2r+1)^2, default {d.smoothing_radius}")
+    p.add_argument("--sigma-s", type=float, help=f"spatial kernel, cells, default {d.sigma_s}")
+    p.add_argument("--sigma-c", type=float, help=f"range kernel, reward units, default {d.sigma_c}")
 
 
 def build_config(args: argparse.Namespace) -> TrainConfig:
@@ -74,22 +103,25 @@ def build_config(args: argparse.Namespace) -> TrainConfig:
         base = resume_config(args.out)
     else:
         base = TrainConfig()
-    return replace(base, **given, net=replace(base.net, **net) if net else base.net)
+    try:
+        return replace(base, **given, net=replace(base.net, **net) if net else base.net)
+    except ValueError as err:
+        raise InputError(None, "arguments", str(err)) from None
 
 
 def plot_curves(history: list[dict], path: Path) -> None:
     """Plot NLL (train and held-out) and held-out accuracies per epoch into `path` (PNG)."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
 
     epochs = [row["epoch"] for row in history]
 
     def series(key: str) -> list[float]:
         return [float("nan") if row.get(key) is None else row[key] for row in history]
 
-    fig, (ax_nll, ax_acc) = plt.subplots(1, 2, figsize=(9, 3.5), constrained_layout=True)
+    fig = Figure(figsize=(9, 3.5), layout="constrained")
+    FigureCanvasAgg(fig)
+    ax_nll, ax_acc = fig.subplots(1, 2)
     ax_nll.plot(epochs, series("train_nll"), "o-", label="train")
     ax_nll.plot(epochs, series("val_nll"), "s-", label="held-out")
     ax_nll.set(xlabel="epoch", ylabel="NLL per step (nats)", title="negative log-likelihood")
@@ -101,7 +133,6 @@ def plot_curves(history: list[dict], path: Path) -> None:
         ax.grid(alpha=0.3)
     tmp = path.with_name(f".{path.name}.tmp.png")
     fig.savefig(tmp, dpi=100)
-    plt.close(fig)
     tmp.replace(path)
 
 

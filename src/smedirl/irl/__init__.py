@@ -2,9 +2,19 @@
 
 Data flows datasets -> `Trainer` -> checkpoint -> `load_reward_model` -> `predict_reward`
 -> `soft_policy` / `most_likely_path` / `sample_path`. The math is pure batched torch
-functions (`smedirl.irl.mdp`, `smedirl.irl.paths`); the trainer only loops.
+functions (`smedirl.irl.mdp`, `smedirl.irl.paths`, S-MEDIRL's `smedirl.irl.smoothing` and
+`smedirl.irl.augment`); the trainer only loops.
 """
 
+from smedirl.irl.augment import (
+    augment_samples,
+    counter_stop_paths,
+    detect_stops,
+    extrapolate,
+    extrapolated_paths,
+    geodesic_distance,
+    next_stops,
+)
 from smedirl.irl.checkpoint import Checkpoint, load_checkpoint, save_checkpoint
 from smedirl.irl.data import Dataset, DatasetMeta, Samples, read_dataset, write_dataset
 from smedirl.irl.evaluate import evaluate
@@ -28,7 +38,8 @@ from smedirl.irl.paths import (
     sample_path,
     step_policy,
 )
-from smedirl.irl.trainer import METHODS, LossTerm, TrainConfig, Trainer, resume_config
+from smedirl.irl.smoothing import bilateral_loss, count_local_maxima, total_variation
+from smedirl.irl.trainer import METHODS, LossTerm, Pieces, TrainConfig, Trainer, resume_config
 
 __all__ = [
     "Action",
@@ -38,22 +49,32 @@ __all__ = [
     "LossTerm",
     "METHODS",
     "MOVES",
+    "Pieces",
     "RewardNet",
     "RewardNetConfig",
     "Samples",
     "SoftPolicy",
     "TrainConfig",
     "Trainer",
+    "augment_samples",
+    "bilateral_loss",
+    "count_local_maxima",
     "count_parameters",
+    "counter_stop_paths",
     "demo_visitation",
+    "detect_stops",
     "evaluate",
     "expected_visitation",
+    "extrapolate",
+    "extrapolated_paths",
     "first_action_correct",
     "fuse_for_inference",
+    "geodesic_distance",
     "load_checkpoint",
     "load_reward_model",
     "maxent_loss",
     "most_likely_path",
+    "next_stops",
     "path_actions",
     "path_log_likelihood",
     "predict_reward",
@@ -64,6 +85,7 @@ __all__ = [
     "soft_policy",
     "soft_value_iteration",
     "step_policy",
+    "total_variation",
     "valid_moves",
     "write_dataset",
 ]

@@ -1,11 +1,9 @@
-"""Atomic file writes and the safetensors/JSON reading shared by datasets and checkpoints."""
+"""Safetensors/JSON writing (atomic, via `smedirl.io_utils`) and reading for datasets and checkpoints."""
 
 from __future__ import annotations
 
 import hashlib
 import json
-import os
-import tempfile
 from pathlib import Path
 
 import torch
@@ -14,24 +12,7 @@ from safetensors.torch import load as load_tensors
 from safetensors.torch import save as save_tensors
 
 from smedirl.errors import InputError
-
-
-def write_atomic(path: Path, data: bytes) -> None:
-    """Write `data` to a temporary file beside `path`, then rename it over `path`.
-
-    Readers see the old file or the new one, never half of one.
-    """
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+from smedirl.io_utils import write_atomic
 
 
 def save_tensors_atomic(path: Path, tensors: dict[str, torch.Tensor]) -> str:

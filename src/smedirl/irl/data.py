@@ -13,8 +13,22 @@ On disk a dataset is a directory with two files, written atomically:
   string identifying the inputs it was built from), ``provenance`` (free-form dict) and
   ``samples_sha256`` (checked on read, so a corrupt or swapped tensor file is caught).
 
+Optional tensors, written by the dataset builder so that training can switch S-MEDIRL's
+augmentations (`smedirl.irl.augment`) on and off without a rebuild; a dataset may lack them
+(older ones do) and still load, but a method that needs one names it when it is missing:
+
+- ``stop_cell`` [N, 2] int64, ``stop_step`` [N] int64, ``stop_duration`` [N] float32, all
+  three or none: the robot's stop that is under way or comes next in the frame's
+  demonstration (`augment.detect_stops` / `augment.next_stops`): its cell in the window
+  (where it begins, clipped to the window), the ticks from this frame until it begins (0
+  inside a stop) and how long it lasts in seconds. Without a next stop: (-1, -1), -1, 0.
+- ``goal_cell`` [N, 2] int64: the fallback goal of extrapolated demonstrations when no stop
+  follows: the window cell the robot is in 10 or more ticks later (along the demonstration's
+  direction), clipped to the window.
+
 Reading validates everything (shapes, dtypes, missing or unknown tensors, version, paths
-inside the grid, 4-connected and on free cells) and every error names the file and field.
+inside the grid, 4-connected and on free cells, the optional tensors' ranges) and every error
+names the file and field.
 """
 
 from __future__ import annotations
@@ -42,6 +56,15 @@ _TENSORS = {
     "demo": (torch.int64, 1),
     "frame": (torch.int64, 1),
 }
+#: The optional tensors (module docstring): name -> (dtype, rank).
+OPTIONAL = {
+    "stop_cell": (torch.int64, 2),
+    "stop_step": (torch.int64, 1),
+    "stop_duration": (torch.float32, 1),
+    "goal_cell": (torch.int64, 2),
+}
+#: Optional tensors that only come together.
+STOP_TENSORS = ("stop_cell", "stop_step", "stop_duration")
 
 
 @dataclass(frozen=True)
@@ -54,13 +77,18 @@ class Samples:
     free: torch.Tensor  # [N, H, W] bool, cells the robot may occupy (moves elsewhere masked)
     demo: torch.Tensor  # [N] int64, the demonstration each frame comes from (held-out splits)
     frame: torch.Tensor  # [N] int64, the frame's index within its demonstration
+    stop_cell: torch.Tensor | None = None  # [N, 2] int64 (row, col) of the next stop; -1 none
+    stop_step: torch.Tensor | None = None  # [N] int64 ticks until it begins; 0 inside; -1 none
+    stop_duration: torch.Tensor | None = None  # [N] float32 seconds it lasts; 0 none
+    goal_cell: torch.Tensor | None = None  # [N, 2] int64 (row, col) fallback extrapolation goal
 
     def __post_init__(self) -> None:
         check_samples(self.tensors(), source=None)
 
     def tensors(self) -> dict[str, torch.Tensor]:
-        """The fields as a name -> tensor dict."""
-        return {name: getattr(self, name) for name in _TENSORS}
+        """The fields that are present as a name -> tensor dict."""
+        names = [*_TENSORS, *(name for name in OPTIONAL if getattr(self, name) is not None)]
+        return {name: getattr(self, name) for name in names}
 
     def __len__(self) -> int:
         return self.features.shape[0]
@@ -108,9 +136,11 @@ def _fail(source, name: str, message: str):
 
 def _check_layout(t: dict[str, torch.Tensor], source) -> None:
     for name in t:
-        if name not in _TENSORS:
-            _fail(source, name, f"unknown tensor (expected {sorted(_TENSORS)})")
-    for name, (dtype, rank) in _TENSORS.items():
+        if name not in _TENSORS and name not in OPTIONAL:
+            _fail(source, name, f"unknown tensor (expected {sorted(_TENSORS)}, optionally "
+                  f"{sorted(OPTIONAL)})")
+    given = {**_TENSORS, **{k: v for k, v in OPTIONAL.items() if k in t}}
+    for name, (dtype, rank) in given.items():
         if name not in t:
             _fail(source, name, "missing tensor")
         if t[name].dtype != dtype or t[name].dim() != rank:
@@ -121,18 +151,49 @@ def _check_layout(t: dict[str, torch.Tensor], source) -> None:
     if n == 0 or k == 0:
         _fail(source, "features" if n == 0 else "paths", "holds no samples")
     expect = {"paths": (n, k, steps, 2), "path_weight": (n, k), "free": (n, h, w),
-              "demo": (n,), "frame": (n,)}
+              "demo": (n,), "frame": (n,), "stop_cell": (n, 2), "stop_step": (n,),
+              "stop_duration": (n,), "goal_cell": (n, 2)}
+    expect = {name: shape for name, shape in expect.items() if name in t}
     for name, shape in expect.items():
         if tuple(t[name].shape) != shape or two != 2 or steps < 2:
             _fail(source, name, f"shape {list(t[name].shape)} does not fit features "
                   f"{list(t['features'].shape)} and paths [N, K, T + 1 >= 2, 2]")
 
 
+def _inside(cells: torch.Tensor, h: int, w: int) -> torch.Tensor:
+    """bool [...]: are cells [..., 2] inside the h x w grid?"""
+    return (cells >= 0).all(dim=-1) & (cells[..., 0] < h) & (cells[..., 1] < w)
+
+
+def _check_optional(t: dict[str, torch.Tensor], source) -> None:
+    """The optional tensors' grouping and ranges (module docstring)."""
+    h, w = t["features"].shape[-2:]
+    present = [name for name in STOP_TENSORS if name in t]
+    if present and len(present) < len(STOP_TENSORS):
+        missing = next(name for name in STOP_TENSORS if name not in t)
+        _fail(source, missing, f"missing tensor ({', '.join(STOP_TENSORS)} come together)")
+    if "goal_cell" in t and not _inside(t["goal_cell"], h, w).all():
+        _fail(source, "goal_cell", f"cells must lie inside the {h}x{w} grid")
+    if not present:
+        return
+    cell, step, duration = (t[name] for name in STOP_TENSORS)
+    none = step == -1
+    if (step < -1).any():
+        _fail(source, "stop_step", "must be >= 0, or -1 where no stop follows")
+    if not torch.where(none, (cell == -1).all(dim=-1), _inside(cell, h, w)).all():
+        _fail(source, "stop_cell", f"cells must lie inside the {h}x{w} grid, or be (-1, -1) "
+              "exactly where stop_step is -1")
+    if not torch.isfinite(duration).all() or (duration[none] != 0).any() or (duration[~none] <= 0).any():
+        _fail(source, "stop_duration", "must be > 0 where a stop follows and 0 where stop_step is -1")
+
+
 def check_samples(t: dict[str, torch.Tensor], source: Path | None) -> None:
     """Validate sample tensors; raise InputError naming `source` and the tensor (ValueError if
     `source` is None). Checks names, dtypes, shapes, finite features, weights >= 0 with target
-    0 weighted, and paths inside the grid, on free cells, moving one 4-neighbour at most."""
+    0 weighted, paths inside the grid, on free cells, moving one 4-neighbour at most, and the
+    optional tensors' grouping and ranges."""
     _check_layout(t, source)
+    _check_optional(t, source)
     n, _, h, w = t["features"].shape
     if not torch.isfinite(t["features"]).all():
         _fail(source, "features", "holds NaN or inf")

@@ -1,16 +1,24 @@
-"""Training a reward net with MEDIRL: a thin loop around the pure math of `smedirl.irl.mdp`.
+"""Training a reward net with (S-)MEDIRL: a thin loop around the pure math of `smedirl.irl.mdp`.
 
-Per batch: reward = net(features); with no gradient, soft value iteration on the reward, the
-expected visitation from every target's start cell and the targets' demonstrated visitation;
-then the MEDIRL surrogate loss (gradient (E[mu] - mu_D) / (T + 1), paper eq. gradient) plus
-the method's extra loss terms, and an Adam step whose weight decay is the prior term
-L_theta. Per epoch: held-out metrics, RUN/metrics.csv, and a checkpoint that `resume`
-continues bit-identically (same seed, same data, same machine).
+Once per run, S-MEDIRL's targets are built from the dataset (`smedirl.irl.augment`,
+deterministically from the seed): counter-stops cut target 0, extrapolated demonstrations
+are appended as extra targets of the same frame. Per batch: reward = net(features), once per
+frame; with no gradient, soft value iteration on the reward, the expected visitation from
+every target's start cell and the targets' demonstrated visitation, so K targets cost value
+iterations, not network passes; then the MEDIRL surrogate loss (gradient (E[mu] - mu_D) /
+(T + 1), paper eq. gradient) plus the bilateral smoothing loss (paper eq. new_loss) when on,
+and an Adam step whose weight decay is the prior term L_theta. Per epoch: held-out metrics
+(on the frames' real demonstrations, whatever the augmentation), RUN/metrics.csv, a
+checkpoint in RUN that `resume` continues bit-identically (same seed, same data, same
+machine), and a copy of the weights in RUN/epochs/epoch_XXX/ (a checkpoint directory without
+optimizer state, loadable by `load_checkpoint`) for later selection by closed-loop success
+and stay accuracy on held-out episodes (reference notes section 8), not by NLL.
 """
 
 from __future__ import annotations
 
 import csv
+import hashlib
 import io
 import math
 import time
@@ -23,14 +31,34 @@ from tqdm import tqdm
 
 from smedirl.errors import InputError
 from smedirl.irl._io import write_atomic
+from smedirl.irl.augment import augment_samples
 from smedirl.irl.checkpoint import CONFIG_FILE, load_checkpoint, restore_optimizer, save_checkpoint
-from smedirl.irl.data import Dataset, Samples
+from smedirl.irl.data import SAMPLES_FILE, STOP_TENSORS, Dataset, Samples
 from smedirl.irl.evaluate import evaluate
 from smedirl.irl.mdp import Action, SoftPolicy, expected_visitation, maxent_loss, soft_value_iteration
 from smedirl.irl.net import RewardNet, RewardNetConfig, count_parameters
 from smedirl.irl.paths import demo_visitation, path_log_likelihood
+from smedirl.irl.smoothing import bilateral_loss
 
 METRICS_FILE = "metrics.csv"
+#: Subdirectory of the run with one checkpoint (weights and config, no optimizer) per epoch.
+EPOCHS_DIR = "epochs"
+
+
+@dataclass(frozen=True)
+class Pieces:
+    """Which of S-MEDIRL's three additions to MEDIRL a run uses."""
+
+    extrapolate: bool  # extrapolated demonstrations as extra targets
+    counter_stops: bool  # target 0 cut at the next stop
+    smoothing: bool  # the bilateral loss on the reward map
+
+
+#: method -> the additions it turns on (each can be overridden in TrainConfig).
+METHODS: dict[str, Pieces] = {
+    "medirl": Pieces(extrapolate=False, counter_stops=False, smoothing=False),
+    "s-medirl": Pieces(extrapolate=True, counter_stops=True, smoothing=True),
+}
 
 
 @dataclass(frozen=True)
@@ -47,6 +75,28 @@ class TrainConfig:
     val_fraction: float = 0.2  # share of demonstrations held out (at least one if >= 2 demos)
     val_demos: tuple[int, ...] | None = None  # explicit held-out demo ids (overrides fraction)
     net: RewardNetConfig = field(default_factory=RewardNetConfig)
+    extrapolate: bool | None = None  # extrapolated demonstrations; None: as the method says
+    counter_stops: bool | None = None  # counter-stops; None: as the method says
+    smoothing: bool | None = None  # bilateral smoothing loss; None: as the method says
+    extrapolate_n: int = 6  # extrapolated targets per frame
+    extrapolate_radius: float = 5.0  # cells around the robot's cell they start in (0.5 m)
+    stop_threshold: float = 3.0  # seconds a stop must last to count (counter-stops, goals)
+    smoothing_weight: float = 0.1  # weight of the bilateral loss (per-cell scale, see smoothing)
+    smoothing_radius: int = 2  # the bilateral window is (2 radius + 1)^2 cells
+    sigma_s: float = 1.0  # spatial kernel width, cells
+    sigma_c: float = 0.5  # range kernel width, reward units
+
+    def __post_init__(self) -> None:
+        if self.extrapolate_n < 1 or not self.extrapolate_radius > 0 or self.stop_threshold < 0:
+            raise ValueError("extrapolate_n >= 1, extrapolate_radius > 0 and stop_threshold >= 0 required")
+        if self.smoothing_weight < 0 or self.smoothing_radius < 1 or not (self.sigma_s > 0 and self.sigma_c > 0):
+            raise ValueError("smoothing_weight >= 0, smoothing_radius >= 1 and sigmas > 0 required")
+
+    def pieces(self) -> Pieces:
+        """The additions this run uses: the method's, with the explicit on/off fields applied."""
+        base = METHODS[self.method]
+        return Pieces(**{name: getattr(base, name) if getattr(self, name) is None else getattr(self, name)
+                         for name in ("extrapolate", "counter_stops", "smoothing")})
 
     def to_dict(self) -> dict:
         """A JSON-ready dict."""
@@ -84,13 +134,49 @@ class LossTerm:
     fn: Callable[[torch.Tensor, Batch], torch.Tensor]
 
 
-#: method -> the extra loss terms it adds to the MEDIRL loss (S-MEDIRL adds its smoothing).
-METHODS: dict[str, Callable[[TrainConfig], tuple[LossTerm, ...]]] = {
-    "medirl": lambda config: (),
-}
-
 #: TrainConfig fields a resumed run may change.
 _RESUMABLE = {"epochs", "device"}
+
+
+def loss_terms(config: TrainConfig) -> tuple[LossTerm, ...]:
+    """The terms added to the MEDIRL loss: the bilateral loss when smoothing is on."""
+    if not config.pieces().smoothing:
+        return ()
+
+    def bilateral(reward: torch.Tensor, batch: Batch) -> torch.Tensor:
+        return bilateral_loss(reward, batch.free, config.smoothing_radius, config.sigma_s, config.sigma_c)
+
+    return (LossTerm("bilateral", config.smoothing_weight, bilateral),)
+
+
+def training_samples(dataset: Dataset, config: TrainConfig) -> Samples:
+    """The dataset's frames with the run's targets: counter-stops and extrapolated
+    demonstrations applied as `config` asks, from a generator seeded by config.seed."""
+    pieces, samples = config.pieces(), dataset.samples
+    if not (pieces.extrapolate or pieces.counter_stops):
+        return samples
+    needs = {**{name: "counter-stops" for name in STOP_TENSORS if pieces.counter_stops},
+             **{name: "extrapolation" for name in (*STOP_TENSORS, "goal_cell") if pieces.extrapolate}}
+    for name, piece in needs.items():
+        if getattr(samples, name) is None:
+            flag = "--no-" + ("counter-stops" if piece == "counter-stops" else "extrapolate")
+            raise InputError(dataset.path / SAMPLES_FILE, name, f"missing tensor: {config.method} "
+                             f"with {piece} needs it (rebuild the dataset with it, or pass {flag})")
+    return augment_samples(samples, counter_stops=pieces.counter_stops,
+                           extrapolate_n=config.extrapolate_n if pieces.extrapolate else 0,
+                           radius_cells=config.extrapolate_radius, stop_threshold=config.stop_threshold,
+                           generator=torch.Generator().manual_seed(config.seed + 2))
+
+
+def targets_summary(original: Samples, targets: Samples) -> dict:
+    """What the augmentation did, for the checkpoint: K, frames whose target 0 changed,
+    extrapolated targets used, and a sha256 of the targets (checked on resume)."""
+    digest = hashlib.sha256(targets.paths.numpy().tobytes() + targets.path_weight.numpy().tobytes())
+    k = original.paths.shape[1]
+    return {"targets": targets.paths.shape[1],
+            "counter_stop_frames": int((targets.paths[:, 0] != original.paths[:, 0]).any(-1).any(-1).sum()),
+            "extrapolated_targets": int((targets.path_weight[:, k:] > 0).sum()),
+            "sha256": digest.hexdigest()}
 
 
 def split_by_demo(demo: torch.Tensor, config: TrainConfig) -> tuple[torch.Tensor, torch.Tensor]:
@@ -134,7 +220,9 @@ class Trainer:
                              f"but the net takes {config.net.in_channels}")
         self.dataset, self.config, self.run_dir = dataset, config, Path(run_dir)
         self.progress, self.device = progress, torch.device(config.device)
-        self.terms = METHODS[config.method](config)
+        self.terms = loss_terms(config)
+        self.targets = training_samples(dataset, config)  # indexed like self.samples
+        self.targets_summary = targets_summary(self.samples, self.targets)
         self.train_index, self.val_index = split_by_demo(self.samples.demo, config)
         self.val_samples = self.samples.select(self.val_index) if len(self.val_index) else None
         init = torch.Generator().manual_seed(config.seed)
@@ -169,6 +257,10 @@ class Trainer:
         if ckpt.config.get("data_sha256") != self.dataset.sha256:
             raise InputError(path, "data_sha256", "was trained on other data than "
                              f"{self.dataset.path}")
+        saved_targets = ckpt.config.get("augment", {}).get("sha256")
+        if saved_targets != self.targets_summary["sha256"]:
+            raise InputError(path, "augment.sha256", "the training targets rebuilt from the "
+                             "seed differ from the checkpoint's (augmentation code changed?)")
         self.net.load_state_dict(ckpt.net.state_dict())
         restore_optimizer(self.optimizer, ckpt)
         if ckpt.generator_state is None:
@@ -179,7 +271,7 @@ class Trainer:
             raise InputError(path, "history", f"has {len(self.history)} rows for epoch {ckpt.epoch}")
 
     def _batch(self, index: torch.Tensor) -> Batch:
-        s, d = self.samples, self.device
+        s, d = self.targets, self.device
         return Batch(features=s.features[index].to(d), paths=s.paths[index].to(d),
                      weight=s.path_weight[index].to(d), free=s.free[index].to(d))
 
@@ -254,7 +346,7 @@ class Trainer:
     def _save(self) -> None:
         write_metrics(self.run_dir / METRICS_FILE, self.history)
         val_demos = self.samples.demo[self.val_index].unique().tolist()
-        save_checkpoint(self.run_dir, self.net, {
+        config = {
             "method": self.config.method,
             "epoch": self.epoch,
             "data_sha256": self.dataset.sha256,
@@ -263,9 +355,13 @@ class Trainer:
             "horizon": self.samples.horizon,
             "parameters": count_parameters(self.net),
             "train": self.config.to_dict(),
+            "pieces": asdict(self.config.pieces()),
+            "augment": self.targets_summary,
             "split": {"val_demos": val_demos},
             "history": self.history,
-        }, self.optimizer, self.generator)
+        }
+        save_checkpoint(self.run_dir / EPOCHS_DIR / f"epoch_{self.epoch:03d}", self.net, config)
+        save_checkpoint(self.run_dir, self.net, config, self.optimizer, self.generator)
 
 
 def resume_config(run_dir: str | Path, **changes) -> TrainConfig:

@@ -163,7 +163,7 @@ class Simulation:
             k = back / (px * px + py * py)
             hvx, hvy = hvx - k * px, hvy - k * py
             changed = True
-        if self.robot >= 0 and c.human_model == "orca":
+        if self.robot >= 0 and c.human_model == "orca" and c.human_stop_gap > 0:
             ex, ey = rx - hx, ry - hy
             gap = math.hypot(ex, ey)
             toward = (hvx * ex + hvy * ey) / gap if gap > 0 else 0.0

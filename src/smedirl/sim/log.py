@@ -14,9 +14,8 @@ and human_goal_time (first arrival, null if never) and human_solo_time (the same
 
 from __future__ import annotations
 
+import io
 import json
-import os
-import tempfile
 import zipfile
 from dataclasses import dataclass
 from pathlib import Path
@@ -24,6 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from smedirl.errors import InputError
+from smedirl.io_utils import write_atomic
 
 LOG_FORMAT = "smedirl-trajectory"
 LOG_VERSION = 1
@@ -79,17 +79,11 @@ def headings(velocity: np.ndarray, initial: float, min_speed: float = 0.05) -> n
 
 def save_log(log: TrajectoryLog, path: str | Path) -> None:
     """Write a log atomically (a temporary file renamed into place)."""
-    path = Path(path)
     arrays = {name: np.asarray(getattr(log, name)) for name in ARRAYS}
-    fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp.npz")
-    os.close(fd)
-    try:
-        np.savez_compressed(tmp, format=np.array(LOG_FORMAT), version=np.array(LOG_VERSION),
-                            meta=np.array(json.dumps(log.meta)), **arrays)
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+    buffer = io.BytesIO()
+    np.savez_compressed(buffer, format=np.array(LOG_FORMAT), version=np.array(LOG_VERSION),
+                        meta=np.array(json.dumps(log.meta)), **arrays)
+    write_atomic(path, buffer.getvalue())
 
 
 def load_log(path: str | Path) -> TrajectoryLog:

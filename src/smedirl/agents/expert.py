@@ -1,0 +1,173 @@
+"""The privileged `expert`: space-time planning against the human's predicted occupancy.
+
+Every policy period it predicts the human along its shortest path at its preferred speed
+(standing at its start until its start time), prices each space-time cell with the
+`PersonalSpace` cost of that prediction, and runs the backward dynamic program of
+`smedirl.agents.spacetime` (cost = time + a little distance + a small price on motion +
+personal space, terminal value = the static cost-to-go). The waypoint is the plan's point
+one period ahead: the first move is chosen off-grid, from the robot's true position, among
+points on rings up to max speed * period (or staying put, which holds the robot still),
+each scored by its move cost + personal-space cost + the interpolated cost-to-go of layer 1.
+Going first, waiting aside and going once the door is clear all come out of that cost.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from smedirl.agents.base import Observation, Task
+from smedirl.agents.spacetime import (PersonalSpace, SpaceTimeGrid, backward_values, cost_to_go,
+                                      interpolate, make_moves)
+from smedirl.scene import Grid, PathField, Scene, path_field
+
+
+@dataclass(frozen=True)
+class ExpertConfig:
+    """The expert's planning grid and cost weights (generic: never set per episode)."""
+
+    cell: float = 0.1  # m, planning grid cell (a cell centre sits on the door's centre)
+    horizon: float = 20.0  # s of look-ahead
+    margin: float = 1.5  # m around the robot's start, goal and the door that the grid covers
+    distance_weight: float = 0.1  # s per metre moved
+    motion_weight: float = 0.05  # s per period spent moving
+    personal_weight: float = 0.5  # s per period at contact (see PersonalSpace)
+    personal_sigma: float = 0.25  # m
+    overlap: float = 0.75  # m, centre distance priced with `overlap_penalty`
+    overlap_penalty: float = 50.0  # s per period
+    directions: int = 16  # headings of the first-move candidates
+    rings: int = 3  # speeds of the first-move candidates (fractions of max speed)
+
+
+def predict_human(field: PathField, position: np.ndarray, speed: float, start_time: float,
+                  now: float, dt: float, period: float, layers: int) -> np.ndarray:
+    """The human's predicted positions [layers+1, 2] every `period` from `now`.
+
+    It stands until `start_time`, then heads for its path's look-ahead waypoint at `speed`
+    (slowing to land on its goal), integrated with step `dt`.
+    """
+    out = np.empty((layers + 1, 2))
+    x, y = float(position[0]), float(position[1])
+    out[0] = x, y
+    steps = max(1, int(round(period / dt)))
+    gx, gy = float(field.goal[0]), float(field.goal[1])
+    t = now
+    for k in range(1, layers + 1):
+        for _ in range(steps):
+            if t >= start_time - 1e-9:
+                x, y = _walk(field, x, y, gx, gy, speed, dt)
+            t += dt
+        out[k] = x, y
+    return out
+
+
+def _walk(field: PathField, x: float, y: float, gx: float, gy: float, speed: float,
+          dt: float) -> tuple[float, float]:
+    wx, wy = field.waypoint(x, y)
+    d = math.hypot(wx - x, wy - y)
+    if d < 1e-9:
+        return x, y
+    s = min(speed * dt, math.hypot(gx - x, gy - y)) / d
+    return x + (wx - x) * s, y + (wy - y) * s
+
+
+def planning_grid(scene: Scene, points: np.ndarray, cell: float, margin: float) -> Grid:
+    """The grid covering `points` [N, 2] and the door, plus `margin`, inside the scene's bounds.
+
+    It is aligned so that a cell centre sits on the door's centre: after inflation by the
+    robot's radius a door is only a few cells wide, and a misaligned grid can lose it.
+    """
+    pts = np.vstack([points, scene.door.center])
+    xmin, xmax, ymin, ymax = scene.bounds
+    lo = np.maximum(pts.min(axis=0) - margin, (xmin, ymin))
+    hi = np.minimum(pts.max(axis=0) + margin, (xmax, ymax))
+    anchor = scene.door.center - cell / 2
+    origin = anchor - cell * np.ceil((anchor - lo) / cell - 1e-9)
+    cols, rows = np.ceil((hi - origin) / cell - 1e-9).astype(int)
+    return Grid(float(origin[0]), float(origin[1]), cell, int(rows), int(cols))
+
+
+def clearance_at(scene: Scene, points: np.ndarray) -> np.ndarray:
+    """Distance (m) from each point [..., 2] to the nearest obstacle (fine raster; -1 off it)."""
+    fine = scene.fine_grid
+    cells = fine.to_cell(points)
+    ok = fine.contains(cells)
+    out = np.full(points.shape[:-1], -1.0)
+    out[ok] = scene.fine_clearance[cells[ok][:, 0], cells[ok][:, 1]]
+    return out
+
+
+class ExpertPolicy:
+    """Privileged space-time planner (see the module docstring); replans at every `act`."""
+
+    name = "expert"
+    privileged = True
+
+    def __init__(self, config: ExpertConfig = ExpertConfig()):
+        self.config = config
+
+    def reset(self, task: Task) -> None:
+        """Build the planning grid, its moves and the static cost-to-go for this episode."""
+        c, scene = self.config, task.scene
+        self.task = task
+        self.reach = task.max_speed * task.policy_period
+        grid = planning_grid(scene, np.stack([task.robot_start, task.robot_goal]), c.cell, c.margin)
+        self.centres = grid.cell_centers()
+        free = clearance_at(scene, self.centres) >= task.robot_radius
+        gap = np.linalg.norm(self.centres - task.robot_goal, axis=-1)
+        goal = np.unravel_index(np.argmin(np.where(free, gap, np.inf)), grid.shape)
+        offsets, move_cost = make_moves(c.cell, self.reach, c.distance_weight, c.motion_weight)
+        self.st = SpaceTimeGrid(grid, free, (int(goal[0]), int(goal[1])), task.policy_period,
+                                offsets, move_cost)
+        self.terminal = cost_to_go(self.st)
+        self.layers = int(round(c.horizon / task.policy_period))
+        self.candidates = self._candidate_offsets()
+        self.human_field: PathField | None = None
+        self.personal: PersonalSpace | None = None
+
+    def _candidate_offsets(self) -> np.ndarray:
+        """[1 + rings * directions, 2] first-move offsets (m), staying put first."""
+        c = self.config
+        angles = 2 * np.pi * np.arange(c.directions) / c.directions
+        speeds = self.reach * np.arange(1, c.rings + 1) / c.rings
+        ring = speeds[:, None, None] * np.stack([np.cos(angles), np.sin(angles)], -1)[None]
+        return np.vstack([np.zeros((1, 2)), ring.reshape(-1, 2)])
+
+    def act(self, obs: Observation) -> tuple[float, float]:
+        """The plan's point one period ahead; the goal itself once it is within one move."""
+        goal, here = self.task.robot_goal, obs.robot_position
+        if math.dist(here, goal) <= self.reach:
+            return float(goal[0]), float(goal[1])
+        humans = self._predict(obs)
+        costs = self.personal.cost(self.centres, humans[2:])  # layers 2..L
+        values = backward_values(self.st, self.terminal, costs)  # values[0] is V_1
+        return self._first_move(here, values[0], humans[1])
+
+    def _predict(self, obs: Observation) -> np.ndarray:
+        info = obs.privileged
+        if info is None:
+            raise ValueError("the expert is privileged: it needs obs.privileged")
+        if self.human_field is None:
+            task, c = self.task, self.config
+            self.human_field = path_field(task.scene, info.radius, info.goal)
+            self.personal = PersonalSpace(task.robot_radius + info.radius, c.personal_weight,
+                                          c.personal_sigma, c.overlap, c.overlap_penalty)
+        task = self.task
+        return predict_human(self.human_field, obs.human_position, info.speed, info.start_time,
+                             obs.time, task.dt, task.policy_period, self.layers)
+
+    def _first_move(self, here: np.ndarray, next_values: np.ndarray,
+                    human: np.ndarray) -> tuple[float, float]:
+        """Best point one period ahead: move cost + personal space + interpolated V_1."""
+        c = self.config
+        points = here + self.candidates
+        length = np.linalg.norm(self.candidates, axis=1)
+        score = (c.distance_weight * length + c.motion_weight * (length > 0)
+                 + self.personal.cost(points, human[None])[0]
+                 + interpolate(self.st.grid, next_values, points))
+        blocked = clearance_at(self.task.scene, points) < self.task.robot_radius
+        blocked[0] = False  # staying put is always allowed
+        best = int(np.argmin(np.where(blocked, np.inf, score)))
+        return float(points[best, 0]), float(points[best, 1])

@@ -1,0 +1,44 @@
+"""`smedirl dataset` (build the training samples once, cached) and `smedirl show-sample`."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from smedirl.dataset import DatasetOptions, build_dataset
+from smedirl.features import FeatureSet
+from smedirl.targets import TARGET_MODES
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    """Add `dataset` and `show-sample`."""
+    p = sub.add_parser("dataset", help="build the IRL samples from a demo folder (cached)")
+    p.add_argument("--demos", type=Path, required=True)
+    p.add_argument("--out", type=Path, required=True)
+    p.add_argument("--features", choices=[f.value for f in FeatureSet], default="paper")
+    p.add_argument("--targets", choices=TARGET_MODES, default="actions")
+    p.add_argument("--horizon", type=int, default=10)
+    p.set_defaults(func=run_dataset)
+    s = sub.add_parser("show-sample", help="draw one sample's channels and target path")
+    s.add_argument("data", type=Path)
+    s.add_argument("--index", type=int, default=0)
+    s.add_argument("--out", type=Path, required=True)
+    s.set_defaults(func=run_show)
+
+
+def run_dataset(args: argparse.Namespace) -> int:
+    """Build (or confirm) the dataset."""
+    options = DatasetOptions(args.features, args.targets, args.horizon)
+    built = build_dataset(args.demos, args.out, options)
+    print(f"{'built' if built else 'up to date:'} {args.out}")
+    return 0
+
+
+def run_show(args: argparse.Namespace) -> int:
+    """Plot one sample."""
+    from smedirl.irl.data import read_dataset
+    from smedirl.viz.samples import plot_sample
+
+    plot_sample(read_dataset(args.data), args.index, args.out)
+    print(f"wrote {args.out}")
+    return 0

@@ -1,0 +1,75 @@
+"""`smedirl demos`: record expert demonstrations, or import one recorded elsewhere.
+
+    smedirl demos --scene doorway --episodes train --count 15 --seed 0 --out DIR
+    smedirl demos --scene doorway --episodes random --count 60 --seed 1 --out DIR
+    smedirl demos import CSV --scene doorway --episodes train --episode train-01 --out DIR
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from tqdm import tqdm
+
+from smedirl.demos import Demo, import_csv, random_episodes, read_demos, record_demos, write_manifest
+from smedirl.episodes import load_suite
+from smedirl.errors import InputError
+from smedirl.io_utils import staged_output
+from smedirl.scene import load_scene
+from smedirl.sim import save_log
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    """Add the `demos` sub-command (and its `import` form)."""
+    p = sub.add_parser("demos", help="record expert demonstrations (or `demos import CSV`)")
+    p.add_argument("--scene", default="doorway")
+    p.add_argument("--episodes", default="train", help="a suite, a suite file, or 'random'")
+    p.add_argument("--count", type=int, default=15)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--policy", default="expert", help="the demonstrator (default: expert)")
+    p.add_argument("--out", type=Path)
+    p.set_defaults(func=run_record)
+    nested = p.add_subparsers(dest="demos_command")
+    imp = nested.add_parser("import", help="import a CSV demonstration into a demo folder")
+    imp.add_argument("csv", type=Path)
+    imp.add_argument("--scene", default="doorway")
+    imp.add_argument("--episodes", default="train", help="the suite holding the episode")
+    imp.add_argument("--episode", required=True, help="the id of the demonstrated episode")
+    imp.add_argument("--out", type=Path, required=True)
+    imp.set_defaults(func=run_import)
+
+
+def run_record(args: argparse.Namespace) -> int:
+    """Record demonstrations into a fresh folder."""
+    if args.out is None:
+        raise InputError(None, "--out", "required")
+    if args.count < 1:
+        raise InputError(None, "--count", "must be at least 1")
+    scene = load_scene(args.scene)
+    if args.episodes == "random":
+        episodes = random_episodes(scene, args.count, args.seed)
+    else:
+        episodes = load_suite(args.episodes, scene)
+    with staged_output(args.out) as tmp, tqdm(total=args.count, desc="demos", unit="demo") as bar:
+        demos = record_demos(scene, episodes, args.count, args.seed, tmp, args.policy, progress=bar)
+        write_manifest(tmp, scene, demos)
+    print(f"wrote {len(demos)} demonstrations over {len({d.episode for d in demos})} episodes to {args.out}")
+    return 0
+
+
+def run_import(args: argparse.Namespace) -> int:
+    """Import one CSV demonstration, appending it to the folder's manifest."""
+    scene = load_scene(args.scene)
+    episodes = {e.id: e for e in load_suite(args.episodes, scene)}
+    if args.episode not in episodes:
+        raise InputError(None, "--episode", f"no episode {args.episode!r} in {args.episodes}")
+    log = import_csv(args.csv, scene, episodes[args.episode])
+    existing = [d for d, _ in read_demos(args.out)] if (args.out / "manifest.json").exists() else []
+    name = f"demo_{len(existing):03d}.npz"
+    with staged_output(args.out) as tmp:
+        save_log(log, tmp / name)
+        demo = Demo(name, args.episode, 0, 0, log.meta["policy"], log.status)
+        write_manifest(tmp, scene, existing + [demo])
+    print(f"imported {args.csv} as {args.out / name} ({log.status})")
+    return 0

@@ -1,0 +1,103 @@
+"""Building the IRL training dataset from a demo folder, cached by a hash of its inputs.
+
+One sample per demo frame (every 0.1 s) whose robot stands in a free window cell: the feature
+stack of that moment (`smedirl.features.rasterize`, the same function the online policy uses),
+the robot's next `horizon` grid actions (`smedirl.targets`), the IRL grid's free mask and the
+frame's demo index. The on-disk format is `smedirl.irl.data`'s.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from smedirl.demos import MANIFEST, read_demos
+from smedirl.features import FeatureSet, irl_free, rasterize
+from smedirl.irl.data import META_FILE, DatasetMeta, Samples, write_dataset
+from smedirl.scene import Scene, load_scene
+from smedirl.sim import TrajectoryLog
+from smedirl.targets import demo_targets
+
+#: Bump when the builder's output changes for the same inputs (invalidates caches).
+BUILDER_VERSION = 1
+
+
+@dataclass(frozen=True)
+class DatasetOptions:
+    """How samples are built from demos."""
+
+    features: str = "paper"  # a FeatureSet value
+    targets: str = "actions"  # a smedirl.targets mode
+    horizon: int = 10  # actions per target
+
+    @property
+    def feature_set(self) -> FeatureSet:
+        """The FeatureSet named by `features`."""
+        return FeatureSet(self.features)
+
+
+def input_hash(demos_dir: Path, options: DatasetOptions) -> str:
+    """sha256 over the manifest, every demo log's bytes, the options and the builder version."""
+    h = hashlib.sha256()
+    h.update(json.dumps({"builder": BUILDER_VERSION, **options.__dict__}, sort_keys=True).encode())
+    manifest = (demos_dir / MANIFEST).read_bytes()
+    h.update(manifest)
+    for demo in json.loads(manifest).get("demos", []):
+        h.update((demos_dir / demo["file"]).read_bytes())
+    return h.hexdigest()
+
+
+def cached_hash(out: Path) -> str | None:
+    """The input hash of the dataset already in `out`, if any."""
+    try:
+        return json.loads((out / META_FILE).read_text()).get("input_hash")
+    except (OSError, json.JSONDecodeError, AttributeError):
+        return None
+
+
+def build_dataset(demos_dir: Path, out: Path, options: DatasetOptions = DatasetOptions()) -> bool:
+    """Build the dataset into `out` unless it is already built from the same inputs.
+
+    Returns True when it (re)built, False when the cached dataset was up to date.
+    """
+    demos_dir, out = Path(demos_dir), Path(out)
+    demos = read_demos(demos_dir)  # validates the folder before hashing it
+    digest = input_hash(demos_dir, options)
+    if cached_hash(out) == digest:
+        return False
+    scenes: dict[str, Scene] = {}
+    parts = []
+    for index, (demo, log) in enumerate(demos):
+        source = log.meta["scene"]["source"] or log.meta["scene"]["name"]
+        if source not in scenes:
+            scenes[source] = load_scene(source if Path(source).exists() else log.meta["scene"]["name"])
+        parts.append(demo_samples(scenes[source], log, index, options))
+    samples = Samples(**{k: torch.cat([p[k] for p in parts]) for k in parts[0]})
+    meta = DatasetMeta(tuple(c.value for c in options.feature_set.channels), options.horizon, digest,
+                       {"demos": str(demos_dir), "options": options.__dict__,
+                        "builder_version": BUILDER_VERSION,
+                        "demo_files": [d.file for d, _ in demos]})
+    write_dataset(out, samples, meta)
+    return True
+
+
+def demo_samples(scene: Scene, log: TrajectoryLog, index: int, options: DatasetOptions) -> dict:
+    """The tensors of one demo's samples (dict of Samples' fields)."""
+    free = irl_free(scene)
+    frames, paths = demo_targets(log.robot_position, scene.window, free, options.horizon, options.targets)
+    goal = np.asarray(log.meta["episode"]["robot"]["goal"], dtype=np.float64)
+    feats = np.stack([rasterize(scene, log.robot_position[: t + 1], log.human_position[: t + 1], goal,
+                                log.dt, options.feature_set) for t in frames]) if len(frames) else \
+        np.zeros((0, len(options.feature_set.channels)) + free.shape, np.float32)
+    n = len(frames)
+    return {"features": torch.from_numpy(feats),
+            "paths": torch.from_numpy(paths[:, None]),
+            "path_weight": torch.ones(n, 1),
+            "free": torch.from_numpy(np.broadcast_to(free, (n,) + free.shape).copy()),
+            "demo": torch.full((n,), index, dtype=torch.int64),
+            "frame": torch.from_numpy(frames)}

@@ -1,0 +1,192 @@
+"""Feature maps over the IRL window: one [C, H, W] stack per frame, for training and online.
+
+`rasterize` is the single function that turns a moment of an episode (the scene, both agents'
+position histories, the robot's goal) into the network's input; the dataset builder and the
+online IRL policy both call it, so training and deployment cannot drift apart.
+
+Feature sets (channels in this order):
+
+`paper` (8 channels, as the authors encoded them):
+    R, G, B        the top-down image in the window, standardised per sample and channel
+    ROBOT_PAST     1 on every window cell the robot has visited, else 0
+    HUMAN_PAST     1 on every window cell the human has visited, else 0
+    HUMAN_HEADING  the human's heading (rad / pi, in [-1, 1]) on a disk of radius 2 cells
+                   around it, else 0
+    HUMAN_SPEED    the human's speed (m/s) on the same disk, else 0
+    ROBOT_GOAL     1 on a disk of radius 2 cells around the robot's goal, else 0
+
+`improved` (10 channels): R, G, B as above, then
+    ROBOT_RECENT / HUMAN_RECENT  past positions weighted by exp(-age / 2 s): recent ones stand out
+    HUMAN_VX / HUMAN_VY          the human's velocity (m/s) on its disk (no angle wrap-around)
+    HUMAN_FUTURE                 the human's constant-velocity prediction over the next 3 s,
+                                 exp(-t / 1.5 s) along the swept disk
+    GOAL_DISTANCE                geodesic distance to the robot's goal over the robot-free space,
+                                 divided by the window's side, capped at 1 (1 also off the free space)
+    FREE                         1 where the robot's disk fits
+"""
+
+from __future__ import annotations
+
+import enum
+import math
+
+import numpy as np
+
+from smedirl.scene import Scene, path_field
+
+
+class Channel(enum.Enum):
+    """Every feature channel any set uses; the value is the channel's name on disk."""
+
+    R = "rgb_r"
+    G = "rgb_g"
+    B = "rgb_b"
+    ROBOT_PAST = "robot_past"
+    HUMAN_PAST = "human_past"
+    HUMAN_HEADING = "human_heading"
+    HUMAN_SPEED = "human_speed"
+    ROBOT_GOAL = "robot_goal"
+    ROBOT_RECENT = "robot_recent"
+    HUMAN_RECENT = "human_recent"
+    HUMAN_VX = "human_vx"
+    HUMAN_VY = "human_vy"
+    HUMAN_FUTURE = "human_future"
+    GOAL_DISTANCE = "goal_distance"
+    FREE = "free"
+
+
+class FeatureSet(enum.Enum):
+    """Named feature sets; `channels` fixes their order."""
+
+    PAPER = "paper"
+    IMPROVED = "improved"
+
+    @property
+    def channels(self) -> tuple[Channel, ...]:
+        """The set's channels, in order."""
+        C = Channel
+        if self is FeatureSet.PAPER:
+            return (C.R, C.G, C.B, C.ROBOT_PAST, C.HUMAN_PAST, C.HUMAN_HEADING, C.HUMAN_SPEED,
+                    C.ROBOT_GOAL)
+        return (C.R, C.G, C.B, C.ROBOT_RECENT, C.HUMAN_RECENT, C.HUMAN_VX, C.HUMAN_VY,
+                C.HUMAN_FUTURE, C.GOAL_DISTANCE, C.FREE)
+
+
+DISK_CELLS = 2  # radius of the human / goal disks, in cells
+RECENT_TAU = 2.0  # s
+FUTURE_SECONDS = 3.0  # s
+FUTURE_TAU = 1.5  # s
+IRL_FREE_TOLERANCE = 0.05  # m: a cell is free for the IRL grid if clearance >= radius - this
+
+
+def irl_free(scene: Scene) -> np.ndarray:
+    """[H, W] bool in the window: cells the robot may be in on the IRL grid.
+
+    A robot that ORCA keeps exactly one radius from a wall has its centre within half a cell
+    of a cell centre whose clearance is radius - res/2, so that tolerance is allowed here.
+    """
+    key = ("irl_free",)
+    if key not in scene.cache:
+        free = scene.clearance >= scene.robot_radius - IRL_FREE_TOLERANCE
+        scene.cache[key] = scene.window_view(free, fill=False)
+    return scene.cache[key]
+
+
+def _static(scene: Scene) -> dict:
+    """Per-scene maps that do not change within an episode (cached on the scene)."""
+    key = ("features_static",)
+    if key not in scene.cache:
+        rgb = scene.window_view(scene.image.astype(np.float32), fill=0.0)  # [H, W, 3]
+        mean = rgb.reshape(-1, 3).mean(0)
+        std = rgb.reshape(-1, 3).std(0) + 1e-6
+        w = scene.window
+        scene.cache[key] = {
+            "rgb": np.moveaxis((rgb - mean) / std, -1, 0).astype(np.float32),
+            "centers": w.cell_centers(),  # [H, W, 2]
+        }
+    return scene.cache[key]
+
+
+def _goal_distance(scene: Scene, goal: np.ndarray) -> np.ndarray:
+    key = ("goal_distance", round(float(goal[0]), 4), round(float(goal[1]), 4))
+    if key not in scene.cache:
+        d = path_field(scene, scene.robot_radius, goal).distance
+        side = scene.window_cells * scene.resolution
+        scene.cache[key] = np.minimum(scene.window_view(d / side, fill=np.inf), 1.0).astype(np.float32)
+    return scene.cache[key]
+
+
+def _mark(scene: Scene, points: np.ndarray, values: np.ndarray | None = None) -> np.ndarray:
+    """A window map with `values` (default 1) at the cells of `points` ([N, 2]); max where shared."""
+    w = scene.window
+    out = np.zeros(w.shape, dtype=np.float32)
+    if len(points) == 0:
+        return out
+    cells = w.to_cell(points)
+    ok = w.contains(cells)
+    vals = np.ones(len(points), np.float32) if values is None else values.astype(np.float32)
+    np.maximum.at(out, (cells[ok, 0], cells[ok, 1]), vals[ok])
+    return out
+
+
+def _disk(scene: Scene, point: np.ndarray) -> np.ndarray:
+    """Cells within DISK_CELLS (+ half a cell) of the cell holding `point` (21 cells inside)."""
+    w = scene.window
+    i, j = w.to_cell(np.asarray(point))
+    ii, jj = np.ogrid[: w.rows, : w.cols]
+    return (ii - i) ** 2 + (jj - j) ** 2 <= (DISK_CELLS + 0.5) ** 2
+
+
+def _future(scene: Scene, position: np.ndarray, velocity: np.ndarray, dt: float) -> np.ndarray:
+    """exp(-t / tau) over the disk the human sweeps at constant velocity for FUTURE_SECONDS."""
+    c = _static(scene)["centers"]
+    out = np.zeros(c.shape[:2], dtype=np.float32)
+    radius = scene.human_radius
+    for t in np.arange(0.0, FUTURE_SECONDS + 1e-9, 0.25):
+        p = position + velocity * t
+        inside = np.sum((c - p) ** 2, axis=-1) <= radius ** 2
+        np.maximum(out, np.where(inside, math.exp(-t / FUTURE_TAU), 0.0).astype(np.float32), out=out)
+    return out
+
+
+def rasterize(scene: Scene, robot_history: np.ndarray, human_history: np.ndarray,
+              robot_goal: np.ndarray, dt: float, feature_set: FeatureSet = FeatureSet.PAPER) -> np.ndarray:
+    """The [C, H, W] float32 feature stack of one moment.
+
+    `robot_history`, `human_history`: [S, 2] positions at every simulator step so far (the
+    last row is now), `dt` seconds apart; `robot_goal`: [2]. Channels as documented above.
+    """
+    st = _static(scene)
+    human = human_history[-1]
+    vel = (human_history[-1] - human_history[-2]) / dt if len(human_history) > 1 else np.zeros(2)
+    speed = float(np.hypot(*vel))
+    disk = _disk(scene, human)
+    maps: dict[Channel, np.ndarray] = {Channel.R: st["rgb"][0], Channel.G: st["rgb"][1],
+                                       Channel.B: st["rgb"][2]}
+    for ch in feature_set.channels:
+        if ch in maps:
+            continue
+        if ch is Channel.ROBOT_PAST:
+            maps[ch] = _mark(scene, robot_history)
+        elif ch is Channel.HUMAN_PAST:
+            maps[ch] = _mark(scene, human_history)
+        elif ch is Channel.HUMAN_HEADING:
+            heading = math.atan2(vel[1], vel[0]) / math.pi if speed > 0.05 else 0.0
+            maps[ch] = np.where(disk, heading, 0.0).astype(np.float32)
+        elif ch is Channel.HUMAN_SPEED:
+            maps[ch] = np.where(disk, speed, 0.0).astype(np.float32)
+        elif ch is Channel.ROBOT_GOAL:
+            maps[ch] = _disk(scene, robot_goal).astype(np.float32)
+        elif ch in (Channel.ROBOT_RECENT, Channel.HUMAN_RECENT):
+            hist = robot_history if ch is Channel.ROBOT_RECENT else human_history
+            age = (len(hist) - 1 - np.arange(len(hist))) * dt
+            maps[ch] = _mark(scene, hist, np.exp(-age / RECENT_TAU))
+        elif ch in (Channel.HUMAN_VX, Channel.HUMAN_VY):
+            maps[ch] = np.where(disk, vel[0 if ch is Channel.HUMAN_VX else 1], 0.0).astype(np.float32)
+        elif ch is Channel.HUMAN_FUTURE:
+            maps[ch] = _future(scene, human, vel, dt)
+        elif ch is Channel.GOAL_DISTANCE:
+            maps[ch] = _goal_distance(scene, np.asarray(robot_goal, dtype=np.float64))
+        elif ch is Channel.FREE:
+            maps[ch] = irl_free(scene).astype(np.float32)
+    return np.stack([maps[ch] for ch in feature_set.channels])

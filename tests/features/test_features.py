@@ -1,0 +1,113 @@
+"""Feature maps and targets: known positions land in known cells, channels in order."""
+
+import numpy as np
+import pytest
+
+from smedirl.features import Channel, FeatureSet, irl_free, rasterize
+from smedirl.scene import Grid, load_scene
+from smedirl.targets import action_path, cell_steps, demo_targets
+
+
+@pytest.fixture(scope="module")
+def scene():
+    return load_scene("doorway")
+
+
+def _cell(scene, p):
+    return tuple(scene.window.to_cell(np.asarray(p)))
+
+
+def test_paper_channels_in_documented_order():
+    names = [c.value for c in FeatureSet.PAPER.channels]
+    assert names == ["rgb_r", "rgb_g", "rgb_b", "robot_past", "human_past", "human_heading",
+                     "human_speed", "robot_goal"]
+    assert len(FeatureSet.IMPROVED.channels) == 10
+
+
+def test_known_positions_land_in_the_right_cells(scene):
+    robot = np.array([[-2.0, -1.0], [-1.5, -1.0], [-1.0, -0.5]])
+    human = np.array([[2.0, 0.5], [1.9, 0.5]])  # walking west at 1 m/s
+    goal = np.array([2.0, -1.5])
+    f = rasterize(scene, robot, human, goal, 0.1, FeatureSet.PAPER)
+    ch = {c: f[k] for k, c in enumerate(FeatureSet.PAPER.channels)}
+    assert f.shape == (8, 60, 60) and f.dtype == np.float32
+    visited = {tuple(c) for c in np.argwhere(ch[Channel.ROBOT_PAST] == 1)}
+    assert visited == {_cell(scene, p) for p in robot}
+    assert {tuple(c) for c in np.argwhere(ch[Channel.HUMAN_PAST] == 1)} == {_cell(scene, p) for p in human}
+    hc = _cell(scene, human[-1])
+    assert ch[Channel.HUMAN_SPEED][hc] == pytest.approx(1.0)
+    assert ch[Channel.HUMAN_HEADING][hc] == pytest.approx(1.0)  # heading pi, /pi
+    assert ch[Channel.HUMAN_SPEED][hc[0] + 4, hc[1]] == 0  # outside the 2-cell disk
+    gc = _cell(scene, goal)
+    assert ch[Channel.ROBOT_GOAL][gc] == 1 and ch[Channel.ROBOT_GOAL].sum() == 21  # radius-2 disk
+    for k in range(3):  # standardised per channel
+        assert abs(f[k].mean()) < 1e-3 and f[k].std() == pytest.approx(1.0, abs=1e-3)
+
+
+def test_improved_channels(scene):
+    robot = np.array([[-2.0, 0.0], [-1.9, 0.0]])
+    human = np.array([[2.0, 0.0], [1.9, 0.0]])
+    f = rasterize(scene, robot, human, np.array([2.0, 0.0]), 0.1, FeatureSet.IMPROVED)
+    ch = {c: f[k] for k, c in enumerate(FeatureSet.IMPROVED.channels)}
+    assert ch[Channel.ROBOT_RECENT][_cell(scene, robot[-1])] == pytest.approx(1.0)
+    assert ch[Channel.ROBOT_RECENT][_cell(scene, robot[0])] == pytest.approx(np.exp(-0.1 / 2.0))
+    assert ch[Channel.HUMAN_VX][_cell(scene, human[-1])] == pytest.approx(-1.0)
+    # the predicted human path extends west (towards the door), not east
+    assert ch[Channel.HUMAN_FUTURE][_cell(scene, [1.0, 0.0])] > 0
+    assert ch[Channel.HUMAN_FUTURE][_cell(scene, [2.8, 0.0])] == 0
+    gd = ch[Channel.GOAL_DISTANCE]
+    assert gd[_cell(scene, [2.0, 0.0])] < 0.02 and gd[_cell(scene, [-2.0, 0.0])] > 0.6
+    assert np.array_equal(ch[Channel.FREE] > 0, irl_free(scene))
+
+
+def test_cell_steps_split_diagonals_through_free_cells():
+    free = np.ones((4, 4), bool)
+    assert cell_steps((0, 0), (1, 1), free) == [(1, 0), (1, 1)]
+    free[1, 0] = False
+    assert cell_steps((0, 0), (1, 1), free) == [(0, 1), (1, 1)]
+    free[0, 1] = False
+    assert cell_steps((0, 0), (1, 1), free) is None
+
+
+def test_hand_made_trajectory_gives_the_expected_cells():
+    g = Grid(0.0, 0.0, 0.1, 10, 10)
+    free = np.ones((10, 10), bool)
+    # stay 2 ticks, then 0.2 m east in one tick, then diagonal up
+    pos = np.array([[0.05, 0.05]] * 3 + [[0.25, 0.05], [0.35, 0.15]])
+    frames, paths = demo_targets(pos, g, free, horizon=6)
+    assert frames.tolist() == [0, 1, 2, 3, 4]
+    assert paths[0].tolist() == [[0, 0], [0, 0], [0, 0], [0, 1], [0, 2], [1, 2], [1, 3]]
+    assert paths[4].tolist() == [[1, 3]] * 7  # end of the demo: padded with stays
+    _, distinct = demo_targets(pos, g, free, horizon=6, mode="distinct")
+    assert distinct[0].tolist() == [[0, 0], [0, 1], [0, 2], [1, 2], [1, 3], [1, 3], [1, 3]]
+
+
+def test_targets_are_clipped_at_the_window_edge():
+    g = Grid(0.0, 0.0, 0.1, 3, 3)
+    free = np.ones((3, 3), bool)
+    pos = np.array([[0.15, 0.15], [0.25, 0.15], [0.35, 0.15], [0.45, 0.15]])
+    _, paths = demo_targets(pos, g, free, horizon=4)
+    assert paths[0].tolist() == [[1, 1], [1, 2], [1, 2], [1, 2], [1, 2]]
+
+
+def test_demo_targets_are_4_connected_and_free(scene):
+    from smedirl.agents import OrcaPolicy
+    from smedirl.episodes import load_suite
+    from smedirl.sim import run_episode
+
+    log = run_episode(scene, load_suite("train", scene)[0], OrcaPolicy())
+    free = irl_free(scene)
+    frames, paths = demo_targets(log.robot_position, scene.window, free)
+    assert len(frames) > 20
+    steps = np.abs(np.diff(paths, axis=1)).sum(-1)
+    assert np.all(steps <= 1)
+    assert free[paths[..., 0], paths[..., 1]].all()
+    assert np.array_equal(paths[:, 0], scene.window.to_cell(log.robot_position[frames]))
+
+
+def test_action_path_rejects_a_jump_through_a_wall():
+    free = np.ones((3, 3), bool)
+    free[:, 1] = False
+    free[1, 1] = False
+    cells = np.array([[1, 0], [1, 2]])
+    assert action_path(cells, np.array([True, True]), free, 3) is None
