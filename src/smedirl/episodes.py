@@ -142,6 +142,11 @@ def run_rng(seed: int, run: int, episode_id: str) -> np.random.Generator:
     return np.random.default_rng([seed, run, zlib.crc32(episode_id.encode())])
 
 
+def run_seed(seed: int, run: int, episode_id: str) -> int:
+    """An integer seed for a policy's own generator in one (seed, run, episode)."""
+    return int(np.random.SeedSequence([seed, run, zlib.crc32(episode_id.encode()), 1]).generate_state(1)[0])
+
+
 def jittered(ep: Episode, scene: Scene, rng: np.random.Generator, scale: float = 1.0) -> Episode:
     """The episode as one run sees it: the human's speed, delay and both starts jittered.
 

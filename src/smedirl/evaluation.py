@@ -59,6 +59,11 @@ def safe_name(spec: str) -> str:
     return re.sub(r"[^A-Za-z0-9_.-]+", "_", spec).strip("_")
 
 
+def log_path(out: Path, policy: str, episode_id: str, run: int) -> Path:
+    """Where `evaluate` writes the log of one run."""
+    return Path(out) / "logs" / safe_name(policy) / f"{safe_name(episode_id)}_run{run}.npz"
+
+
 def evaluate(scene: Scene, episodes: list[Episode], policies: list[str], runs: int, seed: int,
              out: Path, config: SimConfig = SimConfig(), workers: int | None = None,
              progress: bool = True) -> list[EpisodeMetrics]:
@@ -67,13 +72,9 @@ def evaluate(scene: Scene, episodes: list[Episode], policies: list[str], runs: i
         make_policy(spec)
     jobs = []
     for spec in policies:
-        folder = out / "logs" / safe_name(spec)
-        folder.mkdir(parents=True, exist_ok=True)
-        for ep in episodes:
-            for run in range(runs):
-                path = folder / f"{safe_name(ep.id)}_run{run}.npz"
-                jobs.append(Job(scene.source, ep.to_dict(), spec, run, seed,
-                                dataclasses.asdict(config), str(path)))
+        (out / "logs" / safe_name(spec)).mkdir(parents=True, exist_ok=True)
+        jobs += [Job(scene.source, ep.to_dict(), spec, run, seed, dataclasses.asdict(config),
+                     str(log_path(out, spec, ep.id, run))) for ep in episodes for run in range(runs)]
     results = _map(jobs, workers, progress)
     write_tables(results, out)
     return results

@@ -15,6 +15,7 @@ Definitions (d_t = surface distance robot-human at step t: centre distance minus
 | min_distance | min over t of d_t (m) |
 | intrusion | share of steps with d_t < 0.45 m (personal space) |
 | robot_jerk | mean magnitude of the third finite difference of the robot's position / dt^3 (m/s^3) |
+| plan_deviation | mean over policy periods of the distance between where the robot's plan would have put it (its waypoint, approached at up to its max speed for one period) and where ORCA actually took it (m): how much the safety layer had to step in |
 """
 
 from __future__ import annotations
@@ -52,6 +53,7 @@ class EpisodeMetrics:
     min_distance: float
     intrusion: float
     robot_jerk: float
+    plan_deviation: float
 
     def row(self) -> dict:
         """The metrics as a flat dict (one CSV row)."""
@@ -97,7 +99,23 @@ def episode_metrics(log: TrajectoryLog) -> EpisodeMetrics:
         robot_path=_path_length(log.robot_position), human_path=_path_length(log.human_position),
         min_distance=float(gap.min()), intrusion=float(np.mean(gap < PERSONAL_SPACE)),
         robot_jerk=_jerk(log.robot_position, log.dt),
+        plan_deviation=plan_deviation(log),
     )
+
+
+def plan_deviation(log: TrajectoryLog) -> float:
+    """Mean distance (m) between the planned and the executed position after each policy period."""
+    cfg = log.meta["config"]
+    k = int(round(cfg["policy_period"] / cfg["dt"]))
+    reach = cfg["robot_max_speed"] * cfg["policy_period"]
+    ticks = np.arange(0, len(log.time) - k, k)
+    if len(ticks) == 0:
+        return 0.0
+    p = log.robot_position[ticks]
+    step = log.waypoint[ticks + 1] - p
+    d = np.linalg.norm(step, axis=1, keepdims=True)
+    intended = p + step * np.minimum(1.0, reach / np.maximum(d, 1e-12))
+    return float(np.linalg.norm(log.robot_position[ticks + k] - intended, axis=1).mean())
 
 
 def _nan(x) -> float:
@@ -115,7 +133,8 @@ def _jerk(p: np.ndarray, dt: float) -> float:
     return float(np.linalg.norm(third, axis=1).mean())
 
 
-SUMMARY_MEDIANS = ("robot_time", "human_time", "human_delay", "min_distance", "intrusion", "robot_jerk")
+SUMMARY_MEDIANS = ("robot_time", "human_time", "human_delay", "min_distance", "intrusion", "robot_jerk",
+                   "plan_deviation")
 
 
 def summarize(metrics: list[EpisodeMetrics]) -> dict[str, dict]:

@@ -62,6 +62,24 @@ def synthetic_samples(rng: np.random.Generator, demos: int = 4, frames: int = 6,
     )
 
 
+def with_stops(samples: Samples) -> Samples:
+    """`samples` plus the optional stop and goal tensors, in a pattern over the frames: frame
+    i % 4 == 0 has no stop; 1: a 3.5 s stop begins at step 2 of target 0, in its cell; 2: a
+    4 s stop begins beyond the horizon, in target 0's last cell; 3: a 2 s stop (below the
+    default threshold) begins at step 1. goal_cell is target 0's last cell."""
+    n, horizon = len(samples), samples.horizon
+    last = samples.paths[:, 0, -1]
+    kind = torch.arange(n) % 4
+    stop_cell = torch.full((n, 2), -1, dtype=torch.int64)
+    stop_cell[kind == 1] = samples.paths[kind == 1, 0, 2]
+    stop_cell[kind == 2] = last[kind == 2]
+    stop_cell[kind == 3] = samples.paths[kind == 3, 0, 1]
+    stop_step = torch.tensor([-1, 2, horizon + 3, 1])[kind]
+    stop_duration = torch.tensor([0.0, 3.5, 4.0, 2.0])[kind]
+    return Samples(**samples.tensors(), stop_cell=stop_cell, stop_step=stop_step,
+                   stop_duration=stop_duration, goal_cell=last.clone())
+
+
 @pytest.fixture
 def samples(rng) -> Samples:
     """A 24-frame synthetic dataset (4 demos, T = 4, K = 2)."""
@@ -74,3 +92,10 @@ def dataset_dir(tmp_path: Path, samples: Samples) -> Path:
     meta = DatasetMeta(channels=CHANNELS, horizon=samples.horizon, input_hash="test-hash",
                        provenance={"made_by": "tests/irl/conftest.py"})
     return write_dataset(tmp_path / "data", samples, meta)
+
+
+@pytest.fixture
+def stop_dataset_dir(tmp_path: Path, samples: Samples) -> Path:
+    """The synthetic samples with the stop and goal tensors (`with_stops`) written to disk."""
+    meta = DatasetMeta(channels=CHANNELS, horizon=samples.horizon, input_hash="test-hash-stops")
+    return write_dataset(tmp_path / "data-stops", with_stops(samples), meta)

@@ -13,7 +13,7 @@ from safetensors.torch import load_file, save_file
 from smedirl.errors import InputError
 from smedirl.irl.data import META_FILE, SAMPLES_FILE, DatasetMeta, read_dataset, write_dataset
 
-from .conftest import CHANNELS
+from .conftest import CHANNELS, with_stops
 
 
 def test_round_trip(dataset_dir, samples):
@@ -132,3 +132,27 @@ def test_writer_checks_meta_against_samples(tmp_path, samples):
     with pytest.raises(ValueError, match="horizon"):
         write_dataset(tmp_path, samples, DatasetMeta(channels=CHANNELS, horizon=3, input_hash=""))
     assert not any(tmp_path.iterdir())
+
+
+def test_optional_stop_and_goal_tensors_round_trip(stop_dataset_dir, samples):
+    ds = read_dataset(stop_dataset_dir)
+    for name, tensor in with_stops(samples).tensors().items():
+        assert torch.equal(getattr(ds.samples, name), tensor), name
+    assert ds.samples.stop_step.tolist()[:4] == [-1, 2, 7, 1]
+    part = ds.samples.select(ds.samples.demo == 1)
+    assert torch.equal(part.stop_cell, ds.samples.stop_cell[ds.samples.demo == 1])
+    assert samples.stop_cell is None and "stop_cell" not in samples.tensors()  # older datasets
+
+
+@pytest.mark.parametrize("change, field, match", [
+    ({"stop_duration": None}, "stop_duration", "come together"),
+    ({"stop_step": torch.zeros(24, dtype=torch.int32)}, "stop_step", "torch.int64"),
+    ({"goal_cell": torch.zeros((23, 2), dtype=torch.int64)}, "goal_cell", "does not fit"),
+    ({"goal_cell": torch.full((24, 2), 12, dtype=torch.int64)}, "goal_cell", "inside the 10x12"),
+    ({"stop_step": torch.full((24,), -2, dtype=torch.int64)}, "stop_step", ">= 0, or -1"),
+    ({"stop_cell": torch.full((24, 2), -1, dtype=torch.int64)}, "stop_cell", "exactly where"),
+    ({"stop_duration": torch.zeros(24)}, "stop_duration", "> 0 where a stop follows"),
+])
+def test_optional_tensor_errors_name_the_field(stop_dataset_dir, change, field, match):
+    _rewrite(stop_dataset_dir, **change)
+    _expect(stop_dataset_dir, SAMPLES_FILE, field, match)

@@ -1,4 +1,4 @@
-"""The trainer: a smoke run, bit-identical resume, refusals, and extra loss terms."""
+"""The trainer: a smoke run, bit-identical resume, refusals, and S-MEDIRL's pieces."""
 
 from __future__ import annotations
 
@@ -11,11 +11,10 @@ import pytest
 import torch
 
 from smedirl.errors import InputError
-from smedirl.irl import trainer as trainer_module
 from smedirl.irl.checkpoint import load_checkpoint
 from smedirl.irl.data import DatasetMeta, read_dataset, write_dataset
 from smedirl.irl.net import RewardNetConfig
-from smedirl.irl.trainer import LossTerm, TrainConfig, Trainer, resume_config, split_by_demo
+from smedirl.irl.trainer import EPOCHS_DIR, TrainConfig, Trainer, resume_config, split_by_demo
 
 TINY = TrainConfig(epochs=3, batch_size=4, lr=1e-2, seed=5, net=RewardNetConfig(channels=(4, 8, 8)))
 
@@ -92,24 +91,87 @@ def test_split_holds_out_whole_demos(samples):
         split_by_demo(samples.demo, TrainConfig(val_demos=(9,)))
 
 
-def test_extra_loss_terms_are_added(dataset_dir, tmp_path, monkeypatch):
-    """The hook S-MEDIRL uses: a method adds named, weighted terms to the MEDIRL loss."""
-    def shrink(reward, batch):
-        assert batch.paths.shape[1] == 2  # all K targets reach the terms too
-        return reward.pow(2).mean()
+def test_s_medirl_turns_on_all_three_pieces(stop_dataset_dir, tmp_path):
+    ds = read_dataset(stop_dataset_dir)
+    run = tmp_path / "run"
+    trainer = Trainer(ds, replace(TINY, method="s-medirl", epochs=2), run, progress=False)
+    assert trainer.targets.paths.shape[1] == 2 + 6  # K grows by extrapolate_n
+    assert trainer.targets_summary["counter_stop_frames"] == 6  # the 3.5 s stops within T
+    assert [t.name for t in trainer.terms] == ["bilateral"]
+    batch = trainer._batch(trainer.train_index[:4])
+    assert batch.paths.shape[1] == 8 and torch.equal(batch.paths, trainer.targets.paths[trainer.train_index[:4]])
+    history = trainer.fit()
+    assert all(row["train_bilateral"] > 0 for row in history)
+    assert all(row["val_local_maxima"] >= 1 and row["val_total_variation"] > 0 for row in history)
+    config = load_checkpoint(run).config
+    assert config["pieces"] == {"extrapolate": True, "counter_stops": True, "smoothing": True}
+    assert config["augment"]["targets"] == 8 and config["augment"]["extrapolated_targets"] > 0
+    val = trainer.val_samples  # held-out metrics score the real demonstrations, uncut
+    assert val.paths.shape[1] == 2 and torch.equal(val.paths, ds.samples.paths[trainer.val_index])
 
-    methods = {**trainer_module.METHODS, "shrink": lambda c: (LossTerm("l2", 50.0, shrink),)}
-    monkeypatch.setattr(trainer_module, "METHODS", methods)
+
+def test_every_epoch_is_kept_as_a_loadable_checkpoint(dataset_dir, tmp_path):
+    run = tmp_path / "run"
+    Trainer(read_dataset(dataset_dir), replace(TINY, epochs=2), run, progress=False).fit()
+    assert sorted(p.name for p in (run / EPOCHS_DIR).iterdir()) == ["epoch_001", "epoch_002"]
+    first, last = load_checkpoint(run / EPOCHS_DIR / "epoch_001"), load_checkpoint(run / EPOCHS_DIR / "epoch_002")
+    assert first.epoch == 1 and last.epoch == 2 and not first.optimizer_state
+    final = _weights(run)
+    assert all(torch.equal(final[k], v) for k, v in last.net.state_dict().items())
+    assert not all(torch.equal(final[k], v) for k, v in first.net.state_dict().items())
+    assert len(first.config["history"]) == 1
+
+
+@pytest.mark.parametrize("changes, k, cut, terms", [
+    ({"method": "medirl"}, 2, 0, []),
+    ({"method": "medirl", "extrapolate": True}, 8, 0, []),
+    ({"method": "medirl", "counter_stops": True}, 2, 6, []),
+    ({"method": "medirl", "counter_stops": True, "stop_threshold": 1.5}, 2, 12, []),
+    ({"method": "s-medirl", "extrapolate": False, "counter_stops": False}, 2, 0, ["bilateral"]),
+    ({"method": "s-medirl", "smoothing": False, "extrapolate_n": 3}, 5, 6, []),
+])
+def test_flags_toggle_each_piece(stop_dataset_dir, tmp_path, changes, k, cut, terms):
+    ds = read_dataset(stop_dataset_dir)
+    trainer = Trainer(ds, replace(TINY, **changes), tmp_path / "run", progress=False)
+    assert trainer.targets.paths.shape[1] == k
+    changed = (trainer.targets.paths[:, 0] != ds.samples.paths[:, 0]).flatten(1).any(1)
+    assert int(changed.sum()) == cut
+    if cut:  # only frames whose counted stop begins within the window: 3.5 s (and 2 s) ones
+        kinds = {1} if changes.get("stop_threshold", 3.0) > 2.0 else {1, 3}
+        assert set((changed.nonzero()[:, 0] % 4).tolist()) == kinds
+    assert [t.name for t in trainer.terms] == terms
+    assert torch.equal(trainer.targets.paths[:, 1:2], ds.samples.paths[:, 1:2])
+
+
+def test_smoothing_lowers_the_rewards_total_variation(dataset_dir, tmp_path):
     ds = read_dataset(dataset_dir)
-    plain = Trainer(ds, TINY, tmp_path / "plain", progress=False)
-    plain.fit()
-    shrunk = Trainer(ds, replace(TINY, method="shrink"), tmp_path / "l2",
-                     progress=False)
-    history = shrunk.fit()
-    assert history[-1]["train_l2"] < history[0]["train_l2"]
-    x = ds.samples.features[:4]
-    plain.net.eval(), shrunk.net.eval()
-    with torch.no_grad():
-        assert shrunk.net(x).abs().mean() < 0.5 * plain.net(x).abs().mean()
-    with pytest.raises(ValueError, match="unknown method"):
-        Trainer(ds, TrainConfig(method="nope"), tmp_path / "x", progress=False)
+    plain = Trainer(ds, TINY, tmp_path / "plain", progress=False).fit()
+    smooth = Trainer(ds, replace(TINY, smoothing=True, smoothing_weight=5.0), tmp_path / "smooth",
+                     progress=False).fit()
+    assert "train_bilateral" not in plain[-1] and smooth[-1]["train_bilateral"] < smooth[0]["train_bilateral"]
+    assert smooth[-1]["val_total_variation"] < 0.5 * plain[-1]["val_total_variation"]
+
+
+def test_augmentations_need_their_tensors(dataset_dir, tmp_path):
+    ds = read_dataset(dataset_dir)  # written without the optional tensors
+    for changes, flag in [({}, "--no-counter-stops"), ({"counter_stops": False}, "--no-extrapolate")]:
+        with pytest.raises(InputError, match=f"s-medirl with .* needs it .*{flag}") as err:
+            Trainer(ds, replace(TINY, method="s-medirl", **changes), tmp_path / "x", progress=False)
+        assert err.value.field == "stop_cell" and err.value.source == str(dataset_dir / "samples.safetensors")
+    trainer = Trainer(ds, replace(TINY, method="s-medirl", counter_stops=False, extrapolate=False),
+                      tmp_path / "x", progress=False)
+    assert [t.name for t in trainer.terms] == ["bilateral"]
+    with pytest.raises(ValueError, match="extrapolate_n"):
+        replace(TINY, extrapolate_n=0)
+
+
+def test_s_medirl_resume_rebuilds_the_same_targets(stop_dataset_dir, tmp_path):
+    ds = read_dataset(stop_dataset_dir)
+    config = replace(TINY, method="s-medirl", epochs=2)
+    Trainer(ds, config, tmp_path / "whole", progress=False).fit()
+    Trainer(ds, replace(config, epochs=1), tmp_path / "cut", progress=False).fit()
+    Trainer(ds, config, tmp_path / "cut", resume=True, progress=False).fit()
+    a, b = _weights(tmp_path / "whole"), _weights(tmp_path / "cut")
+    assert all(torch.equal(a[k], b[k]) for k in a)
+    with pytest.raises(InputError, match="train.extrapolate_n"):
+        Trainer(ds, replace(config, extrapolate_n=2), tmp_path / "cut", resume=True, progress=False)

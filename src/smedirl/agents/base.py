@@ -26,6 +26,7 @@ class Task:
     max_speed: float  # m/s
     dt: float  # s, simulator step
     policy_period: float  # s, time between two `act` calls
+    seed: int = 0  # for policies that draw random numbers: derived from (seed, run, episode)
 
 
 @dataclass(frozen=True)

@@ -9,11 +9,21 @@ from smedirl.errors import InputError
 from smedirl.agents.baselines import OrcaBackoffPolicy, OrcaPolicy
 from smedirl.agents.expert import ExpertPolicy
 
+def _irl(run_dir: str, sample: bool) -> Policy:
+    if not run_dir:
+        raise InputError(None, "policy", "irl needs a run folder: irl:RUN")
+    from smedirl.agents.irl import IRLPolicy  # torch only when a learned policy is asked for
+
+    return IRLPolicy(run_dir, sample=sample)
+
+
 #: name -> factory taking the text after "name:" (empty when absent)
 POLICIES: dict[str, Callable[[str], Policy]] = {
     "orca": lambda arg: OrcaPolicy(),
     "orca-backoff": lambda arg: OrcaBackoffPolicy(),
     "expert": lambda arg: ExpertPolicy(),
+    "irl": lambda arg: _irl(arg, sample=False),  # most likely path
+    "irl-sample": lambda arg: _irl(arg, sample=True),  # a path sampled with the run's seed
 }
 
 

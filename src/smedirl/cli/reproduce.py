@@ -11,7 +11,7 @@ import time
 from pathlib import Path
 
 from smedirl.episodes import load_suite
-from smedirl.evaluation import evaluate, safe_name
+from smedirl.evaluation import evaluate, log_path, safe_name
 from smedirl.io_utils import staged_output
 from smedirl.scene import load_scene
 from smedirl.sim import SimConfig, load_log
@@ -46,7 +46,7 @@ def run(args: argparse.Namespace) -> int:
         figures = tmp / "figures"
         figures.mkdir()
         for spec in BASELINES:
-            log = load_log(tmp / "evaluation" / "logs" / safe_name(spec) / f"{safe_name(shown.id)}_run0.npz")
+            log = load_log(log_path(tmp / "evaluation", spec, shown.id, 0))
             render_log(log, scene, figures / f"{safe_name(spec)}_{safe_name(shown.id)}.gif", stride=2)
         timings["animations"] = _done("animations", t0)
         _write_report(tmp, args, shown.id, timings)

@@ -118,11 +118,11 @@ class Simulation:
         """Whether the episode has ended (success, collision or timeout)."""
         return self.status != "running"
 
-    def task(self) -> Task:
-        """What the robot's policy is told at the start."""
+    def task(self, seed: int = 0) -> Task:
+        """What the robot's policy is told at the start (`seed` for its own generator)."""
         c = self.config
         return Task(self.scene, self.episode.robot_start, self.episode.robot_goal,
-                    self.scene.robot_radius, c.robot_max_speed, c.dt, c.policy_period)
+                    self.scene.robot_radius, c.robot_max_speed, c.dt, c.policy_period, seed)
 
     def observation(self, privileged: bool = False) -> Observation:
         """The current observation (histories are views of the state buffer, not copies)."""

@@ -8,7 +8,7 @@ import math
 import numpy as np
 
 from smedirl.agents.base import Policy
-from smedirl.episodes import Episode, jittered, run_rng
+from smedirl.episodes import Episode, jittered, run_rng, run_seed
 from smedirl.scene import Scene
 from smedirl.sim.core import SimConfig, Simulation, human_solo_time
 from smedirl.sim.log import TrajectoryLog, headings
@@ -19,7 +19,7 @@ def run_episode(scene: Scene, episode: Episode, policy: Policy, config: SimConfi
     """Simulate `policy` on `episode` as run `run` of seed `seed`; deterministic in both."""
     ep = jittered(episode, scene, run_rng(seed, run, episode.id), jitter)
     sim = Simulation(scene, ep, config)
-    policy.reset(sim.task())
+    policy.reset(sim.task(run_seed(seed, run, episode.id)))
     while not sim.done:
         sim.advance(policy.act(sim.observation(policy.privileged)))
     return make_log(sim, policy.name, seed, run)
