@@ -3,7 +3,10 @@
 One sample per demo frame (every 0.1 s) whose robot stands in a free window cell: the feature
 stack of that moment (`smedirl.features.rasterize`, the same function the online policy uses),
 the robot's next `horizon` grid actions (`smedirl.targets`), the IRL grid's free mask and the
-frame's demo index. The on-disk format is `smedirl.irl.data`'s.
+frame's demo index; plus what S-MEDIRL's augmentations need at training time: the robot's next
+stop (detected from the log, lasting at least `STOP_DETECT_SECONDS`; the trainer's
+`--stop-threshold` selects the longer ones) and a fallback goal cell `horizon` ticks ahead.
+The on-disk format is `smedirl.irl.data`'s.
 """
 
 from __future__ import annotations
@@ -18,13 +21,16 @@ import torch
 
 from smedirl.demos import MANIFEST, read_demos
 from smedirl.features import FeatureSet, irl_free, rasterize
+from smedirl.irl.augment import detect_stops, next_stops
 from smedirl.irl.data import META_FILE, DatasetMeta, Samples, write_dataset
 from smedirl.scene import Scene, load_scene
 from smedirl.sim import TrajectoryLog
 from smedirl.targets import demo_targets
 
 #: Bump when the builder's output changes for the same inputs (invalidates caches).
-BUILDER_VERSION = 1
+BUILDER_VERSION = 2
+#: Stops shorter than this (s) are not recorded; training can only raise the threshold.
+STOP_DETECT_SECONDS = 0.5
 
 
 @dataclass(frozen=True)
@@ -100,4 +106,21 @@ def demo_samples(scene: Scene, log: TrajectoryLog, index: int, options: DatasetO
             "path_weight": torch.ones(n, 1),
             "free": torch.from_numpy(np.broadcast_to(free, (n,) + free.shape).copy()),
             "demo": torch.full((n,), index, dtype=torch.int64),
-            "frame": torch.from_numpy(frames)}
+            "frame": torch.from_numpy(frames),
+            **stop_tensors(scene, log, frames, options.horizon)}
+
+
+def stop_tensors(scene: Scene, log: TrajectoryLog, frames: np.ndarray, horizon: int) -> dict:
+    """stop_cell, stop_step, stop_duration and goal_cell of the given frames (see smedirl.irl.data)."""
+    positions = log.robot_position
+    stops = detect_stops(positions, log.dt, min_duration=STOP_DETECT_SECONDS)
+    ticks, start, duration = next_stops(stops, len(positions), log.dt)
+    w = scene.window
+    cells = np.clip(w.to_cell(positions), 0, [w.rows - 1, w.cols - 1])
+    first = start[frames]
+    stop_cell = np.where((first >= 0)[:, None], cells[np.maximum(first, 0)], -1)
+    goal_cell = cells[np.minimum(frames + horizon, len(positions) - 1)]
+    return {"stop_cell": torch.from_numpy(stop_cell.astype(np.int64)),
+            "stop_step": torch.from_numpy(ticks[frames].astype(np.int64)),
+            "stop_duration": torch.from_numpy(duration[frames].astype(np.float32)),
+            "goal_cell": torch.from_numpy(goal_cell.astype(np.int64))}

@@ -173,7 +173,8 @@ def test_augment_samples_cuts_only_counted_stops_and_appends_targets(samples):
     grown = augment_samples(s, counter_stops=False, extrapolate_n=3, radius_cells=3.0,
                             stop_threshold=3.0, generator=gen)
     assert grown.paths.shape[1] == s.paths.shape[1] + 3 and torch.equal(grown.paths[:, :2], s.paths)
-    assert grown.path_weight[:, 2:].sum() > 0 and set(grown.path_weight[:, 2:].unique().tolist()) <= {0.0, 1.0}
+    extra_weight = grown.path_weight[:, 2:]
+    assert extra_weight.sum() > 0 and set(extra_weight.unique().tolist()) <= {0.0, 1.0}
     ends = grown.paths[:, 2:, -1]  # towards the counted stop's cell, else goal_cell
     goal = torch.where(((s.stop_step >= 0) & (s.stop_duration >= 3.0)).unsqueeze(1), s.stop_cell, s.goal_cell)
     dist = geodesic_distance(s.free, goal)

@@ -25,7 +25,8 @@ def test_train_end_to_end_then_resume(dataset_dir, tmp_path, capsys):
     args = _parse([*common, "--method", "medirl", "--epochs", "1", "--batch-size", "4",
                    "--lr", "0.01", "--seed", "3", "--channels", "4,8", "--convs-per-block", "1"])
     assert args.func(args) == 0
-    assert {p.name for p in run.iterdir()} == {"model.safetensors", "config.json", "metrics.csv", "curves.png"}
+    assert {p.name for p in run.iterdir()} == {"model.safetensors", "config.json", "metrics.csv",
+                                               "curves.png", "epochs"}
     assert (run / "curves.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     ckpt = load_checkpoint(run)
     assert ckpt.epoch == 1 and ckpt.net.config.channels == (4, 8)
@@ -58,3 +59,33 @@ def test_cuda_refused_clearly_when_absent(dataset_dir, tmp_path):
     with pytest.raises(InputError, match="CUDA is not available") as err:
         args.func(args)
     assert err.value.field == "--device" and not (tmp_path / "run").exists()
+
+
+def test_s_medirl_through_the_cli_with_its_flags(stop_dataset_dir, tmp_path, capsys):
+    run = tmp_path / "run"
+    args = _parse(["--data", str(stop_dataset_dir), "--out", str(run), "--no-progress",
+                   "--method", "s-medirl", "--epochs", "1", "--batch-size", "4", "--channels", "4,8",
+                   "--extrapolate-n", "3", "--extrapolate-radius", "2.5", "--stop-threshold", "1.5",
+                   "--smoothing-weight", "0.5", "--sigma-s", "0.8", "--sigma-c", "0.4",
+                   "--smoothing-radius", "1"])
+    assert args.func(args) == 0
+    config = load_checkpoint(run).config
+    assert config["pieces"] == {"extrapolate": True, "counter_stops": True, "smoothing": True}
+    assert config["augment"]["targets"] == 5 and config["augment"]["counter_stop_frames"] == 12
+    train = config["train"]
+    assert (train["extrapolate_n"], train["extrapolate_radius"], train["stop_threshold"]) == (3, 2.5, 1.5)
+    smoothing = (train["smoothing_weight"], train["sigma_s"], train["sigma_c"], train["smoothing_radius"])
+    assert smoothing == (0.5, 0.8, 0.4, 1)
+    out = capsys.readouterr().out
+    assert "train_bilateral=" in out and "val_local_maxima=" in out and "val_total_variation=" in out
+    run2 = tmp_path / "ablation"
+    args = _parse(["--data", str(stop_dataset_dir), "--out", str(run2), "--no-progress",
+                   "--method", "s-medirl", "--no-smoothing", "--no-extrapolate", "--epochs", "1",
+                   "--channels", "4,8"])
+    assert args.func(args) == 0
+    config = load_checkpoint(run2).config
+    assert config["pieces"] == {"extrapolate": False, "counter_stops": True, "smoothing": False}
+    assert config["augment"]["targets"] == 2 and "train_bilateral" not in config["history"][0]
+    args = _parse(["--data", str(stop_dataset_dir), "--out", str(tmp_path / "bad"), "--extrapolate-n", "0"])
+    with pytest.raises(InputError, match="extrapolate_n"):
+        args.func(args)

@@ -11,13 +11,11 @@ from smedirl.irl.smoothing import bilateral_loss, count_local_maxima, total_vari
 
 
 def _naive_bilateral(reward, free, radius, sigma_s, sigma_c, differentiate_range=False):
-    """Eq. new_loss by a double loop over cells p and window neighbours q, divided by Z_s."""
-    z_s = sum(math.exp(-(dy * dy + dx * dx) / (2 * sigma_s ** 2))
-              for dy in range(-radius, radius + 1) for dx in range(-radius, radius + 1) if dy or dx)
+    """Eq. new_loss by a double loop over cells p and window neighbours q, per free pair."""
     b, h, w = reward.shape
     per_map = []
     for k in range(b):
-        total = reward.new_zeros(())
+        total, pairs = reward.new_zeros(()), 0
         for i in range(h):
             for j in range(w):
                 for dy in range(-radius, radius + 1):
@@ -25,11 +23,12 @@ def _naive_bilateral(reward, free, radius, sigma_s, sigma_c, differentiate_range
                         y, x = i + dy, j + dx
                         if not (0 <= y < h and 0 <= x < w and free[k, i, j] and free[k, y, x]):
                             continue
+                        pairs += (dy, dx) != (0, 0)
                         d2 = (reward[k, i, j] - reward[k, y, x]) ** 2
                         kernel = d2 if differentiate_range else d2.detach()
                         total = total + d2 * math.exp(-(dy * dy + dx * dx) / (2 * sigma_s ** 2)) \
                             * torch.exp(-kernel / (2 * sigma_c ** 2))
-        per_map.append(total / z_s)
+        per_map.append(total / pairs)
     return torch.stack(per_map).mean()
 
 
@@ -69,7 +68,7 @@ def test_gradient_steps_lower_total_variation_of_a_noisy_map():
     reward = (clean + 0.3 * torch.randn((2, 20, 20), generator=gen)).requires_grad_()
     before = total_variation(reward.detach(), free)
     maxima_before = count_local_maxima(reward.detach(), free)
-    opt = torch.optim.SGD([reward], lr=0.5)
+    opt = torch.optim.SGD([reward], lr=100.0)  # the mean over ~4000 pairs makes each pull small
     for _ in range(10):
         opt.zero_grad()
         bilateral_loss(reward, free).backward()

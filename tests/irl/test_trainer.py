@@ -99,7 +99,8 @@ def test_s_medirl_turns_on_all_three_pieces(stop_dataset_dir, tmp_path):
     assert trainer.targets_summary["counter_stop_frames"] == 6  # the 3.5 s stops within T
     assert [t.name for t in trainer.terms] == ["bilateral"]
     batch = trainer._batch(trainer.train_index[:4])
-    assert batch.paths.shape[1] == 8 and torch.equal(batch.paths, trainer.targets.paths[trainer.train_index[:4]])
+    assert batch.paths.shape[1] == 8
+    assert torch.equal(batch.paths, trainer.targets.paths[trainer.train_index[:4]])
     history = trainer.fit()
     assert all(row["train_bilateral"] > 0 for row in history)
     assert all(row["val_local_maxima"] >= 1 and row["val_total_variation"] > 0 for row in history)
@@ -114,7 +115,8 @@ def test_every_epoch_is_kept_as_a_loadable_checkpoint(dataset_dir, tmp_path):
     run = tmp_path / "run"
     Trainer(read_dataset(dataset_dir), replace(TINY, epochs=2), run, progress=False).fit()
     assert sorted(p.name for p in (run / EPOCHS_DIR).iterdir()) == ["epoch_001", "epoch_002"]
-    first, last = load_checkpoint(run / EPOCHS_DIR / "epoch_001"), load_checkpoint(run / EPOCHS_DIR / "epoch_002")
+    first = load_checkpoint(run / EPOCHS_DIR / "epoch_001")
+    last = load_checkpoint(run / EPOCHS_DIR / "epoch_002")
     assert first.epoch == 1 and last.epoch == 2 and not first.optimizer_state
     final = _weights(run)
     assert all(torch.equal(final[k], v) for k, v in last.net.state_dict().items())
@@ -146,7 +148,7 @@ def test_flags_toggle_each_piece(stop_dataset_dir, tmp_path, changes, k, cut, te
 def test_smoothing_lowers_the_rewards_total_variation(dataset_dir, tmp_path):
     ds = read_dataset(dataset_dir)
     plain = Trainer(ds, TINY, tmp_path / "plain", progress=False).fit()
-    smooth = Trainer(ds, replace(TINY, smoothing=True, smoothing_weight=5.0), tmp_path / "smooth",
+    smooth = Trainer(ds, replace(TINY, smoothing=True), tmp_path / "smooth",
                      progress=False).fit()
     assert "train_bilateral" not in plain[-1] and smooth[-1]["train_bilateral"] < smooth[0]["train_bilateral"]
     assert smooth[-1]["val_total_variation"] < 0.5 * plain[-1]["val_total_variation"]
@@ -154,7 +156,9 @@ def test_smoothing_lowers_the_rewards_total_variation(dataset_dir, tmp_path):
 
 def test_augmentations_need_their_tensors(dataset_dir, tmp_path):
     ds = read_dataset(dataset_dir)  # written without the optional tensors
-    for changes, flag in [({}, "--no-counter-stops"), ({"counter_stops": False}, "--no-extrapolate")]:
+    for changes, flag in [({}, "--no-counter-stops --no-extrapolate"),
+                          ({"counter_stops": False}, "pass --no-extrapolate"),
+                          ({"extrapolate": False}, "pass --no-counter-stops")]:
         with pytest.raises(InputError, match=f"s-medirl with .* needs it .*{flag}") as err:
             Trainer(ds, replace(TINY, method="s-medirl", **changes), tmp_path / "x", progress=False)
         assert err.value.field == "stop_cell" and err.value.source == str(dataset_dir / "samples.safetensors")

@@ -19,8 +19,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from smedirl.agents.base import Observation, Task
-from smedirl.agents.spacetime import (PersonalSpace, SpaceTimeGrid, backward_values, cost_to_go,
-                                      interpolate, make_moves)
+from smedirl.agents.spacetime import (PersonalSpace, SpaceTimeGrid, backward_values, best_move,
+                                      cost_to_go, interpolate, make_moves)
 from smedirl.scene import Grid, PathField, Scene, path_field
 
 
@@ -35,6 +35,7 @@ class ExpertConfig:
     motion_weight: float = 0.05  # s per period spent moving
     personal_weight: float = 0.5  # s per period at contact (see PersonalSpace)
     personal_sigma: float = 0.25  # m
+    personal_front: float = 0.25  # m, sigma ahead of the walking human
     overlap: float = 0.75  # m, centre distance priced with `overlap_penalty`
     overlap_penalty: float = 50.0  # s per period
     directions: int = 16  # headings of the first-move candidates
@@ -128,12 +129,12 @@ class ExpertPolicy:
         self.personal: PersonalSpace | None = None
 
     def _candidate_offsets(self) -> np.ndarray:
-        """[1 + rings * directions, 2] first-move offsets (m), staying put first."""
+        """[rings * directions, 2] offsets (m) of the moving first-move candidates."""
         c = self.config
         angles = 2 * np.pi * np.arange(c.directions) / c.directions
         speeds = self.reach * np.arange(1, c.rings + 1) / c.rings
         ring = speeds[:, None, None] * np.stack([np.cos(angles), np.sin(angles)], -1)[None]
-        return np.vstack([np.zeros((1, 2)), ring.reshape(-1, 2)])
+        return ring.reshape(-1, 2)
 
     def act(self, obs: Observation) -> tuple[float, float]:
         """The plan's point one period ahead; the goal itself once it is within one move."""
@@ -141,9 +142,13 @@ class ExpertPolicy:
         if math.dist(here, goal) <= self.reach:
             return float(goal[0]), float(goal[1])
         humans = self._predict(obs)
-        costs = self.personal.cost(self.centres, humans[2:])  # layers 2..L
-        values = backward_values(self.st, self.terminal, costs)  # values[0] is V_1
-        return self._first_move(here, values[0], humans[1])
+        headings = np.diff(humans, axis=0, append=humans[-1:])  # [L+1, 2], zero when standing
+        costs = self.personal.cost(self.centres, humans[1:], headings[1:])  # layers 1..L
+        values = backward_values(self.st, self.terminal, costs[1:])  # values[0] is V_1
+        cell = np.clip(self.st.grid.to_cell(here), 0, np.array(self.st.grid.shape) - 1)
+        if not self.st.offsets[best_move(self.st, cell, costs[0] + values[0])].any():
+            return float(here[0]), float(here[1])  # the plan waits: stand still
+        return self._first_move(here, values[0], humans[1], headings[1])
 
     def _predict(self, obs: Observation) -> np.ndarray:
         info = obs.privileged
@@ -153,21 +158,28 @@ class ExpertPolicy:
             task, c = self.task, self.config
             self.human_field = path_field(task.scene, info.radius, info.goal)
             self.personal = PersonalSpace(task.robot_radius + info.radius, c.personal_weight,
-                                          c.personal_sigma, c.overlap, c.overlap_penalty)
+                                          c.personal_sigma, c.personal_front, c.overlap,
+                                          c.overlap_penalty)
         task = self.task
         return predict_human(self.human_field, obs.human_position, info.speed, info.start_time,
                              obs.time, task.dt, task.policy_period, self.layers)
 
-    def _first_move(self, here: np.ndarray, next_values: np.ndarray,
-                    human: np.ndarray) -> tuple[float, float]:
-        """Best point one period ahead: move cost + personal space + interpolated V_1."""
+    def _first_move(self, here: np.ndarray, next_values: np.ndarray, human: np.ndarray,
+                    heading: np.ndarray) -> tuple[float, float]:
+        """The plan moves: the best point on the rings, by move cost + personal space + V_1.
+
+        V_1 is interpolated between cell centres, so the move is not tied to the grid's
+        headings and speeds. Whether to move at all is the grid's decision: V_1 is a staircase
+        (a step per period), and comparing it with staying put off-grid could freeze the robot.
+        """
         c = self.config
         points = here + self.candidates
         length = np.linalg.norm(self.candidates, axis=1)
-        score = (c.distance_weight * length + c.motion_weight * (length > 0)
-                 + self.personal.cost(points, human[None])[0]
+        score = (c.distance_weight * length
+                 + self.personal.cost(points, human[None], heading[None])[0]
                  + interpolate(self.st.grid, next_values, points))
         blocked = clearance_at(self.task.scene, points) < self.task.robot_radius
-        blocked[0] = False  # staying put is always allowed
+        if blocked.all():
+            return float(here[0]), float(here[1])
         best = int(np.argmin(np.where(blocked, np.inf, score)))
         return float(points[best, 0]), float(points[best, 1])

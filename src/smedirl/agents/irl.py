@@ -12,6 +12,7 @@ outside the IRL window (or off its free cells) it falls back to the shortest pat
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -25,11 +26,20 @@ from smedirl.irl.checkpoint import load_checkpoint
 from smedirl.irl.paths import most_likely_path, sample_path
 from smedirl.scene import path_field
 
-_MODELS: dict[str, tuple] = {}  # run dir -> (net, feature set, horizon), one per process
+@dataclass(frozen=True)
+class RewardModel:
+    """What the policy plans with: a reward net, the features it reads, its planning horizon."""
+
+    net: torch.nn.Module  # [B, C, H, W] features -> [B, H, W] reward, in eval mode
+    feature_set: FeatureSet
+    horizon: int
 
 
-def load_model(run_dir: str | Path) -> tuple:
-    """The (net, FeatureSet, horizon) of a run, loaded once per process."""
+_MODELS: dict[str, RewardModel] = {}  # run dir -> model, loaded once per process
+
+
+def load_model(run_dir: str | Path) -> RewardModel:
+    """The reward model of a training run (cached per process)."""
     key = str(Path(run_dir).resolve())
     if key not in _MODELS:
         config = load_checkpoint(run_dir).config
@@ -39,24 +49,28 @@ def load_model(run_dir: str | Path) -> tuple:
             raise InputError(Path(run_dir) / "config.json", "channels",
                              f"no feature set has the channels {list(channels)}")
         horizon = int(config.get("horizon", 10))
-        _MODELS[key] = (load_reward_model(run_dir), matches[0], horizon)
+        _MODELS[key] = RewardModel(load_reward_model(run_dir), matches[0], horizon)
     return _MODELS[key]
 
 
 class IRLPolicy:
-    """S-MEDIRL / MEDIRL in the loop; `run_dir` holds the trained checkpoint."""
+    """S-MEDIRL / MEDIRL in the loop, planning on a `RewardModel` (see `from_run`)."""
 
     privileged = False
 
-    def __init__(self, run_dir: str | Path, sample: bool = False, waypoint_step: int = 3,
-                 goal_radius: float = 0.4):
-        self.name = f"irl:{run_dir}"
-        self.run_dir = Path(run_dir)
+    def __init__(self, model: RewardModel, name: str = "irl", sample: bool = False,
+                 waypoint_step: int = 3, goal_radius: float = 0.4):
+        self.name = name
+        self.model = model
         self.sample = sample
         self.waypoint_step = waypoint_step
         self.goal_radius = goal_radius
-        self.net, self.feature_set, self.horizon = load_model(run_dir)
         self.plan: np.ndarray | None = None  # the last plan's cells [T + 1, 2], for inspection
+
+    @classmethod
+    def from_run(cls, run_dir: str | Path, sample: bool = False) -> "IRLPolicy":
+        """The policy of a trained run folder (`smedirl train --out RUN`)."""
+        return cls(load_model(run_dir), f"irl{'-sample' if sample else ''}:{run_dir}", sample)
 
     def reset(self, task: Task) -> None:
         """Precompute the window's free mask and the fallback path; seed the sampler."""
@@ -89,13 +103,14 @@ class IRLPolicy:
 
     def plan_path(self, obs: Observation, cell: np.ndarray) -> np.ndarray:
         """The T-step plan [T + 1, 2] from `cell` on the reward of this moment."""
+        m = self.model
         feats = rasterize(self.scene, obs.robot_history, obs.human_history, self.task.robot_goal,
-                          self.task.dt, self.feature_set)
-        reward = predict_reward(self.net, torch.from_numpy(feats)[None])
+                          self.task.dt, m.feature_set)
+        reward = predict_reward(m.net, torch.from_numpy(feats)[None])
         start = torch.from_numpy(cell)[None]
         with torch.inference_mode():
             if self.sample:
-                path = sample_path(soft_policy(reward, self.free, self.horizon), start, self.generator)
+                path = sample_path(soft_policy(reward, self.free, m.horizon), start, self.generator)
             else:
-                path = most_likely_path(reward, self.free, start, self.horizon)
+                path = most_likely_path(reward, self.free, start, m.horizon)
         return path[0].numpy()

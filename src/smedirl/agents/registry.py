@@ -14,7 +14,7 @@ def _irl(run_dir: str, sample: bool) -> Policy:
         raise InputError(None, "policy", "irl needs a run folder: irl:RUN")
     from smedirl.agents.irl import IRLPolicy  # torch only when a learned policy is asked for
 
-    return IRLPolicy(run_dir, sample=sample)
+    return IRLPolicy.from_run(run_dir, sample=sample)
 
 
 #: name -> factory taking the text after "name:" (empty when absent)

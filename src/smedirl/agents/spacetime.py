@@ -113,6 +113,19 @@ def backward_values(st: SpaceTimeGrid, terminal: np.ndarray, costs: np.ndarray) 
     return values
 
 
+def best_move(st: SpaceTimeGrid, cell, next_total: np.ndarray) -> int:
+    """Index into st.offsets of the cheapest move from `cell` (row, col) on the grid.
+
+    The backup's minimand, move_cost + next_total at the destination, for one cell; non-free
+    and off-grid destinations count as BLOCKED.
+    """
+    dest = np.asarray(cell) + st.offsets
+    ok = st.grid.contains(dest)
+    i, j = np.where(ok, dest[:, 0], 0), np.where(ok, dest[:, 1], 0)
+    value = np.where(ok & st.free[i, j], next_total[i, j], BLOCKED)
+    return int(np.argmin(st.move_cost + value))
+
+
 def interpolate(grid: Grid, values: np.ndarray, points: np.ndarray) -> np.ndarray:
     """Bilinear interpolation of a cell-centred map [rows, cols] at world points [N, 2].
 
@@ -131,24 +144,40 @@ def interpolate(grid: Grid, values: np.ndarray, points: np.ndarray) -> np.ndarra
 class PersonalSpace:
     """The occupancy cost of being near the human, per layer (s).
 
-    With d the centre distance and s = d - contact the surface distance:
-    weight * exp(-s^2 / (2 sigma^2)) for s >= 0 (weight inside contact), plus `penalty` where
-    d < overlap (the disks would touch, with a margin). Zero beyond s = cutoff * sigma.
+    With d the centre distance, the surface offset (the offset shortened by `contact`) is split
+    into its parts along and across the human's heading; q = (across / sigma)^2 +
+    (along / sigma_along)^2 with sigma_along = `front` ahead of a walking human and `sigma`
+    elsewhere (personal space reaches further where the human is going). The cost is
+    weight * exp(-q / 2) (so `weight` inside contact), zero beyond q = cutoff^2, plus
+    `penalty` where d < overlap (the disks would touch, with a margin).
     """
 
     contact: float  # m, robot radius + human radius
     weight: float = 0.5  # s per layer at contact
     sigma: float = 0.25  # m
+    front: float = 0.25  # m, sigma ahead of a walking human
     overlap: float = 0.75  # m, centre distance
     penalty: float = 50.0  # s per layer
     cutoff: float = 3.0  # sigmas
 
-    def cost(self, points: np.ndarray, humans: np.ndarray) -> np.ndarray:
-        """Cost [L, ...] of each point ([..., 2]) for each human position ([L, 2])."""
+    def cost(self, points: np.ndarray, humans: np.ndarray, headings: np.ndarray) -> np.ndarray:
+        """Cost [L, ...] of each point ([..., 2]) for each human position and heading ([L, 2]).
+
+        A zero heading means the human stands (round personal space).
+        """
         shape = (len(humans),) + (1,) * (points.ndim - 1)
         dx = points[..., 0][None] - humans[:, 0].reshape(shape)
         dy = points[..., 1][None] - humans[:, 1].reshape(shape)
         d = np.sqrt(dx * dx + dy * dy)
-        s = np.clip(d - self.contact, 0.0, None) / self.sigma
-        cost = np.where(s < self.cutoff, self.weight * np.exp(-0.5 * s * s), 0.0)
+        shrink = np.clip(d - self.contact, 0.0, None) / np.maximum(d, 1e-9)
+        speed = np.linalg.norm(headings, axis=1)
+        walking = (speed > 1e-9).reshape(shape)
+        safe = np.maximum(speed, 1e-9)
+        ux = np.where(speed > 1e-9, headings[:, 0] / safe, 1.0).reshape(shape)
+        uy = np.where(speed > 1e-9, headings[:, 1] / safe, 0.0).reshape(shape)
+        along = (dx * ux + dy * uy) * shrink
+        across = (dy * ux - dx * uy) * shrink
+        stretch = np.where(walking & (along > 0), self.front, self.sigma)
+        q = (across / self.sigma) ** 2 + (along / stretch) ** 2
+        cost = np.where(q < self.cutoff ** 2, self.weight * np.exp(-0.5 * q), 0.0)
         return cost + np.where(d < self.overlap, self.penalty, 0.0)

@@ -10,6 +10,7 @@ import torch
 #: bench target -> "module:function" returning {figure name: value}; each runs on one thread.
 TARGETS = {
     "sim": "smedirl.sim.bench:bench_sim",
+    "replan": "smedirl.agents.bench:bench_replan",
     "irl": "smedirl.irl.bench:bench_irl",
 }
 

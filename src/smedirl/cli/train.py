@@ -82,11 +82,13 @@ def _add_smedirl_options(p: argparse.ArgumentParser, d: TrainConfig) -> None:
     """The S-MEDIRL pieces' on/off flags (default: as --method says) and their settings."""
     on_off = argparse.BooleanOptionalAction
     p.add_argument("--extrapolate", action=on_off, help="extrapolated demonstrations as extra targets")
-    p.add_argument("--extrapolate-n", type=int, help=f"extrapolated targets per frame, default {d.extrapolate_n}")
+    p.add_argument("--extrapolate-n", type=int,
+                   help=f"extrapolated targets per frame, default {d.extrapolate_n}")
     p.add_argument("--extrapolate-radius", type=float, help="cells around the robot where they "
                    f"start, default {d.extrapolate_radius}")
     p.add_argument("--counter-stops", action=on_off, help="cut targets at the robot's next stop")
-    p.add_argument("--stop-threshold", type=float, help=f"seconds a stop must last, default {d.stop_threshold}")
+    p.add_argument("--stop-threshold", type=float,
+                   help=f"seconds a stop must last, default {d.stop_threshold}")
     p.add_argument("--smoothing", action=on_off, help="add the bilateral loss on the reward map")
     p.add_argument("--smoothing-weight", type=float, help=f"default {d.smoothing_weight}")
     p.add_argument("--smoothing-radius", type=int, help=f"window (2r+1)^2, default {d.smoothing_radius}")

@@ -143,7 +143,8 @@ def _nearest_free(free: torch.Tensor, cells: torch.Tensor) -> torch.Tensor:
     return torch.stack((flat // w, flat % w), dim=1)
 
 
-def _descend(dist: torch.Tensor, start: torch.Tensor, horizon: int, generator: torch.Generator) -> torch.Tensor:
+def _descend(dist: torch.Tensor, start: torch.Tensor, horizon: int,
+             generator: torch.Generator) -> torch.Tensor:
     """Paths [M, n, T + 1, 2] from start [M, n, 2] down the distance fields [M, H, W]: each
     step moves to a 4-neighbour one step closer (ties broken at random), staying at the goal."""
     m, h, w = dist.shape
@@ -156,7 +157,7 @@ def _descend(dist: torch.Tensor, start: torch.Tensor, horizon: int, generator: t
         here = dist[frames, cells[-1][..., 0], cells[-1][..., 1]]  # [M, n]
         nxt = cells[-1].unsqueeze(2) + moves  # [M, n, 4, 2]
         flat = ((nxt[..., 0] + 1) * (w + 2) + nxt[..., 1] + 1).view(m, 1, -1)
-        around = padded.expand(m, 1, -1).gather(2, flat).view(m, n, 4)
+        around = padded.gather(2, flat).view(m, n, 4)
         closer = (around == (here - 1).unsqueeze(-1)) & (here > 0).unsqueeze(-1)
         keys = torch.rand((m, n, 4), generator=generator, device=dist.device).masked_fill(~closer, -1)
         choice = keys.argmax(dim=-1)
@@ -166,7 +167,8 @@ def _descend(dist: torch.Tensor, start: torch.Tensor, horizon: int, generator: t
 
 
 def extrapolate(free: torch.Tensor, start: torch.Tensor, goal: torch.Tensor, *, generator: torch.Generator,
-                n: int = 6, radius_cells: float = 5.0, horizon: int = 10) -> tuple[torch.Tensor, torch.Tensor]:
+                n: int = 6, radius_cells: float = 5.0,
+                horizon: int = 10) -> tuple[torch.Tensor, torch.Tensor]:
     """Extrapolated demonstrations of M frames: (paths [M, n, T + 1, 2], valid [M, n] bool).
 
     Per frame, n distinct random free cells within `radius_cells` (Euclidean, cells; 5 = the
@@ -178,20 +180,17 @@ def extrapolate(free: torch.Tensor, start: torch.Tensor, goal: torch.Tensor, *, 
     cells; weight them 0). CPU tensors; deterministic given `generator`.
     """
     m, h, w = free.shape
-    if start.shape != (m, 2) or goal.shape != (m, 2) or n < 1 or horizon < 1:
-        raise ValueError(f"start and goal must be [{m}, 2] and n, horizon >= 1")
+    if start.shape != (m, 2) or goal.shape != (m, 2) or not 1 <= n <= h * w or horizon < 1:
+        raise ValueError(f"start and goal must be [{m}, 2], 1 <= n <= {h * w} and horizon >= 1")
     if ((start < 0) | (goal < 0) | (start >= torch.tensor([h, w])) | (goal >= torch.tensor([h, w]))).any():
         raise ValueError(f"start and goal cells must lie inside the {h}x{w} grid")
     dist = geodesic_distance(free, _nearest_free(free, goal))
     rows = torch.arange(h).view(1, h, 1) - start[:, 0].view(m, 1, 1)
     cols = torch.arange(w).view(1, 1, w) - start[:, 1].view(m, 1, 1)
     near = rows ** 2 + cols ** 2 <= radius_cells ** 2
-    candidate = near & (dist >= 0) & ((rows != 0) | (cols != 0))
+    candidate = near & free & (dist >= 0) & ((rows != 0) | (cols != 0))
     keys = torch.rand((m, h * w), generator=generator).masked_fill(~candidate.view(m, -1), -1)
-    top, pick = keys.topk(min(n, h * w), dim=1)
-    if n > h * w:  # more targets asked for than cells: the extra ones are invalid
-        top = F.pad(top, (0, n - h * w), value=-1)
-        pick = F.pad(pick, (0, n - h * w), value=0)
+    top, pick = keys.topk(n, dim=1)
     cells = torch.stack((pick // w, pick % w), dim=-1)
     return _descend(dist, cells, horizon, generator), top >= 0
 

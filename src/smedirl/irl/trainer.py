@@ -81,7 +81,7 @@ class TrainConfig:
     extrapolate_n: int = 6  # extrapolated targets per frame
     extrapolate_radius: float = 5.0  # cells around the robot's cell they start in (0.5 m)
     stop_threshold: float = 3.0  # seconds a stop must last to count (counter-stops, goals)
-    smoothing_weight: float = 0.1  # weight of the bilateral loss (per-cell scale, see smoothing)
+    smoothing_weight: float = 10.0  # of the bilateral loss, a mean over free pairs (see smoothing)
     smoothing_radius: int = 2  # the bilateral window is (2 radius + 1)^2 cells
     sigma_s: float = 1.0  # spatial kernel width, cells
     sigma_c: float = 0.5  # range kernel width, reward units
@@ -89,7 +89,8 @@ class TrainConfig:
     def __post_init__(self) -> None:
         if self.extrapolate_n < 1 or not self.extrapolate_radius > 0 or self.stop_threshold < 0:
             raise ValueError("extrapolate_n >= 1, extrapolate_radius > 0 and stop_threshold >= 0 required")
-        if self.smoothing_weight < 0 or self.smoothing_radius < 1 or not (self.sigma_s > 0 and self.sigma_c > 0):
+        sigmas_ok = self.sigma_s > 0 and self.sigma_c > 0
+        if self.smoothing_weight < 0 or self.smoothing_radius < 1 or not sigmas_ok:
             raise ValueError("smoothing_weight >= 0, smoothing_radius >= 1 and sigmas > 0 required")
 
     def pieces(self) -> Pieces:
@@ -155,13 +156,14 @@ def training_samples(dataset: Dataset, config: TrainConfig) -> Samples:
     pieces, samples = config.pieces(), dataset.samples
     if not (pieces.extrapolate or pieces.counter_stops):
         return samples
-    needs = {**{name: "counter-stops" for name in STOP_TENSORS if pieces.counter_stops},
-             **{name: "extrapolation" for name in (*STOP_TENSORS, "goal_cell") if pieces.extrapolate}}
-    for name, piece in needs.items():
-        if getattr(samples, name) is None:
-            flag = "--no-" + ("counter-stops" if piece == "counter-stops" else "extrapolate")
+    needs = {"counter-stops": STOP_TENSORS if pieces.counter_stops else (),
+             "extrapolate": (*STOP_TENSORS, "goal_cell") if pieces.extrapolate else ()}
+    for name in (*STOP_TENSORS, "goal_cell"):
+        users = [piece for piece, names in needs.items() if name in names]
+        if users and getattr(samples, name) is None:
             raise InputError(dataset.path / SAMPLES_FILE, name, f"missing tensor: {config.method} "
-                             f"with {piece} needs it (rebuild the dataset with it, or pass {flag})")
+                             f"with {' and '.join(users)} needs it (rebuild the dataset with it, "
+                             f"or pass {' '.join('--no-' + piece for piece in users)})")
     return augment_samples(samples, counter_stops=pieces.counter_stops,
                            extrapolate_n=config.extrapolate_n if pieces.extrapolate else 0,
                            radius_cells=config.extrapolate_radius, stop_threshold=config.stop_threshold,
@@ -310,8 +312,9 @@ class Trainer:
         return logs
 
     def fit(self, on_epoch: Callable[[list[dict]], None] | None = None) -> list[dict]:
-        """Train up to config.epochs; after each epoch evaluate, write metrics.csv and a
-        checkpoint, then call `on_epoch(history)`. Returns the history."""
+        """Train up to config.epochs; after each epoch evaluate, write metrics.csv, the
+        checkpoint and its copy in RUN/epochs/epoch_XXX, then call `on_epoch(history)`.
+        Returns the history."""
         bs = self.config.batch_size
         n = len(self.train_index)
         steps = math.ceil(n / bs)

@@ -1,0 +1,59 @@
+"""The IRL policy on hand-made rewards: "stay" optimal holds still, a corridor is followed."""
+
+import numpy as np
+import pytest
+import torch
+
+from smedirl.agents.irl import IRLPolicy, RewardModel
+from smedirl.episodes import Episode
+from smedirl.features import FeatureSet, irl_free
+from smedirl.scene import load_scene
+from smedirl.sim import SimConfig, Simulation
+
+
+class FixedReward(torch.nn.Module):
+    """A "net" that ignores its input and returns one hand-made reward map."""
+
+    def __init__(self, reward: np.ndarray):
+        super().__init__()
+        self.reward = torch.nn.Parameter(torch.from_numpy(reward.astype(np.float32)), requires_grad=False)
+
+    def forward(self, features):
+        return self.reward.expand(features.shape[0], -1, -1)
+
+
+@pytest.fixture(scope="module")
+def scene():
+    return load_scene("doorway")
+
+
+EP = Episode("e", [-2.7, -0.5], [2.5, -0.5], [2.5, 2.5], [2.4, 2.9], 100.0, 1.0)
+
+
+def _run(scene, reward, periods=15):
+    policy = IRLPolicy(RewardModel(FixedReward(reward).eval(), FeatureSet.PAPER, 10))
+    sim = Simulation(scene, EP, SimConfig())
+    policy.reset(sim.task())
+    for _ in range(periods):
+        sim.advance(policy.act(sim.observation()))
+    return sim.states[: sim.step_index + 1, 0:2], policy
+
+
+def test_stay_optimal_reward_holds_still(scene):
+    reward = np.full((60, 60), -1.0)
+    cell = scene.window.to_cell(EP.robot_start)
+    reward[cell[0], cell[1]] = 1.0  # the robot's own cell is the only good one
+    path, policy = _run(scene, reward)
+    assert np.abs(path - EP.robot_start).max() < 1e-6
+    assert (policy.plan == cell).all()
+
+
+def test_corridor_reward_is_followed(scene):
+    free = irl_free(scene)
+    reward = np.full((60, 60), -1.0)
+    row = scene.window.to_cell(EP.robot_start)[0]
+    reward[row, :] = np.linspace(0.0, 1.0, 60)  # a corridor along y = -0.5, rising eastwards
+    path, _ = _run(scene, reward, periods=6)
+    assert path[-1, 0] > EP.robot_start[0] + 1.0  # went east along the corridor
+    assert np.abs(path[:, 1] - EP.robot_start[1]).max() < 0.1  # and stayed in it
+    assert free[tuple(scene.window.to_cell(path[-1]))]
