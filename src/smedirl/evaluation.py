@@ -20,6 +20,7 @@ from tqdm import tqdm
 
 from smedirl.agents import make_policy
 from smedirl.episodes import Episode, episode_from_dict
+from smedirl.errors import InputError
 from smedirl.metrics import METRIC_NAMES, EpisodeMetrics, episode_metrics, summarize, summary_markdown
 from smedirl.scene import Scene, load_scene
 from smedirl.sim import SimConfig, run_episode, save_log
@@ -54,14 +55,21 @@ def run_job(job: Job) -> EpisodeMetrics:
     return episode_metrics(log)
 
 
-def safe_name(spec: str) -> str:
-    """A policy spec as a folder name (e.g. "irl:runs/a" -> "irl_runs_a")."""
-    return re.sub(r"[^A-Za-z0-9_.-]+", "_", spec).strip("_")
+def safe_name(text: str) -> str:
+    """Text as a file or folder name (e.g. "irl:s-medirl_s0" -> "irl_s-medirl_s0")."""
+    return re.sub(r"[^A-Za-z0-9_.-]+", "_", text).strip("_")
+
+
+def policy_label(spec: str) -> str:
+    """A policy spec as tables and folders name it: a run folder shortened to its name
+    ("irl:out/models/s-medirl_s0" -> "irl:s-medirl_s0"), the same as the policy's `name`."""
+    name, _, arg = spec.partition(":")
+    return f"{name}:{Path(arg).name}" if arg else name
 
 
 def log_path(out: Path, policy: str, episode_id: str, run: int) -> Path:
     """Where `evaluate` writes the log of one run."""
-    return Path(out) / "logs" / safe_name(policy) / f"{safe_name(episode_id)}_run{run}.npz"
+    return Path(out) / "logs" / safe_name(policy_label(policy)) / f"{safe_name(episode_id)}_run{run}.npz"
 
 
 def evaluate(scene: Scene, episodes: list[Episode], policies: list[str], runs: int, seed: int,
@@ -70,9 +78,12 @@ def evaluate(scene: Scene, episodes: list[Episode], policies: list[str], runs: i
     """Run every (policy, episode, run), write the tables and logs into `out`."""
     for spec in policies:  # fail fast on an unknown policy, before any worker starts
         make_policy(spec)
+    labels = [policy_label(p) for p in policies]
+    if len(set(labels)) != len(labels):
+        raise InputError(None, "policy", f"two policies share a name: {labels}")
     jobs = []
     for spec in policies:
-        (out / "logs" / safe_name(spec)).mkdir(parents=True, exist_ok=True)
+        log_path(out, spec, "x", 0).parent.mkdir(parents=True, exist_ok=True)
         jobs += [Job(scene.source, ep.to_dict(), spec, run, seed, dataclasses.asdict(config),
                      str(log_path(out, spec, ep.id, run))) for ep in episodes for run in range(runs)]
     results = _map(jobs, workers, progress)

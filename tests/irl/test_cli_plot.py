@@ -13,7 +13,7 @@ import torch
 
 from smedirl.cli import COMMAND_MODULES
 from smedirl.cli import plot as plot_cli
-from smedirl.cli.plot import reward_figure
+from smedirl.viz.rewards import reward_figure
 from smedirl.errors import InputError
 from smedirl.irl.data import read_dataset
 from smedirl.irl.inference import load_reward_model, predict_reward
@@ -80,6 +80,7 @@ def test_reward_panels_show_each_models_reward_on_free_cells(runs, stop_dataset_
 
 
 def test_the_library_never_imports_matplotlib():
-    code = ("import sys, smedirl.irl, smedirl.cli.train, smedirl.cli.plot; "
+    code = ("import sys, smedirl.irl, smedirl.scene, smedirl.sim, smedirl.agents, smedirl.features, "
+            "smedirl.dataset, smedirl.evaluation, smedirl.agents.irl; "
             "assert 'matplotlib' not in sys.modules, 'matplotlib imported'")
     subprocess.run([sys.executable, "-c", code], check=True)

@@ -5,11 +5,12 @@ Every policy period it predicts the human along its shortest path at its preferr
 `PersonalSpace` cost of that prediction, and runs the backward dynamic program of
 `smedirl.agents.spacetime` (cost = time + a little distance + a small price on motion +
 personal space, terminal value = the static cost-to-go). The waypoint is the plan's point
-one period ahead: the first move is chosen off-grid, from the robot's true position, among
-points on rings up to max speed * period (or staying put, which holds the robot still),
-each scored by its move cost + personal-space cost + the interpolated cost-to-go of layer 1.
-Going first, waiting aside and going once the door is clear all come out of that cost.
-"""
+one period ahead. Whether to move is the grid plan's first move: "stay" returns the robot's
+own position, which holds it still. Where to move is chosen off-grid, from the robot's true
+position, among points on rings up to max speed * period, each scored by its move cost +
+personal-space cost + the interpolated cost-to-go of layer 1. Within one move of its goal it
+heads straight for it. Going first, waiting aside and going once the door is clear all come
+out of the cost; nothing in here knows about episodes or the doorway's layout."""
 
 from __future__ import annotations
 
@@ -33,9 +34,8 @@ class ExpertConfig:
     margin: float = 1.5  # m around the robot's start, goal and the door that the grid covers
     distance_weight: float = 0.1  # s per metre moved
     motion_weight: float = 0.05  # s per period spent moving
-    personal_weight: float = 0.5  # s per period at contact (see PersonalSpace)
-    personal_sigma: float = 0.25  # m
-    personal_front: float = 0.25  # m, sigma ahead of the walking human
+    personal_weight: float = 1.0  # s per period at contact (see PersonalSpace)
+    personal_sigma: float = 0.35  # m
     overlap: float = 0.75  # m, centre distance priced with `overlap_penalty`
     overlap_penalty: float = 50.0  # s per period
     directions: int = 16  # headings of the first-move candidates
@@ -142,13 +142,12 @@ class ExpertPolicy:
         if math.dist(here, goal) <= self.reach:
             return float(goal[0]), float(goal[1])
         humans = self._predict(obs)
-        headings = np.diff(humans, axis=0, append=humans[-1:])  # [L+1, 2], zero when standing
-        costs = self.personal.cost(self.centres, humans[1:], headings[1:])  # layers 1..L
+        costs = self.personal.cost(self.centres, humans[1:])  # layers 1..L
         values = backward_values(self.st, self.terminal, costs[1:])  # values[0] is V_1
         cell = np.clip(self.st.grid.to_cell(here), 0, np.array(self.st.grid.shape) - 1)
         if not self.st.offsets[best_move(self.st, cell, costs[0] + values[0])].any():
             return float(here[0]), float(here[1])  # the plan waits: stand still
-        return self._first_move(here, values[0], humans[1], headings[1])
+        return self._first_move(here, values[0], humans[1])
 
     def _predict(self, obs: Observation) -> np.ndarray:
         info = obs.privileged
@@ -158,14 +157,13 @@ class ExpertPolicy:
             task, c = self.task, self.config
             self.human_field = path_field(task.scene, info.radius, info.goal)
             self.personal = PersonalSpace(task.robot_radius + info.radius, c.personal_weight,
-                                          c.personal_sigma, c.personal_front, c.overlap,
-                                          c.overlap_penalty)
+                                          c.personal_sigma, c.overlap, c.overlap_penalty)
         task = self.task
         return predict_human(self.human_field, obs.human_position, info.speed, info.start_time,
                              obs.time, task.dt, task.policy_period, self.layers)
 
-    def _first_move(self, here: np.ndarray, next_values: np.ndarray, human: np.ndarray,
-                    heading: np.ndarray) -> tuple[float, float]:
+    def _first_move(self, here: np.ndarray, next_values: np.ndarray,
+                    human: np.ndarray) -> tuple[float, float]:
         """The plan moves: the best point on the rings, by move cost + personal space + V_1.
 
         V_1 is interpolated between cell centres, so the move is not tied to the grid's
@@ -176,7 +174,7 @@ class ExpertPolicy:
         points = here + self.candidates
         length = np.linalg.norm(self.candidates, axis=1)
         score = (c.distance_weight * length
-                 + self.personal.cost(points, human[None], heading[None])[0]
+                 + self.personal.cost(points, human[None])[0]
                  + interpolate(self.st.grid, next_values, points))
         blocked = clearance_at(self.task.scene, points) < self.task.robot_radius
         if blocked.all():

@@ -70,7 +70,7 @@ class IRLPolicy:
     @classmethod
     def from_run(cls, run_dir: str | Path, sample: bool = False) -> "IRLPolicy":
         """The policy of a trained run folder (`smedirl train --out RUN`)."""
-        return cls(load_model(run_dir), f"irl{'-sample' if sample else ''}:{run_dir}", sample)
+        return cls(load_model(run_dir), f"irl{'-sample' if sample else ''}:{Path(run_dir).name}", sample)
 
     def reset(self, task: Task) -> None:
         """Precompute the window's free mask and the fallback path; seed the sampler."""

@@ -11,13 +11,15 @@ with move_cost = distance_weight * |off| + motion_weight * [off != 0] (a little 
 small price on moving, so that waiting is a clean stop), C_k the occupancy cost of layer k
 (`personal_cost`) and only free cells as destinations. The static cost-to-go (`cost_to_go`)
 is the fixed point of the same backup with C = 0: the time to the goal along the grid's
-shortest path, the natural terminal value.
+shortest path, the natural terminal value. A move checks only its destination: obstacles must
+be at least as thick as the longest move, which inflated ones are (2 radii = 0.6 m > 0.26 m).
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -45,6 +47,11 @@ class SpaceTimeGrid:
         if self.offsets.ndim != 2 or self.offsets.shape[1] != 2 or len(self.move_cost) != len(self.offsets):
             raise ValueError("offsets must be [M, 2] with one move_cost each")
 
+    @cached_property
+    def move_groups(self) -> list[tuple[float, np.ndarray]]:
+        """The moves grouped by cost: (move cost, [G, 2] offsets), so each cost is added once."""
+        return [(float(c), self.offsets[self.move_cost == c]) for c in np.unique(self.move_cost)]
+
     @property
     def reach(self) -> int:
         """The longest move along an axis, in cells (the padding a backup needs)."""
@@ -69,20 +76,33 @@ def backup(st: SpaceTimeGrid, next_total: np.ndarray) -> np.ndarray:
     Non-free destinations count as BLOCKED. Every cell gets a value, non-free ones too (a
     robot pushed off the free space can step back onto it).
     """
+    return _backup(st, next_total, _padding(st))
+
+
+def _padding(st: SpaceTimeGrid) -> np.ndarray:
+    r = st.reach
+    return np.full((st.grid.rows + 2 * r, st.grid.cols + 2 * r), BLOCKED)
+
+
+def _backup(st: SpaceTimeGrid, next_total: np.ndarray, padded: np.ndarray) -> np.ndarray:
+    """`backup` into a reusable BLOCKED-bordered buffer (only its interior is overwritten)."""
     r = st.reach
     rows, cols = st.grid.shape
-    padded = np.full((rows + 2 * r, cols + 2 * r), BLOCKED)
-    padded[r:r + rows, r:r + cols] = np.where(st.free, next_total, BLOCKED)
+    inner = padded[r:r + rows, r:r + cols]
+    inner[...] = next_total
+    np.copyto(inner, BLOCKED, where=~st.free)
     best = np.full((rows, cols), np.inf)
-    for cost in np.unique(st.move_cost):
-        group = st.offsets[st.move_cost == cost]
-        nearest = np.full((rows, cols), np.inf)
-        for di, dj in group:
+    nearest = np.empty((rows, cols))
+    for cost, group in st.move_groups:
+        (di, dj), rest = group[0], group[1:]
+        nearest[...] = padded[r + di:r + di + rows, r + dj:r + dj + cols]
+        for di, dj in rest:
             np.minimum(nearest, padded[r + di:r + di + rows, r + dj:r + dj + cols], out=nearest)
-        np.minimum(best, nearest + cost, out=best)
+        nearest += cost
+        np.minimum(best, nearest, out=best)
     best += st.period
     best[st.goal] = 0.0
-    return np.minimum(best, BLOCKED)
+    return np.minimum(best, BLOCKED, out=best)
 
 
 def cost_to_go(st: SpaceTimeGrid, max_iterations: int = 10_000) -> np.ndarray:
@@ -108,8 +128,9 @@ def backward_values(st: SpaceTimeGrid, terminal: np.ndarray, costs: np.ndarray) 
     layers = len(costs)
     values = np.empty((layers + 1,) + st.grid.shape)
     values[layers] = terminal
+    padded = _padding(st)
     for k in range(layers - 1, -1, -1):
-        values[k] = backup(st, costs[k] + values[k + 1])
+        values[k] = _backup(st, costs[k] + values[k + 1], padded)
     return values
 
 
@@ -144,40 +165,24 @@ def interpolate(grid: Grid, values: np.ndarray, points: np.ndarray) -> np.ndarra
 class PersonalSpace:
     """The occupancy cost of being near the human, per layer (s).
 
-    With d the centre distance, the surface offset (the offset shortened by `contact`) is split
-    into its parts along and across the human's heading; q = (across / sigma)^2 +
-    (along / sigma_along)^2 with sigma_along = `front` ahead of a walking human and `sigma`
-    elsewhere (personal space reaches further where the human is going). The cost is
-    weight * exp(-q / 2) (so `weight` inside contact), zero beyond q = cutoff^2, plus
-    `penalty` where d < overlap (the disks would touch, with a margin).
+    With d the centre distance and s = d - contact the surface distance:
+    weight * exp(-s^2 / (2 sigma^2)) for s >= 0 (`weight` inside contact), zero beyond
+    s = cutoff * sigma, plus `penalty` where d < overlap (the disks would touch, with a margin).
     """
 
     contact: float  # m, robot radius + human radius
-    weight: float = 0.5  # s per layer at contact
-    sigma: float = 0.25  # m
-    front: float = 0.25  # m, sigma ahead of a walking human
+    weight: float = 1.0  # s per layer at contact
+    sigma: float = 0.35  # m
     overlap: float = 0.75  # m, centre distance
     penalty: float = 50.0  # s per layer
     cutoff: float = 3.0  # sigmas
 
-    def cost(self, points: np.ndarray, humans: np.ndarray, headings: np.ndarray) -> np.ndarray:
-        """Cost [L, ...] of each point ([..., 2]) for each human position and heading ([L, 2]).
-
-        A zero heading means the human stands (round personal space).
-        """
+    def cost(self, points: np.ndarray, humans: np.ndarray) -> np.ndarray:
+        """Cost [L, ...] of each point ([..., 2]) for each human position ([L, 2])."""
         shape = (len(humans),) + (1,) * (points.ndim - 1)
         dx = points[..., 0][None] - humans[:, 0].reshape(shape)
         dy = points[..., 1][None] - humans[:, 1].reshape(shape)
         d = np.sqrt(dx * dx + dy * dy)
-        shrink = np.clip(d - self.contact, 0.0, None) / np.maximum(d, 1e-9)
-        speed = np.linalg.norm(headings, axis=1)
-        walking = (speed > 1e-9).reshape(shape)
-        safe = np.maximum(speed, 1e-9)
-        ux = np.where(speed > 1e-9, headings[:, 0] / safe, 1.0).reshape(shape)
-        uy = np.where(speed > 1e-9, headings[:, 1] / safe, 0.0).reshape(shape)
-        along = (dx * ux + dy * uy) * shrink
-        across = (dy * ux - dx * uy) * shrink
-        stretch = np.where(walking & (along > 0), self.front, self.sigma)
-        q = (across / self.sigma) ** 2 + (along / stretch) ** 2
-        cost = np.where(q < self.cutoff ** 2, self.weight * np.exp(-0.5 * q), 0.0)
+        s = np.clip(d - self.contact, 0.0, None) / self.sigma
+        cost = np.where(s < self.cutoff, self.weight * np.exp(-0.5 * s * s), 0.0)
         return cost + np.where(d < self.overlap, self.penalty, 0.0)

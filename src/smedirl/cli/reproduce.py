@@ -1,76 +1,114 @@
-"""`smedirl reproduce`: the whole study from nothing, stage by stage, into one folder.
+"""`smedirl reproduce`: the whole study from nothing into one folder, with `report.md`.
 
-Stages so far: simulate the `test` episodes with the `orca` and `orca-backoff` baselines
-(5 runs each), then animate one conflict episode per policy and write `report.md`.
+Stages (each timed): expert demonstrations on the `train` configurations, the dataset,
+MEDIRL and S-MEDIRL trained with several seeds in parallel, each seed's checkpoint selected on
+`val`, then all policies (orca, orca-backoff, expert and every trained model) on the `test`
+episodes x 5 runs, the figures and the report.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import time
+from dataclasses import asdict, replace
 from pathlib import Path
 
-from smedirl.episodes import load_suite
-from smedirl.evaluation import evaluate, log_path, safe_name
+from smedirl.errors import InputError
+from smedirl.evaluation import policy_label
 from smedirl.io_utils import staged_output
-from smedirl.scene import load_scene
-from smedirl.sim import SimConfig, load_log
-from smedirl.viz.animate import render_log
-
-BASELINES = ["orca", "orca-backoff"]
+from smedirl.study import StudyConfig, model_name, run_study
 
 
 def register(sub: argparse._SubParsersAction) -> None:
     """Add the `reproduce` sub-command."""
+    d = StudyConfig()
     p = sub.add_parser("reproduce", help="run the whole study and write report.md")
     p.add_argument("--out", required=True, type=Path)
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--runs", type=int, default=5)
-    p.add_argument("--episodes", default="test", help="suite to evaluate on")
+    p.add_argument("--seed", type=int, default=d.seed)
+    p.add_argument("--demos", type=int, default=d.demos, help=f"expert demos (default {d.demos})")
+    p.add_argument("--demo-episodes", default=d.demo_episodes, help="suite of the demos, or 'random'")
+    p.add_argument("--features", default=d.features, choices=["paper", "improved"])
+    p.add_argument("--epochs", type=int, default=d.epochs)
+    p.add_argument("--train-seeds", type=int, default=len(d.train_seeds), help="seeds per method")
+    p.add_argument("--runs", type=int, default=d.runs, help="test runs per episode")
+    p.add_argument("--episodes", default=d.episodes, help="the suite reported on")
+    p.add_argument("--val-episodes", default=d.val_episodes, help="the suite models are selected on")
     p.add_argument("--workers", type=int, default=None)
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
-    """Run every stage, printing how long each took."""
-    timings: dict[str, float] = {}
-    scene = load_scene("doorway")
-    episodes = load_suite(args.episodes, scene)
+    """Run the study, then write the report."""
+    if min(args.demos, args.epochs, args.train_seeds, args.runs) < 1:
+        raise InputError(None, "arguments", "--demos, --epochs, --train-seeds and --runs must be >= 1")
+    cfg = replace(StudyConfig(), seed=args.seed, demos=args.demos, demo_episodes=args.demo_episodes,
+                  features=args.features, epochs=args.epochs,
+                  train_seeds=tuple(range(args.train_seeds)), runs=args.runs, episodes=args.episodes,
+                  val_episodes=args.val_episodes, workers=args.workers)
+    start = time.perf_counter()
     with staged_output(args.out) as tmp:
+        result = run_study(tmp, cfg)
         t0 = time.perf_counter()
-        evaluate(scene, episodes, BASELINES, args.runs, args.seed, tmp / "evaluation",
-                 SimConfig(), args.workers)
-        timings["evaluate baselines"] = _done("evaluate baselines", t0)
-        t0 = time.perf_counter()
-        shown = next((e for e in episodes if e.conflict), episodes[0])
-        figures = tmp / "figures"
-        figures.mkdir()
-        for spec in BASELINES:
-            log = load_log(log_path(tmp / "evaluation", spec, shown.id, 0))
-            render_log(log, scene, figures / f"{safe_name(spec)}_{safe_name(shown.id)}.gif", stride=2)
-        timings["animations"] = _done("animations", t0)
-        _write_report(tmp, args, shown.id, timings)
+        figures = _figures(tmp, result, cfg)
+        result["timings"]["figures"] = time.perf_counter() - t0
+        print(f"[reproduce] figures: {result['timings']['figures']:.1f} s")
+        _write_report(tmp, result, cfg, figures, time.perf_counter() - start)
     print(f"wrote {args.out}/report.md")
     return 0
 
 
-def _done(stage: str, t0: float) -> float:
-    seconds = time.perf_counter() - t0
-    print(f"[reproduce] {stage}: {seconds:.1f} s", flush=True)
-    return seconds
+def _figures(out: Path, result: dict, cfg: StudyConfig) -> list[Path]:
+    from smedirl.episodes import load_suite
+    from smedirl.irl.data import read_dataset
+    from smedirl.viz.figures import draw_evaluation_figures
+    from smedirl.viz.rewards import plot_reward_maps
+
+    scene = result["scene"]
+    episodes = load_suite(cfg.episodes, scene)
+    made = draw_evaluation_figures(out / "evaluation", scene, episodes, result["policies"],
+                                   result["metrics"], 120.0)
+    data = read_dataset(out / "data")
+    paths = data.samples.paths[:, 0]
+    waits = (paths[:, 1] == paths[:, 0]).all(-1) & (paths[:, -1] != paths[:, 0]).any(-1)
+    index = int(waits.nonzero()[0, 0]) if waits.any() else 0  # a frame where the robot waits, then goes
+    pair = [result["models"][model_name(m, cfg.train_seeds[0])] for m in ("s-medirl", "medirl")
+            if model_name(m, cfg.train_seeds[0]) in result["models"]]
+    reward_png = out / "evaluation" / "figures" / "reward_maps.png"
+    plot_reward_maps(data, index, pair, reward_png)
+    return made + [reward_png]
 
 
-def _write_report(out: Path, args: argparse.Namespace, shown: str, timings: dict[str, float]) -> None:
-    table = (out / "evaluation" / "summary.md").read_text()
+def _write_report(out: Path, result: dict, cfg: StudyConfig, figures: list[Path], total: float) -> None:
+    from smedirl.episodes import load_suite
+    from smedirl.report import method_table, policy_table
+
+    metrics = result["metrics"]
+    conflicts = {e.id for e in load_suite(cfg.episodes, result["scene"]) if e.conflict}
+    models = {m: [policy_label(f"irl:{result['models'][model_name(m, s)]}") for s in cfg.train_seeds]
+              for m in cfg.methods}
+    (out / "study.json").write_text(json.dumps({"config": asdict(cfg), "timings": result["timings"],
+                                                "selection": result["selection"]}, indent=2, default=str))
     lines = [
         "# smedirl reproduce", "",
-        f"Suite `{args.episodes}` on scene `doorway`, {args.runs} runs per episode, seed {args.seed}.",
-        "", "## Results", "", table,
-        "Times are medians over successful runs; see evaluation/metrics.csv for every run.", "",
-        "## Animations", "",
-        *[f"- `{spec}` on {shown}: figures/{safe_name(spec)}_{safe_name(shown)}.gif" for spec in BASELINES],
+        f"Seed {cfg.seed}; {cfg.demos} expert demonstrations on `{cfg.demo_episodes}`; features "
+        f"`{cfg.features}`; {len(cfg.train_seeds)} training seeds per method, {cfg.epochs} epochs, "
+        f"counter-stop threshold {cfg.stop_threshold} s; checkpoints selected on `{cfg.val_episodes}` "
+        f"({cfg.val_runs} run per episode); reported on `{cfg.episodes}` x {cfg.runs} runs.", "",
+        "## Learned methods (every seed counts)", "",
+        method_table(metrics, models, conflicts, 120.0),
+        "## Every policy", "",
+        "Conflict times count a failed run as 120 s, as the paper's figure does; human delay is the",
+        "median over successful runs; plan deviation is how far ORCA had to depart from the plan.", "",
+        policy_table(metrics, conflicts, 120.0),
+        "## Checkpoint selection on val", "",
+        "| model | checkpoint | val success | held-out stay accuracy | selected |", "|---|---|---|---|---|",
+        *[f"| {r['model']} | {r['checkpoint']} | {100 * r['val_success']:.0f} % | "
+          f"{r['val_stay_accuracy']:.2f} | {'yes' if r.get('selected') else ''} |" for r in result["selection"]],
+        "", "## Figures", "",
+        *[f"- {p.relative_to(out)}" for p in figures],
         "", "## Stage timings", "",
-        *[f"- {stage}: {seconds:.1f} s" for stage, seconds in timings.items()],
-        f"- total: {sum(timings.values()):.1f} s", "",
+        *[f"- {stage}: {seconds:.1f} s" for stage, seconds in result["timings"].items()],
+        f"- total: {total:.1f} s", "",
     ]
     (out / "report.md").write_text("\n".join(lines))

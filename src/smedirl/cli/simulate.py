@@ -13,7 +13,7 @@ from pathlib import Path
 from smedirl.agents import make_policy
 from smedirl.cli.common import add_world_args, load_world
 from smedirl.errors import InputError
-from smedirl.evaluation import evaluate, log_path
+from smedirl.evaluation import evaluate
 from smedirl.io_utils import staged_output
 
 
@@ -39,33 +39,9 @@ def run(args: argparse.Namespace) -> int:
     with staged_output(args.out) as tmp:
         metrics = evaluate(scene, episodes, args.policy, args.runs, args.seed, tmp, config, args.workers)
         if args.figures:
-            draw_figures(tmp, scene, episodes, args.policy, metrics, config.timeout)
+            from smedirl.viz.figures import draw_evaluation_figures
+
+            draw_evaluation_figures(tmp, scene, episodes, args.policy, metrics, config.timeout)
     print((args.out / "summary.md").read_text(), end="")
     print(f"wrote {args.out}/metrics.csv, summary.json, summary.md and logs/")
     return 0
-
-
-def draw_figures(out: Path, scene, episodes, policies, metrics, timeout: float) -> list[Path]:
-    """The evaluation figures into out/figures; returns their paths."""
-    from smedirl.sim import load_log
-    from smedirl.viz.animate import plot_timelapse, render_log
-    from smedirl.viz.figures import plot_conflict_times, plot_success_per_episode, short_name
-
-    figures = out / "figures"
-    figures.mkdir(exist_ok=True)
-    made = [figures / "success_per_episode.png", figures / "conflict_times.png",
-            figures / "timelapse.png"]
-    plot_success_per_episode(metrics, made[0])
-    conflicts = {e.id for e in episodes if e.conflict}
-    plot_conflict_times(metrics, conflicts, timeout, made[1])
-    shown = next((e for e in episodes if e.conflict), episodes[0])
-    logs = {short_name(p): load_log(log_path(out, p, shown.id, 0)) for p in policies}
-    ended = [float(log.time[-1]) for log in logs.values() if log.status == "success"]
-    duration = max(ended or [float(log.time[-1]) for log in logs.values()])
-    times = [round(duration * f, 1) for f in (0.0, 0.25, 0.5, 0.75, 1.0)]
-    plot_timelapse(logs, scene, times, made[2])
-    for policy, log in zip(policies, logs.values()):
-        path = figures / f"{log_path(out, policy, shown.id, 0).parent.name}_{shown.id}.gif"
-        render_log(log, scene, path, stride=max(1, len(log.time) // 300))
-        made.append(path)
-    return made

@@ -75,6 +75,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     _add_smedirl_options(p, d)
     p.add_argument("--resume", action="store_true", help="continue the checkpoint in --out")
     p.add_argument("--no-progress", action="store_true", help="hide the progress bar")
+    p.add_argument("--threads", type=int, default=1,
+                   help="torch threads (default 1: two threads on shared cores can be 10x slower)")
     p.set_defaults(func=run)
 
 
@@ -96,11 +98,12 @@ def _add_smedirl_options(p: argparse.ArgumentParser, d: TrainConfig) -> None:
     p.add_argument("--sigma-c", type=float, help=f"range kernel, reward units, default {d.sigma_c}")
 
 
-def build_config(args: argparse.Namespace) -> TrainConfig:
+def build_config(args: argparse.Namespace, in_channels: int) -> TrainConfig:
     """The TrainConfig the arguments ask for (given options over defaults, or over the
-    checkpoint's settings with --resume)."""
+    checkpoint's settings with --resume); the net reads the dataset's `in_channels`."""
     given = {f: getattr(args, a) for a, f in _TRAIN_OPTIONS.items() if getattr(args, a) is not None}
     net = {f: getattr(args, a) for a, f in _NET_OPTIONS.items() if getattr(args, a) is not None}
+    net["in_channels"] = in_channels
     if args.resume:
         base = resume_config(args.out)
     else:
@@ -140,8 +143,9 @@ def plot_curves(history: list[dict], path: Path) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Train, writing the checkpoint, metrics.csv and curves.png into --out."""
+    torch.set_num_threads(args.threads)
     dataset = read_dataset(args.data)
-    config = build_config(args)
+    config = build_config(args, dataset.samples.features.shape[1])
     if config.device.startswith("cuda") and not torch.cuda.is_available():
         raise InputError(None, "--device", f"{config.device} asked for but CUDA is not available")
     trainer = Trainer(dataset, config, args.out, resume=args.resume, progress=not args.no_progress)

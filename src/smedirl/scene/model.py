@@ -11,7 +11,6 @@ from dataclasses import dataclass, field
 from functools import cached_property
 
 import numpy as np
-from matplotlib.path import Path as MplPath
 from scipy import ndimage
 
 from smedirl.scene.grid import Grid
@@ -44,6 +43,16 @@ class Obstacle:
         if signed_area(v) < 0:
             v = v[::-1].copy()
         return cls(name, kind, tuple(color), v)
+
+
+def points_in_polygon(points: np.ndarray, vertices: np.ndarray) -> np.ndarray:
+    """[N] bool: which points [N, 2] lie inside the polygon [V, 2] (even-odd rule, vectorised)."""
+    x, y = points[:, 0:1], points[:, 1:2]
+    a, b = vertices, np.roll(vertices, -1, axis=0)
+    crosses = (a[:, 1] > y) != (b[:, 1] > y)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        x_at = a[:, 0] + (y - a[:, 1]) * (b[:, 0] - a[:, 0]) / (b[:, 1] - a[:, 1])
+    return np.count_nonzero(crosses & (x < x_at), axis=1) % 2 == 1
 
 
 def signed_area(vertices: np.ndarray) -> float:
@@ -112,8 +121,7 @@ class Scene:
         occ = np.zeros(grid.shape, dtype=bool)
         centers = grid.cell_centers().reshape(-1, 2)
         for obstacle in self.obstacles:
-            inside = MplPath(obstacle.vertices).contains_points(centers)
-            occ |= inside.reshape(grid.shape)
+            occ |= points_in_polygon(centers, obstacle.vertices).reshape(grid.shape)
         return occ
 
     @cached_property
@@ -160,8 +168,7 @@ class Scene:
             return img
         centers = self.grid.cell_centers().reshape(-1, 2)
         for obstacle in self.obstacles:
-            inside = MplPath(obstacle.vertices).contains_points(centers).reshape(self.grid.shape)
-            img[inside] = obstacle.color
+            img[points_in_polygon(centers, obstacle.vertices).reshape(self.grid.shape)] = obstacle.color
         return img
 
     @cached_property

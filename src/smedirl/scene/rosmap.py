@@ -13,13 +13,12 @@ from pathlib import Path
 
 import contourpy
 import numpy as np
-from matplotlib.path import Path as MplPath
 from PIL import Image, UnidentifiedImageError
 
 from smedirl.errors import InputError
 from smedirl.fields import Fields, read_yaml
 from smedirl.scene.grid import Grid
-from smedirl.scene.model import Obstacle, signed_area
+from smedirl.scene.model import Obstacle, points_in_polygon, signed_area
 
 WALL_COLOR = (0.3, 0.3, 0.3)
 #: Relative mismatch tolerated between the RGB image's aspect ratio and the map's.
@@ -103,7 +102,7 @@ def _occupied_on_left(loop: np.ndarray, padded: np.ndarray) -> bool:
         a, b = (int(np.floor(x)), int(round(y))), (int(np.ceil(x)), int(round(y)))
     else:  # halfway along a column: the cells below and above it
         a, b = (int(round(x)), int(np.floor(y))), (int(round(x)), int(np.ceil(y)))
-    inside = a if MplPath(loop).contains_point(a) else b
+    inside = a if points_in_polygon(np.array([a], dtype=float), loop)[0] else b
     interior_occupied = padded[inside[1], inside[0]] > 0.5
     counter_clockwise = signed_area(loop) > 0
     return interior_occupied == counter_clockwise

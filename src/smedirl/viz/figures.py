@@ -1,4 +1,5 @@
-"""The paper's result figures, from evaluation metrics: success per episode, conflict times."""
+"""The paper's result figures from an evaluation folder: success per episode, conflict times,
+a time-lapse of one conflict episode for every policy, and one animation per policy."""
 
 from __future__ import annotations
 
@@ -8,7 +9,10 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from smedirl.evaluation import log_path, policy_label, safe_name
 from smedirl.metrics import EpisodeMetrics
+from smedirl.sim import load_log
+from smedirl.viz.animate import plot_timelapse, render_log
 
 
 def _figure(width: float, height: float) -> Figure:
@@ -19,12 +23,6 @@ def _figure(width: float, height: float) -> Figure:
 
 def _policies(metrics: list[EpisodeMetrics]) -> list[str]:
     return list(dict.fromkeys(m.policy for m in metrics))
-
-
-def short_name(policy: str) -> str:
-    """A policy spec shortened for legends (irl:runs/smedirl_s0 -> irl:smedirl_s0)."""
-    name, _, arg = policy.partition(":")
-    return f"{name}:{Path(arg).name}" if arg else name
 
 
 def plot_success_per_episode(metrics: list[EpisodeMetrics], out: Path) -> None:
@@ -38,7 +36,7 @@ def plot_success_per_episode(metrics: list[EpisodeMetrics], out: Path) -> None:
         rates = [np.mean([m.success for m in metrics if m.policy == policy and m.episode == e] or [0])
                  for e in episodes]
         ax.bar(np.arange(len(episodes)) + (k - (len(policies) - 1) / 2) * width, rates, width,
-               label=short_name(policy))
+               label=policy_label(policy))
     ax.set_xticks(np.arange(len(episodes)), episodes, rotation=45, ha="right", fontsize=8)
     ax.set_ylabel("success rate")
     ax.set_ylim(0, 1.05)
@@ -60,9 +58,31 @@ def plot_conflict_times(metrics: list[EpisodeMetrics], conflicts: set[str], time
                       for m in metrics if m.policy == policy and m.episode in conflicts]
             data.append(values or [np.nan])
         ax.boxplot(data, showfliers=True)
-        ax.set_xticks(np.arange(1, len(policies) + 1), [short_name(p) for p in policies],
+        ax.set_xticks(np.arange(1, len(policies) + 1), [policy_label(p) for p in policies],
                       rotation=30, ha="right", fontsize=7)
         ax.set_ylabel(label)
         ax.set_title(f"{label.split(' (')[0]} on conflict episodes", fontsize=9)
     fig.tight_layout()
     fig.savefig(out, dpi=130)
+
+
+def draw_evaluation_figures(out: Path, scene, episodes, policies, metrics, timeout: float) -> list[Path]:
+    """The evaluation figures into out/figures; returns their paths."""
+    figures = out / "figures"
+    figures.mkdir(exist_ok=True)
+    made = [figures / "success_per_episode.png", figures / "conflict_times.png",
+            figures / "timelapse.png"]
+    plot_success_per_episode(metrics, made[0])
+    conflicts = {e.id for e in episodes if e.conflict}
+    plot_conflict_times(metrics, conflicts, timeout, made[1])
+    shown = next((e for e in episodes if e.conflict), episodes[0])
+    logs = {policy_label(p): load_log(log_path(out, p, shown.id, 0)) for p in policies}
+    ended = [float(log.time[-1]) for log in logs.values() if log.status == "success"]
+    duration = max(ended or [float(log.time[-1]) for log in logs.values()])
+    times = [round(duration * f, 1) for f in (0.0, 0.25, 0.5, 0.75, 1.0)]
+    plot_timelapse(logs, scene, times, made[2])
+    for policy, log in zip(policies, logs.values()):
+        path = figures / f"{safe_name(policy_label(policy))}_{safe_name(shown.id)}.gif"
+        render_log(log, scene, path, stride=max(1, len(log.time) // 300))
+        made.append(path)
+    return made

@@ -1,0 +1,173 @@
+"""The whole experiment as library functions: demos -> dataset -> training -> selection -> test.
+
+`run_study` is what `smedirl reproduce` calls. Learned methods are trained with several seeds
+(the spread is reported, never only the best). Each seed's checkpoint is selected on the `val`
+episodes, never on `test`: the candidates are the final epoch and the epoch with the best stay
+accuracy on held-out demo frames; the one with the higher closed-loop success on `val` wins
+(ties: the better stay accuracy). Only then is the `test` suite run, once.
+"""
+
+from __future__ import annotations
+
+import csv
+import multiprocessing
+import os
+import shutil
+import time
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Callable
+
+from smedirl.dataset import DatasetOptions, build_dataset
+from smedirl.demos import random_episodes, record_demos, write_manifest
+from smedirl.episodes import load_suite
+from smedirl.evaluation import evaluate
+from smedirl.metrics import EpisodeMetrics
+from smedirl.scene import Scene, load_scene
+from smedirl.sim import SimConfig
+
+BASELINES = ("orca", "orca-backoff", "expert")
+
+
+@dataclass(frozen=True)
+class StudyConfig:
+    """Every choice of the study; the defaults are `smedirl reproduce`'s."""
+
+    seed: int = 0
+    demos: int = 15  # expert demonstrations (the paper's 15)
+    demo_episodes: str = "train"  # suite the demos come from, or "random"
+    features: str = "paper"
+    methods: tuple[str, ...] = ("medirl", "s-medirl")
+    train_seeds: tuple[int, ...] = (0, 1, 2)
+    epochs: int = 8
+    stop_threshold: float = 1.0  # s; the expert's waits last 1-2 s, the paper's 3 s finds none
+    episodes: str = "test"
+    runs: int = 5
+    val_episodes: str = "val"
+    val_runs: int = 1
+    baselines: tuple[str, ...] = BASELINES
+    workers: int | None = None
+    extra_train: dict = field(default_factory=dict)  # TrainConfig overrides for every run
+
+
+def model_name(method: str, seed: int) -> str:
+    """Folder (and policy) name of a trained model, e.g. "s-medirl_s0"."""
+    return f"{method}_s{seed}"
+
+
+def _train_job(job: tuple[str, str, dict]) -> str:
+    """Train one run in a worker process (one torch thread); returns the run folder."""
+    import torch
+
+    from smedirl.irl.data import read_dataset
+    from smedirl.irl.trainer import TrainConfig, Trainer
+
+    torch.set_num_threads(1)
+    data, run_dir, overrides = job
+    dataset = read_dataset(data)
+    config = TrainConfig.from_dict(overrides | {"net": overrides.get("net", {}) |
+                                                {"in_channels": dataset.samples.features.shape[1]}})
+    Trainer(dataset, config, run_dir, progress=False).fit()
+    return run_dir
+
+
+def _pool_map(func, jobs: list, workers: int | None) -> list:
+    workers = min(len(jobs), workers or os.cpu_count() or 1)
+    if workers <= 1:
+        return [func(j) for j in jobs]
+    with multiprocessing.get_context("forkserver").Pool(workers) as pool:
+        return pool.map(func, jobs, chunksize=1)
+
+
+def train_models(data: Path, runs_dir: Path, cfg: StudyConfig) -> dict[str, Path]:
+    """Train every (method, seed) in parallel worker processes; returns name -> run folder."""
+    jobs, names = [], []
+    for method in cfg.methods:
+        for seed in cfg.train_seeds:
+            overrides = {"method": method, "seed": seed, "epochs": cfg.epochs,
+                         "stop_threshold": cfg.stop_threshold, **cfg.extra_train}
+            names.append(model_name(method, seed))
+            jobs.append((str(data), str(runs_dir / names[-1]), overrides))
+    done = _pool_map(_train_job, jobs, cfg.workers)
+    return dict(zip(names, map(Path, done)))
+
+
+def _candidates(run: Path) -> list[Path]:
+    rows = list(csv.DictReader(open(run / "metrics.csv")))
+    best = max(rows, key=lambda r: (float(r["val_stay_accuracy"]), int(r["epoch"])))
+    final = rows[-1]
+    epochs = dict.fromkeys([int(final["epoch"]), int(best["epoch"])])
+    return [run / "epochs" / f"epoch_{e:03d}" for e in epochs]
+
+
+def _stay_accuracy(checkpoint: Path) -> float:
+    epoch = int(checkpoint.name.split("_")[-1])
+    rows = list(csv.DictReader(open(checkpoint.parent.parent / "metrics.csv")))
+    return float(rows[epoch - 1]["val_stay_accuracy"])
+
+
+def select_models(scene: Scene, runs: dict[str, Path], models_dir: Path, out: Path,
+                  cfg: StudyConfig) -> tuple[dict[str, Path], list[dict]]:
+    """Pick each run's checkpoint on `val` (see the module docstring); copy it to models_dir."""
+    val = load_suite(cfg.val_episodes, scene)
+    staged: dict[str, Path] = {}
+    for name, run in runs.items():
+        for ckpt in _candidates(run):
+            tmp = models_dir / ".candidates" / f"{name}@{ckpt.name}"
+            shutil.copytree(ckpt, tmp)
+            staged[f"irl:{tmp}"] = ckpt
+    metrics = evaluate(scene, val, list(staged), cfg.val_runs, cfg.seed, out, SimConfig(),
+                       cfg.workers, progress=True)
+    table, chosen = [], {}
+    for name in runs:
+        rows = []
+        for spec, ckpt in staged.items():
+            if Path(spec[4:]).name.split("@")[0] != name:
+                continue
+            policy = f"irl:{Path(spec[4:]).name}"
+            success = sum(m.success for m in metrics if m.policy == policy) / max(
+                1, sum(m.policy == policy for m in metrics))
+            rows.append({"model": name, "checkpoint": ckpt.name, "val_success": success,
+                         "val_stay_accuracy": _stay_accuracy(ckpt), "spec": spec})
+        best = max(rows, key=lambda r: (r["val_success"], r["val_stay_accuracy"]))
+        best["selected"] = True
+        shutil.copytree(Path(best["spec"][4:]), models_dir / name)
+        chosen[name] = models_dir / name
+        table += rows
+    shutil.rmtree(models_dir / ".candidates")
+    return chosen, table
+
+
+def run_study(out: Path, cfg: StudyConfig = StudyConfig(),
+              say: Callable[[str], None] = print) -> dict:
+    """Run every stage into `out`; returns {"timings", "selection", "metrics", "models"}."""
+    timings: dict[str, float] = {}
+
+    def stage(name: str, t0: float) -> None:
+        timings[name] = time.perf_counter() - t0
+        say(f"[reproduce] {name}: {timings[name]:.1f} s")
+
+    scene = load_scene("doorway")
+    t0 = time.perf_counter()
+    demo_eps = (random_episodes(scene, cfg.demos, cfg.seed) if cfg.demo_episodes == "random"
+                else load_suite(cfg.demo_episodes, scene))
+    (out / "demos").mkdir(parents=True)
+    write_manifest(out / "demos", scene, record_demos(scene, demo_eps, cfg.demos, cfg.seed, out / "demos"))
+    stage("expert demonstrations", t0)
+    t0 = time.perf_counter()
+    build_dataset(out / "demos", out / "data", DatasetOptions(features=cfg.features))
+    stage("dataset", t0)
+    t0 = time.perf_counter()
+    runs = train_models(out / "data", out / "runs", cfg)
+    stage(f"training ({len(runs)} runs)", t0)
+    t0 = time.perf_counter()
+    models, selection = select_models(scene, runs, out / "models", out / "selection", cfg)
+    stage("checkpoint selection on val", t0)
+    t0 = time.perf_counter()
+    policies = list(cfg.baselines) + [f"irl:{p}" for p in models.values()]
+    metrics: list[EpisodeMetrics] = evaluate(scene, load_suite(cfg.episodes, scene), policies,
+                                             cfg.runs, cfg.seed, out / "evaluation", SimConfig(),
+                                             cfg.workers)
+    stage(f"evaluation on {cfg.episodes}", t0)
+    return {"timings": timings, "selection": selection, "metrics": metrics, "models": models,
+            "policies": policies, "scene": scene}

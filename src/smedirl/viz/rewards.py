@@ -1,0 +1,121 @@
+"""Reward maps of one dataset frame under one or two models (the paper's smoothing figure).
+
+Panels: the frame's context (the top-down R, G, B channels when the dataset names them, else
+the free mask; the human's and robot's past trajectories when named), then each model's reward
+over the free cells on one shared colour scale (walls grey), its number of strict local maxima
+and total variation (`smedirl.irl.smoothing`) in the title. Every panel shows the frame's
+demonstrated target (solid), its other weighted targets (thin) and, on the rewards, the most
+likely path under that reward (dashed). matplotlib's Figure and Agg canvas only, never pyplot.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from smedirl.errors import InputError
+from smedirl.irl.checkpoint import load_checkpoint
+from smedirl.irl.data import Samples
+from smedirl.irl.inference import predict_reward
+from smedirl.irl.net import fuse_for_inference
+from smedirl.irl.paths import most_likely_path
+from smedirl.irl.smoothing import count_local_maxima, total_variation
+
+#: Lower-case channel names taken for the red, green and blue of the top-down image.
+_RGB_NAMES = ({"r", "red", "rgb_r", "image_r"}, {"g", "green", "rgb_g", "image_g"},
+              {"b", "blue", "rgb_b", "image_b"})
+
+
+def _label(run: Path, config: dict) -> str:
+    pieces = config.get("pieces", {})
+    on = [name for name, used in pieces.items() if used]
+    return f"{run.name}: {config.get('method', '?')}" + (f" ({', '.join(on)})" if on else "")
+
+
+def _context(ax, frame: Samples, channels: tuple[str, ...]) -> None:
+    """The top-down image, or the free mask, with the past trajectories named in `channels`."""
+    lower = [c.lower() for c in channels]
+    rgb = [next((i for i, c in enumerate(lower) if c in names), None) for names in _RGB_NAMES]
+    if None in rgb:
+        ax.imshow(frame.free[0].numpy(), cmap="gray", vmin=0, vmax=1.6)
+        ax.set_title("free cells")
+    else:
+        image = frame.features[0, rgb].permute(1, 2, 0).numpy()
+        span = image.max(axis=(0, 1)) - image.min(axis=(0, 1))
+        ax.imshow((image - image.min(axis=(0, 1))) / np.where(span > 0, span, 1))
+        ax.set_title("top-down image")
+    for who, colour in (("human", "tab:red"), ("robot", "tab:blue")):
+        i = next((i for i, c in enumerate(lower)
+                  if who in c and any(k in c for k in ("past", "recent", "traj"))), None)
+        if i is not None:
+            rows, cols = np.nonzero(frame.features[0, i].numpy() > 0)
+            ax.plot(cols, rows, "s", ms=2, color=colour, alpha=0.6, label=f"{who} past")
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(loc="lower left", fontsize=6)
+
+
+def _paths(ax, frame: Samples, plan: torch.Tensor | None) -> None:
+    """Target 0 (solid, start dot), the other weighted targets (thin), the plan (dashed)."""
+    for k in range(1, frame.paths.shape[1]):
+        if frame.path_weight[0, k] > 0:
+            ax.plot(frame.paths[0, k, :, 1], frame.paths[0, k, :, 0], "-", color="w", lw=0.7, alpha=0.6)
+    demo = frame.paths[0, 0]
+    ax.plot(demo[:, 1], demo[:, 0], "-", color="tab:orange", lw=2, label="demonstration")
+    ax.plot(demo[0, 1], demo[0, 0], "o", color="tab:orange", ms=5)
+    if plan is not None:
+        ax.plot(plan[:, 1], plan[:, 0], "--", color="k", lw=1.2, label="most likely path")
+
+
+def reward_figure(frame: Samples, channels: tuple[str, ...], rewards: list[tuple[str, torch.Tensor]]):
+    """A Figure: the context of `frame` (a one-frame Samples), then one panel per
+    (label, reward [H, W]) on a shared colour scale over the free cells."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    free = frame.free[0]
+    values = torch.stack([r for _, r in rewards])
+    vmin, vmax = values[:, free].min().item(), values[:, free].max().item()
+    fig = Figure(figsize=(3.6 * (1 + len(rewards)) + 0.8, 3.8), layout="constrained")
+    FigureCanvasAgg(fig)
+    axes = fig.subplots(1, 1 + len(rewards), squeeze=False)[0]
+    _context(axes[0], frame, channels)
+    _paths(axes[0], frame, None)
+    for ax, (label, reward) in zip(axes[1:], rewards):
+        ax.set_facecolor("0.55")  # walls show through the mask
+        image = ax.imshow(np.ma.masked_array(reward.numpy(), ~free.numpy()), cmap="viridis",
+                          vmin=vmin, vmax=vmax)
+        plan = most_likely_path(reward[None], free[None], frame.paths[0, 0, 0][None], frame.horizon)[0]
+        _paths(ax, frame, plan)
+        maxima = count_local_maxima(reward[None], free[None]).item()
+        tv = total_variation(reward[None], free[None]).item()
+        ax.set_title(f"{label}\nlocal maxima {maxima}, total variation {tv:.3f}", fontsize=8)
+    axes[-1].legend(loc="lower left", fontsize=6)
+    fig.colorbar(image, ax=list(axes[1:]), shrink=0.8, label="reward")
+    for ax in axes:
+        ax.set_xticks([]), ax.set_yticks([])
+    return fig
+
+
+def plot_reward_maps(dataset, index: int, runs: list[Path], out: Path) -> None:
+    """Predict frame `index` of `dataset` with each run's checkpoint (one or two) and draw it."""
+    if len(runs) > 2:
+        raise InputError(None, "--checkpoint", f"at most two, got {len(runs)}")
+    n = len(dataset.samples)
+    if not 0 <= index < n:
+        raise InputError(None, "--index", f"must be in [0, {n}), got {index}")
+    frame = dataset.samples.select(torch.tensor([index]))
+    rewards = []
+    for run in runs:
+        ckpt = load_checkpoint(run)
+        if ckpt.net.config.in_channels != frame.features.shape[1]:
+            raise InputError(run / "config.json", "net.in_channels", f"{ckpt.net.config.in_channels} "
+                             f"but {dataset.path} has {frame.features.shape[1]} channels")
+        reward = predict_reward(fuse_for_inference(ckpt.net), frame.features)[0]
+        rewards.append((_label(run, ckpt.config), reward))
+    fig = reward_figure(frame, dataset.meta.channels, rewards)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_name(f".{out.name}.tmp.png")
+    fig.savefig(tmp, dpi=110)
+    tmp.replace(out)
