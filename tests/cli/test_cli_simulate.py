@@ -71,11 +71,10 @@ def test_episodes_command_draws_a_valid_suite(tmp_path):
     assert len(eps) == 4 and sum(e.conflict for e in eps) == 3
 
 
-def test_reproduce_smoke(tmp_path, small_suite):
-    out = tmp_path / "rep"
-    assert main(["reproduce", "--out", str(out), "--runs", "1", "--episodes", str(small_suite),
-                 "--workers", "1"]) == 0
-    report = (out / "report.md").read_text()
-    assert "| orca-backoff |" in report and "Stage timings" in report
-    assert len(list((out / "figures").glob("*.gif"))) == 2
-    json.loads((out / "evaluation" / "summary.json").read_text())
+def test_evaluate_draws_the_figures(tmp_path, small_suite):
+    out = tmp_path / "ev"
+    assert main(["evaluate", "--episodes", str(small_suite), "--policy", "orca", "--policy",
+                 "orca-backoff", "--runs", "1", "--workers", "1", "--out", str(out)]) == 0
+    names = {p.name for p in (out / "figures").iterdir()}
+    assert {"success_per_episode.png", "conflict_times.png", "timelapse.png"} <= names
+    assert sum(n.endswith(".gif") for n in names) == 2

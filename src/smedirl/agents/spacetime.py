@@ -9,7 +9,7 @@ from a cell to any cell within `reach` (max speed * period), staying included. C
 
 with move_cost = distance_weight * |off| + motion_weight * [off != 0] (a little distance, a
 small price on moving, so that waiting is a clean stop), C_k the occupancy cost of layer k
-(`personal_cost`) and only free cells as destinations. The static cost-to-go (`cost_to_go`)
+(`PersonalSpace.cost`) and only free cells as destinations. The static cost-to-go (`cost_to_go`)
 is the fixed point of the same backup with C = 0: the time to the goal along the grid's
 shortest path, the natural terminal value. A move checks only its destination: obstacles must
 be at least as thick as the longest move, which inflated ones are (2 radii = 0.6 m > 0.26 m).

@@ -136,21 +136,28 @@ class Simulation:
                            now[4:6].copy(), now[6:8].copy(), s[:, 0:2], s[:, 4:6], extra)
 
     def advance(self, waypoint: tuple[float, float]) -> None:
-        """Run one policy period with the robot heading for `waypoint` (or until the end)."""
-        for _ in range(self.config.policy_every):
+        """Run one policy period with the robot heading for `waypoint` (or until the end).
+
+        The robot's preferred velocity is set once, at the start of the period: towards the
+        waypoint at the speed that reaches it by the period's end, capped at the max speed.
+        """
+        c = self.config
+        row = self.states[self.step_index]
+        wx, wy = float(waypoint[0]), float(waypoint[1])
+        dx, dy = wx - row[0], wy - row[1]
+        d = math.hypot(dx, dy)
+        s = min(c.robot_max_speed, d / c.policy_period) / d if d > 1e-9 else 0.0
+        for _ in range(c.policy_every):
             if self.done:
                 return
-            self._step(float(waypoint[0]), float(waypoint[1]))
+            self._step(dx * s, dy * s, wx, wy)
 
-    def _step(self, wx: float, wy: float) -> None:
+    def _step(self, vx: float, vy: float, wx: float, wy: float) -> None:
         c, ep, w = self.config, self.episode, self.world
         prev = self.states[self.step_index]
         rx, ry, hx, hy = prev[0], prev[1], prev[4], prev[5]
         if self.robot >= 0:
-            dx, dy = wx - rx, wy - ry
-            d = math.hypot(dx, dy)
-            s = min(c.robot_max_speed, d / c.policy_period) / d if d > 1e-9 else 0.0
-            w.set_pref_velocity(self.robot, dx * s, dy * s)
+            w.set_pref_velocity(self.robot, vx, vy)
         walking = self.time >= ep.human_delay - 1e-9
         px, py = human_preferred_velocity(self.human_field, hx, hy, ep.human_speed, c.dt) \
             if walking else (0.0, 0.0)

@@ -1,0 +1,42 @@
+"""`smedirl reproduce` end to end on a tiny budget: every output exists and parses."""
+
+import csv
+import json
+
+import pytest
+
+from smedirl.cli import main
+from smedirl.episodes import load_suite, write_suite
+from smedirl.irl.data import read_dataset
+from smedirl.irl.checkpoint import load_checkpoint
+from smedirl.scene import load_scene
+from smedirl.sim import load_log
+
+
+@pytest.mark.slow
+def test_reproduce_tiny(tmp_path):
+    scene = load_scene("doorway")
+    val = load_suite("val", scene)
+    suite = tmp_path / "two.yaml"
+    write_suite(suite, scene, [next(e for e in val if e.conflict), next(e for e in val if not e.conflict)])
+    out = tmp_path / "rep"
+    assert main(["reproduce", "--out", str(out), "--demos", "2", "--epochs", "1", "--train-seeds", "1",
+                 "--runs", "1", "--episodes", str(suite), "--val-episodes", str(suite)]) == 0
+    report = (out / "report.md").read_text()
+    for needle in ("Learned methods", "| s-medirl | 1 |", "| irl:medirl_s0 |", "| orca-backoff |",
+                   "Checkpoint selection on val", "Stage timings"):
+        assert needle in report
+    study = json.loads((out / "study.json").read_text())
+    assert set(study["timings"]) >= {"expert demonstrations", "dataset", "figures"}
+    assert len(read_dataset(out / "data").samples) > 10
+    for model in ("medirl_s0", "s-medirl_s0"):
+        assert load_checkpoint(out / "models" / model).epoch == 1
+    rows = list(csv.DictReader(open(out / "evaluation" / "metrics.csv")))
+    assert len(rows) == 2 * 5 and {r["policy"] for r in rows} >= {"expert", "irl:s-medirl_s0"}
+    assert json.loads((out / "evaluation" / "summary.json").read_text())["expert"]["runs"] == 2
+    for log in (out / "evaluation" / "logs").rglob("*.npz"):
+        load_log(log)
+    figures = {p.name for p in (out / "evaluation" / "figures").iterdir()}
+    assert {"success_per_episode.png", "conflict_times.png", "timelapse.png", "reward_maps.png"} <= figures
+    assert sum(n.endswith(".gif") for n in figures) == 5
+    assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]
