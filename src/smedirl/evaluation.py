@@ -64,7 +64,8 @@ def policy_label(spec: str) -> str:
     """A policy spec as tables and folders name it: a run folder shortened to its name
     ("irl:out/models/s-medirl_s0" -> "irl:s-medirl_s0"), the same as the policy's `name`."""
     name, _, arg = spec.partition(":")
-    return f"{name}:{Path(arg).name}" if arg else name
+    path, _, query = arg.partition("?")
+    return f"{name}:{Path(path).name}" + (f"?{query}" if query else "") if arg else name
 
 
 def log_path(out: Path, policy: str, episode_id: str, run: int) -> Path:

@@ -59,18 +59,24 @@ class IRLPolicy:
     privileged = False
 
     def __init__(self, model: RewardModel, name: str = "irl", sample: bool = False,
-                 waypoint_step: int = 3, goal_radius: float = 0.4):
+                 waypoint_step: int = 3, goal_radius: float = 0.4, horizon: int | None = None):
         self.name = name
         self.model = model
+        self.horizon = horizon or model.horizon  # planning horizon; the training one by default
         self.sample = sample
         self.waypoint_step = waypoint_step
         self.goal_radius = goal_radius
         self.plan: np.ndarray | None = None  # the last plan's cells [T + 1, 2], for inspection
 
     @classmethod
-    def from_run(cls, run_dir: str | Path, sample: bool = False) -> "IRLPolicy":
+    def from_run(cls, run_dir: str | Path, sample: bool = False, horizon: int | None = None,
+                 step: int | None = None) -> "IRLPolicy":
         """The policy of a trained run folder (`smedirl train --out RUN`)."""
-        return cls(load_model(run_dir), f"irl{'-sample' if sample else ''}:{Path(run_dir).name}", sample)
+        name = f"irl{'-sample' if sample else ''}:{Path(run_dir).name}"
+        options = [f"{k}={v}" for k, v in (("horizon", horizon), ("step", step)) if v is not None]
+        if options:
+            name += "?" + "&".join(options)
+        return cls(load_model(run_dir), name, sample, waypoint_step=step or 3, horizon=horizon)
 
     def reset(self, task: Task) -> None:
         """Precompute the window's free mask and the fallback path; seed the sampler."""
@@ -110,7 +116,7 @@ class IRLPolicy:
         start = torch.from_numpy(cell)[None]
         with torch.inference_mode():
             if self.sample:
-                path = sample_path(soft_policy(reward, self.free, m.horizon), start, self.generator)
+                path = sample_path(soft_policy(reward, self.free, self.horizon), start, self.generator)
             else:
-                path = most_likely_path(reward, self.free, start, m.horizon)
+                path = most_likely_path(reward, self.free, start, self.horizon)
         return path[0].numpy()

@@ -9,12 +9,20 @@ from smedirl.errors import InputError
 from smedirl.agents.baselines import OrcaBackoffPolicy, OrcaPolicy
 from smedirl.agents.expert import ExpertPolicy
 
-def _irl(run_dir: str, sample: bool) -> Policy:
+def _irl(arg: str, sample: bool) -> Policy:
+    """irl:RUN or irl:RUN?horizon=H&step=K (planning horizon, waypoint step along the plan)."""
+    run_dir, _, query = arg.partition("?")
     if not run_dir:
         raise InputError(None, "policy", "irl needs a run folder: irl:RUN")
+    options = {}
+    for item in filter(None, query.split("&")):
+        key, _, value = item.partition("=")
+        if key not in ("horizon", "step") or not value.isdigit() or int(value) < 1:
+            raise InputError(None, "policy", f"bad option {item!r} in irl:{arg} (horizon=H, step=K)")
+        options[key] = int(value)
     from smedirl.agents.irl import IRLPolicy  # torch only when a learned policy is asked for
 
-    return IRLPolicy.from_run(run_dir, sample=sample)
+    return IRLPolicy.from_run(run_dir, sample=sample, **options)
 
 
 #: name -> factory taking the text after "name:" (empty when absent)
