@@ -13,6 +13,7 @@ Imported demonstrations come from a CSV with a header and the columns
 from __future__ import annotations
 
 import csv
+import dataclasses
 import json
 import math
 from dataclasses import dataclass
@@ -173,12 +174,16 @@ def _log_from_positions(path, scene, episode, time, robot, human, dt) -> Traject
         "success" if rt is not None and ht is not None else "timeout")
     meta = {"episode": episode.to_dict(), "seed": 0, "run": 0,
             "scene": {"name": scene.name, "source": scene.source}, "policy": f"import:{Path(path).name}",
-            "human_model": "recorded", "config": config.__dict__ | {"dt": dt},
+            "human_model": "recorded", "config": dataclasses.asdict(config) | {"dt": dt},
             "radii": {"robot": scene.robot_radius, "human": scene.human_radius},
             "outcome": {"status": status, "steps": len(time) - 1, "duration": float(time[-1])},
             "robot_goal_time": rt, "human_goal_time": ht,
-            "human_solo_time": human_solo_time(scene, episode, config)}
+            "human_solo_time": _finite_or_none(human_solo_time(scene, episode, config))}
     start_heading = lambda a, b: math.atan2(b[1] - a[1], b[0] - a[0])  # noqa: E731
     return TrajectoryLog(time, robot, rv, headings(rv, start_heading(episode.robot_start, episode.robot_goal)),
                          human, hv, headings(hv, start_heading(episode.human_start, episode.human_goal)),
                          np.vstack([robot[1:], robot[-1:]]), meta)
+
+
+def _finite_or_none(x: float) -> float | None:
+    return float(x) if math.isfinite(x) else None

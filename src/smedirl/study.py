@@ -21,7 +21,7 @@ from typing import Callable
 from smedirl.dataset import DatasetOptions, build_dataset
 from smedirl.demos import random_episodes, record_demos, write_manifest
 from smedirl.episodes import load_suite
-from smedirl.evaluation import evaluate
+from smedirl.evaluation import evaluate, policy_label
 from smedirl.metrics import EpisodeMetrics
 from smedirl.scene import Scene, load_scene
 from smedirl.sim import SimConfig
@@ -45,6 +45,7 @@ class StudyConfig:
     runs: int = 5
     val_episodes: str = "val"
     val_runs: int = 1
+    plan_horizon: int = 20  # planning steps at deployment (training windows are 10); tuned on val
     baselines: tuple[str, ...] = BASELINES
     workers: int | None = None
     extra_train: dict = field(default_factory=dict)  # TrainConfig overrides for every run
@@ -53,6 +54,11 @@ class StudyConfig:
 def model_name(method: str, seed: int) -> str:
     """Folder (and policy) name of a trained model, e.g. "s-medirl_s0"."""
     return f"{method}_s{seed}"
+
+
+def irl_spec(model: Path, cfg: StudyConfig) -> str:
+    """The policy spec of a selected model, deployed with the study's planning horizon."""
+    return f"irl:{model}?horizon={cfg.plan_horizon}"
 
 
 def _train_job(job: tuple[str, str, dict]) -> str:
@@ -115,23 +121,24 @@ def select_models(scene: Scene, runs: dict[str, Path], models_dir: Path, out: Pa
         for ckpt in _candidates(run):
             tmp = models_dir / ".candidates" / f"{name}@{ckpt.name}"
             shutil.copytree(ckpt, tmp)
-            staged[f"irl:{tmp}"] = ckpt
+            staged[f"irl:{tmp}?horizon={cfg.plan_horizon}"] = ckpt
     metrics = evaluate(scene, val, list(staged), cfg.val_runs, cfg.seed, out, SimConfig(),
                        cfg.workers, progress=True)
     table, chosen = [], {}
     for name in runs:
         rows = []
         for spec, ckpt in staged.items():
-            if Path(spec[4:]).name.split("@")[0] != name:
+            folder = Path(spec[4:].partition("?")[0])
+            if folder.name.split("@")[0] != name:
                 continue
-            policy = f"irl:{Path(spec[4:]).name}"
+            policy = policy_label(spec)
             success = sum(m.success for m in metrics if m.policy == policy) / max(
                 1, sum(m.policy == policy for m in metrics))
             rows.append({"model": name, "checkpoint": ckpt.name, "val_success": success,
                          "val_stay_accuracy": _stay_accuracy(ckpt), "spec": spec})
         best = max(rows, key=lambda r: (r["val_success"], r["val_stay_accuracy"]))
         best["selected"] = True
-        shutil.copytree(Path(best["spec"][4:]), models_dir / name)
+        shutil.copytree(Path(best["spec"][4:].partition("?")[0]), models_dir / name)
         chosen[name] = models_dir / name
         table += rows
     shutil.rmtree(models_dir / ".candidates")
@@ -164,7 +171,7 @@ def run_study(out: Path, cfg: StudyConfig = StudyConfig(),
     models, selection = select_models(scene, runs, out / "models", out / "selection", cfg)
     stage("checkpoint selection on val", t0)
     t0 = time.perf_counter()
-    policies = list(cfg.baselines) + [f"irl:{p}" for p in models.values()]
+    policies = list(cfg.baselines) + [irl_spec(p, cfg) for p in models.values()]
     metrics: list[EpisodeMetrics] = evaluate(scene, load_suite(cfg.episodes, scene), policies,
                                              cfg.runs, cfg.seed, out / "evaluation", SimConfig(),
                                              cfg.workers)

@@ -23,7 +23,7 @@ def test_reproduce_tiny(tmp_path):
     assert main(["reproduce", "--out", str(out), "--demos", "2", "--epochs", "1", "--train-seeds", "1",
                  "--runs", "1", "--episodes", str(suite), "--val-episodes", str(suite)]) == 0
     report = (out / "report.md").read_text()
-    for needle in ("Learned methods", "| s-medirl | 1 |", "| irl:medirl_s0 |", "| orca-backoff |",
+    for needle in ("Learned methods", "| s-medirl | 1 |", "| irl:medirl_s0?horizon=20 |", "| orca-backoff |",
                    "Checkpoint selection on val", "Stage timings"):
         assert needle in report
     study = json.loads((out / "study.json").read_text())
@@ -32,7 +32,7 @@ def test_reproduce_tiny(tmp_path):
     for model in ("medirl_s0", "s-medirl_s0"):
         assert load_checkpoint(out / "models" / model).epoch == 1
     rows = list(csv.DictReader(open(out / "evaluation" / "metrics.csv")))
-    assert len(rows) == 2 * 5 and {r["policy"] for r in rows} >= {"expert", "irl:s-medirl_s0"}
+    assert len(rows) == 2 * 5 and {r["policy"] for r in rows} >= {"expert", "irl:s-medirl_s0?horizon=20"}
     assert json.loads((out / "evaluation" / "summary.json").read_text())["expert"]["runs"] == 2
     for log in (out / "evaluation" / "logs").rglob("*.npz"):
         load_log(log)

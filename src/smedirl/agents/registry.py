@@ -5,9 +5,10 @@ from __future__ import annotations
 from typing import Callable
 
 from smedirl.agents.base import Policy
-from smedirl.errors import InputError
 from smedirl.agents.baselines import OrcaBackoffPolicy, OrcaPolicy
 from smedirl.agents.expert import ExpertPolicy
+from smedirl.errors import InputError
+
 
 def _irl(arg: str, sample: bool) -> Policy:
     """irl:RUN or irl:RUN?horizon=H&step=K (planning horizon, waypoint step along the plan)."""

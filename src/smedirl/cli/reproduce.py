@@ -17,7 +17,7 @@ from pathlib import Path
 from smedirl.errors import InputError
 from smedirl.evaluation import policy_label
 from smedirl.io_utils import staged_output
-from smedirl.study import StudyConfig, model_name, run_study
+from smedirl.study import StudyConfig, irl_spec, model_name, run_study
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -85,7 +85,7 @@ def _write_report(out: Path, result: dict, cfg: StudyConfig, figures: list[Path]
 
     metrics = result["metrics"]
     conflicts = {e.id for e in load_suite(cfg.episodes, result["scene"]) if e.conflict}
-    models = {m: [policy_label(f"irl:{result['models'][model_name(m, s)]}") for s in cfg.train_seeds]
+    models = {m: [policy_label(irl_spec(result["models"][model_name(m, s)], cfg)) for s in cfg.train_seeds]
               for m in cfg.methods}
     (out / "study.json").write_text(json.dumps({"config": asdict(cfg), "timings": result["timings"],
                                                 "selection": result["selection"]}, indent=2, default=str))
@@ -93,8 +93,9 @@ def _write_report(out: Path, result: dict, cfg: StudyConfig, figures: list[Path]
         "# smedirl reproduce", "",
         f"Seed {cfg.seed}; {cfg.demos} expert demonstrations on `{cfg.demo_episodes}`; features "
         f"`{cfg.features}`; {len(cfg.train_seeds)} training seeds per method, {cfg.epochs} epochs, "
-        f"counter-stop threshold {cfg.stop_threshold} s; checkpoints selected on `{cfg.val_episodes}` "
-        f"({cfg.val_runs} run per episode); reported on `{cfg.episodes}` x {cfg.runs} runs.", "",
+        f"counter-stop threshold {cfg.stop_threshold} s; planning horizon {cfg.plan_horizon} steps at "
+        f"deployment; checkpoints selected on `{cfg.val_episodes}` ({cfg.val_runs} run per episode); "
+        f"reported on `{cfg.episodes}` x {cfg.runs} runs.", "",
         "## Learned methods (every seed counts)", "",
         method_table(metrics, models, conflicts, 120.0),
         "## Every policy", "",

@@ -30,7 +30,7 @@ import torch
 from tqdm import tqdm
 
 from smedirl.errors import InputError
-from smedirl.irl._io import write_atomic
+from smedirl.io_utils import write_atomic
 from smedirl.irl.augment import augment_samples
 from smedirl.irl.checkpoint import CONFIG_FILE, load_checkpoint, restore_optimizer, save_checkpoint
 from smedirl.irl.data import SAMPLES_FILE, STOP_TENSORS, Dataset, Samples
