@@ -77,3 +77,16 @@ def test_summary_rates_and_medians():
     assert s["collision_rate"] == pytest.approx(1 / 3)
     assert s["robot_time"]["median"] == pytest.approx(3.0)
     assert "| p | 3 | 67 % | 33 % |" in summary_markdown(summarize(ms))
+
+
+def test_plan_deviation_is_zero_when_followed_and_the_reach_when_blocked():
+    t = np.arange(21) * 0.1
+    robot = np.stack([t, np.zeros_like(t)], 1)  # 1 m/s east
+    human = np.stack([t, np.full_like(t, 3.0)], 1)
+    log = _log(robot, human)
+    # waypoint in force during each step: exactly where the robot is 0.2 s later
+    log.waypoint[1:] = np.stack([t[:-1] + 0.2, np.zeros(20)], 1)
+    assert episode_metrics(log).plan_deviation == pytest.approx(0.0, abs=1e-9)
+    still = _log(np.zeros((21, 2)), human)
+    still.waypoint[:] = [5.0, 0.0]  # far ahead: the plan wanted the full 1.3 m/s x 0.2 s
+    assert episode_metrics(still).plan_deviation == pytest.approx(0.26)
