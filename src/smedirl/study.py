@@ -14,7 +14,7 @@ import multiprocessing
 import os
 import shutil
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Callable
 
@@ -178,3 +178,25 @@ def run_study(out: Path, cfg: StudyConfig = StudyConfig(),
     stage(f"evaluation on {cfg.episodes}", t0)
     return {"timings": timings, "selection": selection, "metrics": metrics, "models": models,
             "policies": policies, "scene": scene}
+
+
+def run_scaling(out: Path, sizes: tuple[int, ...], cfg: StudyConfig,
+                say: Callable[[str], None] = print) -> list[dict]:
+    """The data-scaling study: the whole study once per demo count, into out/n<count>.
+
+    Returns one row per (size, model): its selected checkpoint's closed-loop success on the
+    val episodes and its success on the reported suite.
+    """
+    rows = []
+    for n in sizes:
+        say(f"[scaling] {n} demonstrations")
+        result = run_study(out / f"n{n}", replace(cfg, demos=n, baselines=()), say)
+        for r in result["selection"]:
+            if not r.get("selected"):
+                continue
+            label = policy_label(irl_spec(result["models"][r["model"]], cfg))
+            ms = [m for m in result["metrics"] if m.policy == label]
+            rows.append({"demos": n, "model": r["model"], "val_success": r["val_success"],
+                         "test_success": sum(m.success for m in ms) / len(ms),
+                         "test_collisions": sum(m.collision for m in ms)})
+    return rows

@@ -40,3 +40,24 @@ def test_reproduce_tiny(tmp_path):
     assert {"success_per_episode.png", "conflict_times.png", "timelapse.png", "reward_maps.png"} <= figures
     assert sum(n.endswith(".gif") for n in figures) == 5
     assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]
+
+
+@pytest.mark.slow
+def test_scaling_tiny(tmp_path):
+    scene = load_scene("doorway")
+    val = load_suite("val", scene)
+    suite = tmp_path / "one.yaml"
+    write_suite(suite, scene, [next(e for e in val if not e.conflict)])
+    out = tmp_path / "scaling"
+    assert main(["scaling", "--out", str(out), "--sizes", "2,3", "--epochs", "1", "--train-seeds", "1",
+                 "--runs", "1", "--episodes", str(suite), "--val-episodes", str(suite)]) == 0
+    rows = list(csv.DictReader(open(out / "scaling.csv")))
+    assert [int(r["demos"]) for r in rows] == [2, 3]
+    assert all(0 <= float(r["test_success"]) <= 1 for r in rows)
+    assert (out / "scaling.png").stat().st_size > 5_000 and "| 3 | s-medirl_s0 |" in (out / "scaling.md").read_text()
+    for n in (2, 3):
+        assert len(read_demos_count(out / f"n{n}" / "demos")) == n
+
+
+def read_demos_count(folder):
+    return json.loads((folder / "manifest.json").read_text())["demos"]

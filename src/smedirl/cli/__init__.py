@@ -13,7 +13,7 @@ import sys
 from smedirl.errors import SmedirlError
 
 #: Modules under smedirl.cli that each add one or more sub-commands.
-COMMAND_MODULES = ["simulate", "episodes", "demos", "dataset", "render", "train", "bench", "reproduce",
+COMMAND_MODULES = ["simulate", "episodes", "demos", "dataset", "render", "train", "bench", "reproduce", "scaling",
                    "plot"]
 
 

@@ -86,3 +86,22 @@ def draw_evaluation_figures(out: Path, scene, episodes, policies, metrics, timeo
         render_log(log, scene, path, stride=max(1, len(log.time) // 300))
         made.append(path)
     return made
+
+
+def plot_scaling(rows: list[dict], out: Path) -> None:
+    """Success on val and test against the number of demonstrations, one dot per model."""
+    fig = _figure(5.0, 3.2)
+    ax = fig.add_subplot(1, 1, 1)
+    sizes = sorted({r["demos"] for r in rows})
+    for key, color in (("val_success", "tab:blue"), ("test_success", "tab:orange")):
+        ax.scatter([r["demos"] for r in rows], [r[key] for r in rows], color=color, alpha=0.5, s=18)
+        ax.plot(sizes, [np.mean([r[key] for r in rows if r["demos"] == n]) for n in sizes],
+                color=color, label=key.split("_")[0])
+    ax.set_xscale("log")
+    ax.set_xticks(sizes, [str(n) for n in sizes])
+    ax.set_xlabel("expert demonstrations")
+    ax.set_ylabel("success rate")
+    ax.set_ylim(0, 1.05)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out, dpi=130)
