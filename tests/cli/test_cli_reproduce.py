@@ -56,8 +56,9 @@ def test_scaling_tiny(tmp_path):
     assert all(0 <= float(r["test_success"]) <= 1 for r in rows)
     assert (out / "scaling.png").stat().st_size > 5_000 and "| 3 | s-medirl_s0 |" in (out / "scaling.md").read_text()
     for n in (2, 3):
-        assert len(read_demos_count(out / f"n{n}" / "demos")) == n
+        assert len(_manifest_demos(out / f"n{n}" / "demos")) == n
 
 
-def read_demos_count(folder):
+def _manifest_demos(folder):
+    """The demo entries of a demo folder's manifest."""
     return json.loads((folder / "manifest.json").read_text())["demos"]
