@@ -1,7 +1,8 @@
 """The grid MDP of the paper and the MaxEnt (MEDIRL) math on it, batched over reward maps.
 
-States are the cells of an H x W grid (row 0 at the top), actions are stay, up, down, left
-and right, and transitions are deterministic. A move into a non-free cell or off the grid is
+States are the cells of an H x W grid, actions are stay, up (row - 1), down (row + 1), left
+(col - 1) and right (col + 1), and transitions are deterministic. The names follow array
+printing (row 0 on top); in smedirl's window grids rows grow with world y, so "up" is -y. A move into a non-free cell or off the grid is
 masked out (never turned into a stay); stay is always allowed. Each function below cites the
 equation it implements, numbered as follows (finite horizon T, undiscounted, reward r(s)):
 

@@ -39,12 +39,12 @@ def _context(ax, frame: Samples, channels: tuple[str, ...]) -> None:
     lower = [c.lower() for c in channels]
     rgb = [next((i for i, c in enumerate(lower) if c in names), None) for names in _RGB_NAMES]
     if None in rgb:
-        ax.imshow(frame.free[0].numpy(), cmap="gray", vmin=0, vmax=1.6)
+        ax.imshow(frame.free[0].numpy(), cmap="gray", vmin=0, vmax=1.6, origin="lower")
         ax.set_title("free cells")
     else:
         image = frame.features[0, rgb].permute(1, 2, 0).numpy()
         span = image.max(axis=(0, 1)) - image.min(axis=(0, 1))
-        ax.imshow((image - image.min(axis=(0, 1))) / np.where(span > 0, span, 1))
+        ax.imshow((image - image.min(axis=(0, 1))) / np.where(span > 0, span, 1), origin="lower")
         ax.set_title("top-down image")
     for who, colour in (("human", "tab:red"), ("robot", "tab:blue")):
         i = next((i for i, c in enumerate(lower)
@@ -85,7 +85,7 @@ def reward_figure(frame: Samples, channels: tuple[str, ...], rewards: list[tuple
     for ax, (label, reward) in zip(axes[1:], rewards):
         ax.set_facecolor("0.55")  # walls show through the mask
         image = ax.imshow(np.ma.masked_array(reward.numpy(), ~free.numpy()), cmap="viridis",
-                          vmin=vmin, vmax=vmax)
+                          vmin=vmin, vmax=vmax, origin="lower")
         plan = most_likely_path(reward[None], free[None], frame.paths[0, 0, 0][None], frame.horizon)[0]
         _paths(ax, frame, plan)
         maxima = count_local_maxima(reward[None], free[None]).item()
