@@ -60,23 +60,12 @@ def run(args: argparse.Namespace) -> int:
 
 def _figures(out: Path, result: dict, cfg: StudyConfig) -> list[Path]:
     from smedirl.episodes import load_suite
-    from smedirl.irl.data import read_dataset
     from smedirl.viz.figures import draw_evaluation_figures
-    from smedirl.viz.rewards import plot_reward_maps
 
-    scene = result["scene"]
-    episodes = load_suite(cfg.episodes, scene)
-    made = draw_evaluation_figures(out / "evaluation", scene, episodes, result["policies"],
-                                   result["metrics"], 120.0)
-    data = read_dataset(out / "data")
-    paths = data.samples.paths[:, 0]
-    waits = (paths[:, 1] == paths[:, 0]).all(-1) & (paths[:, -1] != paths[:, 0]).any(-1)
-    index = int(waits.nonzero()[0, 0]) if waits.any() else 0  # a frame where the robot waits, then goes
-    pair = [result["models"][model_name(m, cfg.train_seeds[0])] for m in ("s-medirl", "medirl")
+    pair = [irl_spec(result["models"][model_name(m, cfg.train_seeds[0])], cfg) for m in ("s-medirl", "medirl")
             if model_name(m, cfg.train_seeds[0]) in result["models"]]
-    reward_png = out / "evaluation" / "figures" / "reward_maps.png"
-    plot_reward_maps(data, index, pair, reward_png)
-    return made + [reward_png]
+    return draw_evaluation_figures(out / "evaluation", result["scene"], load_suite(cfg.episodes, result["scene"]),
+                                   result["policies"], result["metrics"], 120.0, reward_pair=pair)
 
 
 def _write_report(out: Path, result: dict, cfg: StudyConfig, figures: list[Path], total: float) -> None:

@@ -66,8 +66,13 @@ def plot_conflict_times(metrics: list[EpisodeMetrics], conflicts: set[str], time
     fig.savefig(out, dpi=130)
 
 
-def draw_evaluation_figures(out: Path, scene, episodes, policies, metrics, timeout: float) -> list[Path]:
-    """The evaluation figures into out/figures; returns their paths."""
+def draw_evaluation_figures(out: Path, scene, episodes, policies, metrics, timeout: float,
+                            reward_pair: list[str] | None = None) -> list[Path]:
+    """The evaluation figures into out/figures; returns their paths.
+
+    With two learned policies (`reward_pair`, by default the first two `irl` specs) it also
+    draws both reward maps at the same moment of the first one's run of the shown episode.
+    """
     figures = out / "figures"
     figures.mkdir(exist_ok=True)
     made = [figures / "success_per_episode.png", figures / "conflict_times.png",
@@ -85,6 +90,13 @@ def draw_evaluation_figures(out: Path, scene, episodes, policies, metrics, timeo
         path = figures / f"{safe_name(policy_label(policy))}_{safe_name(shown.id)}.gif"
         render_log(log, scene, path, stride=max(1, len(log.time) // 300))
         made.append(path)
+    learned = reward_pair or [p for p in policies if p.partition(":")[0] in ("irl", "irl-sample")]
+    if len(learned) >= 2:
+        from smedirl.viz.rewards import plot_reward_maps_from_log
+
+        runs = [Path(p.partition(":")[2].partition("?")[0]) for p in learned[:2]]
+        if plot_reward_maps_from_log(logs[policy_label(learned[0])], scene, runs, figures / "reward_maps.png"):
+            made.append(figures / "reward_maps.png")
     return made
 
 

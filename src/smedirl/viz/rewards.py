@@ -119,3 +119,26 @@ def plot_reward_maps(dataset, index: int, runs: list[Path], out: Path) -> None:
     tmp = out.with_name(f".{out.name}.tmp.png")
     fig.savefig(tmp, dpi=110)
     tmp.replace(out)
+
+
+def plot_reward_maps_from_log(log, scene, runs: list[Path], out: Path, fraction: float = 1 / 3) -> bool:
+    """The same as `plot_reward_maps` for the moment `fraction` of the way through a run's log.
+
+    The frame is built with the dataset builder's own code (`smedirl.dataset.demo_samples`), in
+    the feature set of the first run's checkpoint. Returns False (and draws nothing) when the
+    robot never stood in a free cell of the IRL window.
+    """
+    from smedirl.agents.irl import load_model
+    from smedirl.dataset import DatasetOptions, demo_samples
+    from smedirl.irl.data import Dataset, DatasetMeta
+
+    feature_set = load_model(runs[0]).feature_set
+    tensors = demo_samples(scene, log, 0, DatasetOptions(features=feature_set.value))
+    if len(tensors["frame"]) == 0:
+        return False
+    target = fraction * (len(log.time) - 1)
+    index = int((tensors["frame"] - target).abs().argmin())
+    samples = Samples(**tensors)
+    meta = DatasetMeta(tuple(c.value for c in feature_set.channels), samples.horizon, "log")
+    plot_reward_maps(Dataset(samples, meta, "", Path("<log>")), index, runs, out)
+    return True
