@@ -10,18 +10,16 @@ from __future__ import annotations
 import csv
 import dataclasses
 import json
-import multiprocessing
 import os
 import re
 from dataclasses import dataclass
 from pathlib import Path
 
-from tqdm import tqdm
-
 from smedirl.agents import make_policy
 from smedirl.episodes import Episode, episode_from_dict
 from smedirl.errors import InputError
 from smedirl.metrics import METRIC_NAMES, EpisodeMetrics, episode_metrics, summarize, summary_markdown
+from smedirl.parallel import parallel_map
 from smedirl.scene import Scene, load_scene
 from smedirl.sim import SimConfig, run_episode, save_log
 
@@ -87,27 +85,9 @@ def evaluate(scene: Scene, episodes: list[Episode], policies: list[str], runs: i
         log_path(out, spec, "x", 0).parent.mkdir(parents=True, exist_ok=True)
         jobs += [Job(scene.source, ep.to_dict(), spec, run, seed, dataclasses.asdict(config),
                      str(log_path(out, spec, ep.id, run))) for ep in episodes for run in range(runs)]
-    results = _map(jobs, workers, progress)
+    chunk = max(1, len(jobs) // (8 * (workers or os.cpu_count() or 1)))
+    results = parallel_map(run_job, jobs, workers, "simulating" if progress else None, chunk)
     write_tables(results, out)
-    return results
-
-
-def _map(jobs: list[Job], workers: int | None, progress: bool) -> list[EpisodeMetrics]:
-    workers = workers or min(len(jobs), os.cpu_count() or 1)
-    bar = tqdm(total=len(jobs), desc="simulating", unit="run", disable=not progress)
-    if workers <= 1:
-        results = []
-        for job in jobs:
-            results.append(run_job(job))
-            bar.update()
-    else:
-        ctx = multiprocessing.get_context("forkserver")
-        with ctx.Pool(workers) as pool:
-            results = []
-            for r in pool.imap(run_job, jobs, chunksize=max(1, len(jobs) // (8 * workers))):
-                results.append(r)
-                bar.update()
-    bar.close()
     return results
 
 

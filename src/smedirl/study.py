@@ -10,8 +10,6 @@ accuracy on held-out demo frames; the one with the higher closed-loop success on
 from __future__ import annotations
 
 import csv
-import multiprocessing
-import os
 import shutil
 import time
 from dataclasses import dataclass, field, replace
@@ -23,6 +21,7 @@ from smedirl.demos import random_episodes, record_demos, write_manifest
 from smedirl.episodes import load_suite
 from smedirl.evaluation import evaluate, policy_label
 from smedirl.metrics import EpisodeMetrics
+from smedirl.parallel import parallel_map
 from smedirl.scene import Scene, load_scene
 from smedirl.sim import SimConfig
 
@@ -77,14 +76,6 @@ def _train_job(job: tuple[str, str, dict]) -> str:
     return run_dir
 
 
-def _pool_map(func, jobs: list, workers: int | None) -> list:
-    workers = min(len(jobs), workers or os.cpu_count() or 1)
-    if workers <= 1:
-        return [func(j) for j in jobs]
-    with multiprocessing.get_context("forkserver").Pool(workers) as pool:
-        return pool.map(func, jobs, chunksize=1)
-
-
 def train_models(data: Path, runs_dir: Path, cfg: StudyConfig) -> dict[str, Path]:
     """Train every (method, seed) in parallel worker processes; returns name -> run folder."""
     jobs, names = [], []
@@ -94,7 +85,7 @@ def train_models(data: Path, runs_dir: Path, cfg: StudyConfig) -> dict[str, Path
                          "stop_threshold": cfg.stop_threshold, **cfg.extra_train}
             names.append(model_name(method, seed))
             jobs.append((str(data), str(runs_dir / names[-1]), overrides))
-    done = _pool_map(_train_job, jobs, cfg.workers)
+    done = parallel_map(_train_job, jobs, cfg.workers)
     return dict(zip(names, map(Path, done)))
 
 
@@ -116,31 +107,29 @@ def select_models(scene: Scene, runs: dict[str, Path], models_dir: Path, out: Pa
                   cfg: StudyConfig) -> tuple[dict[str, Path], list[dict]]:
     """Pick each run's checkpoint on `val` (see the module docstring); copy it to models_dir."""
     val = load_suite(cfg.val_episodes, scene)
-    staged: dict[str, Path] = {}
+    candidates = []  # (model name, epoch checkpoint, its staged copy, policy spec)
     for name, run in runs.items():
         for ckpt in _candidates(run):
             tmp = models_dir / ".candidates" / f"{name}@{ckpt.name}"
             shutil.copytree(ckpt, tmp)
-            staged[f"irl:{tmp}?horizon={cfg.plan_horizon}"] = ckpt
-    metrics = evaluate(scene, val, list(staged), cfg.val_runs, cfg.seed, out, SimConfig(),
-                       cfg.workers, progress=True)
+            candidates.append((name, ckpt, tmp, irl_spec(tmp, cfg)))
+    metrics = evaluate(scene, val, [c[3] for c in candidates], cfg.val_runs, cfg.seed, out,
+                       SimConfig(), cfg.workers, progress=True)
     table, chosen = [], {}
     for name in runs:
         rows = []
-        for spec, ckpt in staged.items():
-            folder = Path(spec[4:].partition("?")[0])
-            if folder.name.split("@")[0] != name:
+        for model, ckpt, tmp, spec in candidates:
+            if model != name:
                 continue
-            policy = policy_label(spec)
-            success = sum(m.success for m in metrics if m.policy == policy) / max(
-                1, sum(m.policy == policy for m in metrics))
-            rows.append({"model": name, "checkpoint": ckpt.name, "val_success": success,
-                         "val_stay_accuracy": _stay_accuracy(ckpt), "spec": spec})
+            runs_of = [m.success for m in metrics if m.policy == policy_label(spec)]
+            rows.append({"model": name, "checkpoint": ckpt.name,
+                         "val_success": sum(runs_of) / max(1, len(runs_of)),
+                         "val_stay_accuracy": _stay_accuracy(ckpt), "staged": tmp})
         best = max(rows, key=lambda r: (r["val_success"], r["val_stay_accuracy"]))
         best["selected"] = True
-        shutil.copytree(Path(best["spec"][4:].partition("?")[0]), models_dir / name)
+        shutil.copytree(best["staged"], models_dir / name)
         chosen[name] = models_dir / name
-        table += rows
+        table += [{k: v for k, v in r.items() if k != "staged"} for r in rows]
     shutil.rmtree(models_dir / ".candidates")
     return chosen, table
 

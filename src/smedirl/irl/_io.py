@@ -76,3 +76,12 @@ def require(obj: dict, path: Path, field: str, kind: type | tuple[type, ...]):
 def sha256_of(path: Path) -> str:
     """The sha256 hex digest of a file."""
     return hashlib.sha256(read_bytes(path)).hexdigest()
+
+
+def require_format(obj: dict, path: Path, name: str, version: int) -> None:
+    """Check a JSON document's `format` and `version` fields against what this smedirl reads."""
+    if require(obj, path, "format", str) != name:
+        raise InputError(path, "format", f"is {obj['format']!r}, expected {name!r}")
+    if require(obj, path, "version", int) != version:
+        raise InputError(path, "version", f"{obj['version']} is not supported (this smedirl "
+                         f"reads version {version})")

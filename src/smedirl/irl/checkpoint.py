@@ -17,7 +17,8 @@ from pathlib import Path
 import torch
 
 from smedirl.errors import InputError
-from smedirl.irl._io import read_json, read_tensors, require, save_json_atomic, save_tensors_atomic
+from smedirl.irl._io import (read_json, read_tensors, require, require_format, save_json_atomic,
+                             save_tensors_atomic)
 from smedirl.irl.net import RewardNet, RewardNetConfig
 
 FORMAT = "smedirl-irl-checkpoint"
@@ -73,11 +74,7 @@ def save_checkpoint(
 
 def _read_config(path: Path) -> tuple[dict, RewardNetConfig]:
     config = read_json(path)
-    if require(config, path, "format", str) != FORMAT:
-        raise InputError(path, "format", f"is {config['format']!r}, expected {FORMAT!r}")
-    if require(config, path, "version", int) != VERSION:
-        raise InputError(path, "version", f"{config['version']} is not supported (this "
-                         f"smedirl reads version {VERSION})")
+    require_format(config, path, FORMAT, VERSION)
     require(config, path, "epoch", int)
     require(config, path, "model_sha256", str)
     try:

@@ -40,7 +40,8 @@ from pathlib import Path
 import torch
 
 from smedirl.errors import InputError
-from smedirl.irl._io import read_json, read_tensors, require, save_json_atomic, save_tensors_atomic
+from smedirl.irl._io import (read_json, read_tensors, require, require_format, save_json_atomic,
+                             save_tensors_atomic)
 
 FORMAT = "smedirl-irl-dataset"
 VERSION = 1
@@ -249,11 +250,7 @@ def write_dataset(directory: str | Path, samples: Samples, meta: DatasetMeta) ->
 
 def _read_meta(path: Path) -> tuple[DatasetMeta, dict]:
     obj = read_json(path)
-    if require(obj, path, "format", str) != FORMAT:
-        raise InputError(path, "format", f"is {obj['format']!r}, expected {FORMAT!r}")
-    if require(obj, path, "version", int) != VERSION:
-        raise InputError(path, "version", f"{obj['version']} is not supported (this smedirl "
-                         f"reads version {VERSION})")
+    require_format(obj, path, FORMAT, VERSION)
     channels = require(obj, path, "channels", list)
     if not channels or not all(isinstance(c, str) for c in channels) or len(set(channels)) < len(channels):
         raise InputError(path, "channels", "must be a non-empty list of distinct names")
