@@ -31,5 +31,7 @@ def parallel_map(func: Callable[[T], R], jobs: list[T], workers: int | None = No
             for r in pool.imap(func, jobs, chunksize=chunksize):
                 results.append(r)
                 bar.update()
+            pool.close()  # let the workers exit cleanly (the context manager would terminate them)
+            pool.join()
     bar.close()
     return results

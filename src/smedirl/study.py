@@ -4,7 +4,8 @@
 (the spread is reported, never only the best). Each seed's checkpoint is selected on the `val`
 episodes, never on `test`: the candidates are the final epoch and the epoch with the best stay
 accuracy on held-out demo frames; the one with the higher closed-loop success on `val` wins
-(ties: the better stay accuracy). Only then is the `test` suite run, once.
+(ties: the better stay accuracy). Only then is the `test` suite run, once. Learned models are
+deployed as `irl_spec` says: a seeded sampled plan of `plan_horizon` steps by default.
 """
 
 from __future__ import annotations
@@ -12,7 +13,7 @@ from __future__ import annotations
 import csv
 import shutil
 import time
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Callable
 
@@ -40,14 +41,16 @@ class StudyConfig:
     train_seeds: tuple[int, ...] = (0, 1, 2)
     epochs: int = 8
     stop_threshold: float = 1.0  # s; the expert's waits last 1-2 s, the paper's 3 s finds none
+    extrapolate_radius: float = 15.0  # IRL window cells (1.5 m; the paper's 0.5 m is 5); tuned on val
     episodes: str = "test"
     runs: int = 5
     val_episodes: str = "val"
     val_runs: int = 1
     plan_horizon: int = 20  # planning steps at deployment (training windows are 10); tuned on val
+    sample_plan: bool = True  # deploy with a seeded sampled plan (irl-sample), not the most likely
+    #   one (irl): the most likely plan freezes at reward maxima; tuned on val
     baselines: tuple[str, ...] = BASELINES
     workers: int | None = None
-    extra_train: dict = field(default_factory=dict)  # TrainConfig overrides for every run
 
 
 def model_name(method: str, seed: int) -> str:
@@ -56,8 +59,8 @@ def model_name(method: str, seed: int) -> str:
 
 
 def irl_spec(model: Path, cfg: StudyConfig) -> str:
-    """The policy spec of a selected model, deployed with the study's planning horizon."""
-    return f"irl:{model}?horizon={cfg.plan_horizon}"
+    """The policy spec of a selected model, deployed with the study's planner and horizon."""
+    return f"irl{'-sample' if cfg.sample_plan else ''}:{model}?horizon={cfg.plan_horizon}"
 
 
 def _train_job(job: tuple[str, str, dict]) -> str:
@@ -82,7 +85,8 @@ def train_models(data: Path, runs_dir: Path, cfg: StudyConfig) -> dict[str, Path
     for method in cfg.methods:
         for seed in cfg.train_seeds:
             overrides = {"method": method, "seed": seed, "epochs": cfg.epochs,
-                         "stop_threshold": cfg.stop_threshold, **cfg.extra_train}
+                         "stop_threshold": cfg.stop_threshold,
+                         "extrapolate_radius": cfg.extrapolate_radius}
             names.append(model_name(method, seed))
             jobs.append((str(data), str(runs_dir / names[-1]), overrides))
     done = parallel_map(_train_job, jobs, cfg.workers)

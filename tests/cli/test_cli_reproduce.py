@@ -11,6 +11,7 @@ from smedirl.irl.data import read_dataset
 from smedirl.irl.checkpoint import load_checkpoint
 from smedirl.scene import load_scene
 from smedirl.sim import load_log
+from smedirl.study import StudyConfig
 
 
 @pytest.mark.slow
@@ -23,7 +24,7 @@ def test_reproduce_tiny(tmp_path):
     assert main(["reproduce", "--out", str(out), "--demos", "2", "--epochs", "1", "--train-seeds", "1",
                  "--runs", "1", "--episodes", str(suite), "--val-episodes", str(suite)]) == 0
     report = (out / "report.md").read_text()
-    for needle in ("Learned methods", "| s-medirl | 1 |", "| irl:medirl_s0?horizon=20 |", "| orca-backoff |",
+    for needle in ("Learned methods", "| s-medirl | 1 |", "| irl-sample:medirl_s0?horizon=20 |", "| orca-backoff |",
                    "Checkpoint selection on val", "Stage timings"):
         assert needle in report
     study = json.loads((out / "study.json").read_text())
@@ -31,8 +32,10 @@ def test_reproduce_tiny(tmp_path):
     assert len(read_dataset(out / "data").samples) > 10
     for model in ("medirl_s0", "s-medirl_s0"):
         assert load_checkpoint(out / "models" / model).epoch == 1
+    config = load_checkpoint(out / "models" / "s-medirl_s0").config
+    assert config["train"]["extrapolate_radius"] == StudyConfig().extrapolate_radius
     rows = list(csv.DictReader(open(out / "evaluation" / "metrics.csv")))
-    assert len(rows) == 2 * 5 and {r["policy"] for r in rows} >= {"expert", "irl:s-medirl_s0?horizon=20"}
+    assert len(rows) == 2 * 5 and {r["policy"] for r in rows} >= {"expert", "irl-sample:s-medirl_s0?horizon=20"}
     assert json.loads((out / "evaluation" / "summary.json").read_text())["expert"]["runs"] == 2
     for log in (out / "evaluation" / "logs").rglob("*.npz"):
         load_log(log)
@@ -50,13 +53,15 @@ def test_scaling_tiny(tmp_path):
     write_suite(suite, scene, [next(e for e in val if not e.conflict)])
     out = tmp_path / "scaling"
     assert main(["scaling", "--out", str(out), "--sizes", "2,3", "--epochs", "1", "--train-seeds", "1",
-                 "--runs", "1", "--episodes", str(suite), "--val-episodes", str(suite)]) == 0
+                 "--features", "improved", "--runs", "1", "--episodes", str(suite),
+                 "--val-episodes", str(suite)]) == 0
     rows = list(csv.DictReader(open(out / "scaling.csv")))
     assert [int(r["demos"]) for r in rows] == [2, 3]
     assert all(0 <= float(r["test_success"]) <= 1 for r in rows)
     assert (out / "scaling.png").stat().st_size > 5_000 and "| 3 | s-medirl_s0 |" in (out / "scaling.md").read_text()
     for n in (2, 3):
         assert len(_manifest_demos(out / f"n{n}" / "demos")) == n
+        assert read_dataset(out / f"n{n}" / "data").samples.features.shape[1] == 10  # improved
 
 
 def _manifest_demos(folder):

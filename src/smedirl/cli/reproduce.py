@@ -82,7 +82,9 @@ def _write_report(out: Path, result: dict, cfg: StudyConfig, figures: list[Path]
         "# smedirl reproduce", "",
         f"Seed {cfg.seed}; {cfg.demos} expert demonstrations on `{cfg.demo_episodes}`; features "
         f"`{cfg.features}`; {len(cfg.train_seeds)} training seeds per method, {cfg.epochs} epochs, "
-        f"counter-stop threshold {cfg.stop_threshold} s; planning horizon {cfg.plan_horizon} steps at "
+        f"counter-stop threshold {cfg.stop_threshold} s, extrapolated demonstrations within "
+        f"{cfg.extrapolate_radius * result['scene'].window.resolution:g} m (S-MEDIRL); "
+        f"{'sampled' if cfg.sample_plan else 'most likely'} plans of {cfg.plan_horizon} steps at "
         f"deployment; checkpoints selected on `{cfg.val_episodes}` ({cfg.val_runs} run per episode); "
         f"reported on `{cfg.episodes}` x {cfg.runs} runs.", "",
         "## Learned methods (every seed counts)", "",

@@ -1,6 +1,6 @@
 """`smedirl scaling`: the data-scaling curve, the whole study once per number of demonstrations.
 
-    smedirl scaling --out DIR --sizes 15,30,60,120 [--train-seeds 3] [--epochs 8]
+    smedirl scaling --out DIR --sizes 15,30,60,120 [--features paper|improved] [--train-seeds 3]
 
 Each size draws that many distinct random configurations (`--demo-episodes random`, never a
 val or test episode), records the expert on them and trains, selects on val and evaluates on
@@ -36,6 +36,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--sizes", type=_sizes, default=(15, 30, 60, 120))
     p.add_argument("--methods", default="s-medirl", help="comma-separated, default s-medirl")
     p.add_argument("--demo-episodes", default="random")
+    p.add_argument("--features", default=d.features, choices=["paper", "improved"])
     p.add_argument("--train-seeds", type=int, default=len(d.train_seeds))
     p.add_argument("--epochs", type=int, default=d.epochs)
     p.add_argument("--runs", type=int, default=d.runs)
@@ -51,6 +52,7 @@ def run(args: argparse.Namespace) -> int:
     if min(args.sizes) < 1 or args.train_seeds < 1 or args.epochs < 1:
         raise InputError(None, "arguments", "--sizes, --train-seeds and --epochs must be >= 1")
     cfg = replace(StudyConfig(), seed=args.seed, demo_episodes=args.demo_episodes,
+                  features=args.features,
                   methods=tuple(args.methods.split(",")), train_seeds=tuple(range(args.train_seeds)),
                   epochs=args.epochs, runs=args.runs, episodes=args.episodes,
                   val_episodes=args.val_episodes, workers=args.workers)

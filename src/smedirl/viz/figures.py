@@ -111,6 +111,7 @@ def plot_scaling(rows: list[dict], out: Path) -> None:
                 color=color, label=key.split("_")[0])
     ax.set_xscale("log")
     ax.set_xticks(sizes, [str(n) for n in sizes])
+    ax.set_xticks([], minor=True)  # no log-scale minor labels between the sizes
     ax.set_xlabel("expert demonstrations")
     ax.set_ylabel("success rate")
     ax.set_ylim(0, 1.05)

@@ -62,7 +62,7 @@ def _paths(ax, frame: Samples, plan: torch.Tensor | None) -> None:
         if frame.path_weight[0, k] > 0:
             ax.plot(frame.paths[0, k, :, 1], frame.paths[0, k, :, 0], "-", color="w", lw=0.7, alpha=0.6)
     demo = frame.paths[0, 0]
-    ax.plot(demo[:, 1], demo[:, 0], "-", color="tab:orange", lw=2, label="demonstration")
+    ax.plot(demo[:, 1], demo[:, 0], "-", color="tab:orange", lw=2, label="robot's next moves")
     ax.plot(demo[0, 1], demo[0, 0], "o", color="tab:orange", ms=5)
     if plan is not None:
         ax.plot(plan[:, 1], plan[:, 0], "--", color="k", lw=1.2, label="most likely path")
