@@ -29,6 +29,7 @@ from smedirl.io_utils import atomic_write_text
 from smedirl.scene import Scene
 from smedirl.sim import SimConfig, TrajectoryLog, human_solo_time, load_log, run_episode, save_log
 from smedirl.sim.log import headings
+from smedirl.sim.run import finite_or_none
 
 MANIFEST = "manifest.json"
 DEMOS_FORMAT = "smedirl-demos"
@@ -59,6 +60,11 @@ def random_episodes(scene: Scene, count: int, seed: int) -> list[Episode]:
         if not any(_same_configuration(ep, h) for h in held_out + out):
             out.append(ep)
     return out
+
+
+def demo_episodes(scene: Scene, suite: str, count: int, seed: int) -> list[Episode]:
+    """The episodes to demonstrate: `count` random ones for "random", else the named suite."""
+    return random_episodes(scene, count, seed) if suite == "random" else load_suite(suite, scene)
 
 
 def _same_configuration(a: Episode, b: Episode, tol: float = 0.05) -> bool:
@@ -178,12 +184,9 @@ def _log_from_positions(path, scene, episode, time, robot, human, dt) -> Traject
             "radii": {"robot": scene.robot_radius, "human": scene.human_radius},
             "outcome": {"status": status, "steps": len(time) - 1, "duration": float(time[-1])},
             "robot_goal_time": rt, "human_goal_time": ht,
-            "human_solo_time": _finite_or_none(human_solo_time(scene, episode, config))}
+            "human_solo_time": finite_or_none(human_solo_time(scene, episode, config))}
     start_heading = lambda a, b: math.atan2(b[1] - a[1], b[0] - a[0])  # noqa: E731
     return TrajectoryLog(time, robot, rv, headings(rv, start_heading(episode.robot_start, episode.robot_goal)),
                          human, hv, headings(hv, start_heading(episode.human_start, episode.human_goal)),
                          np.vstack([robot[1:], robot[-1:]]), meta)
 
-
-def _finite_or_none(x: float) -> float | None:
-    return float(x) if math.isfinite(x) else None

@@ -16,12 +16,18 @@ def _median(values) -> float:
     return float(np.median(v)) if len(v) else float("nan")
 
 
-def conflict_times(metrics: list[EpisodeMetrics], policy: str, conflicts: set[str],
+def conflict_runs(metrics: list[EpisodeMetrics], policies: set[str], conflicts: set[str],
+                  timeout: float) -> tuple[list[float], list[float]]:
+    """Robot and human time (s) of every run of `policies` on a conflict episode, failures = timeout."""
+    ms = [m for m in metrics if m.policy in policies and m.episode in conflicts]
+    return ([m.robot_time if m.success else timeout for m in ms],
+            [m.human_time if m.success else timeout for m in ms])
+
+
+def conflict_times(metrics: list[EpisodeMetrics], policies: set[str], conflicts: set[str],
                    timeout: float) -> tuple[float, float]:
-    """Median robot and human time (s) of `policy` on conflict episodes, failures = timeout."""
-    ms = [m for m in metrics if m.policy == policy and m.episode in conflicts]
-    robot = [m.robot_time if m.success else timeout for m in ms]
-    human = [m.human_time if m.success else timeout for m in ms]
+    """Median robot and human time (s) of `policies`' runs on conflict episodes, failures = timeout."""
+    robot, human = conflict_runs(metrics, policies, conflicts, timeout)
     return _median(robot), _median(human)
 
 
@@ -41,7 +47,7 @@ def policy_table(metrics: list[EpisodeMetrics], conflicts: set[str], timeout: fl
     lines = [head, "|" + "|".join(["---"] * 11) + "|"]
     for policy in dict.fromkeys(m.policy for m in metrics):
         ms = [m for m in metrics if m.policy == policy]
-        rt, ht = conflict_times(metrics, policy, conflicts, timeout)
+        rt, ht = conflict_times(metrics, {policy}, conflicts, timeout)
         cells = [policy, f"{100 * np.mean([m.success for m in ms]):.0f} %",
                  str(sum(m.collision for m in ms)), f"{100 * np.mean([m.deadlock_ever for m in ms]):.0f} %",
                  f"{rt:.1f}", f"{ht:.1f}", f"{_median(m.human_delay for m in ms if m.success):.2f}",
@@ -59,9 +65,8 @@ def method_table(metrics: list[EpisodeMetrics], models: dict[str, list[str]], co
     for method, policies in models.items():
         ms = [m for m in metrics if m.policy in policies]
         per_seed = [np.mean([m.success for m in metrics if m.policy == p]) for p in policies]
-        robot = [m.robot_time if m.success else timeout for m in ms if m.episode in conflicts]
-        human = [m.human_time if m.success else timeout for m in ms if m.episode in conflicts]
+        rt, ht = conflict_times(metrics, set(policies), conflicts, timeout)
         lines.append(f"| {method} | {len(policies)} | {100 * np.mean([m.success for m in ms]):.0f} % | "
                      + ", ".join(f"{100 * s:.0f} %" for s in per_seed)
-                     + f" | {sum(m.collision for m in ms)} | {_median(robot):.1f} | {_median(human):.1f} |")
+                     + f" | {sum(m.collision for m in ms)} | {rt:.1f} | {ht:.1f} |")
     return "\n".join(lines) + "\n"

@@ -18,7 +18,7 @@ from pathlib import Path
 from typing import Callable
 
 from smedirl.dataset import DatasetOptions, build_dataset
-from smedirl.demos import random_episodes, record_demos, write_manifest
+from smedirl.demos import demo_episodes, record_demos, write_manifest
 from smedirl.episodes import load_suite
 from smedirl.evaluation import evaluate, policy_label
 from smedirl.metrics import EpisodeMetrics
@@ -93,45 +93,38 @@ def train_models(data: Path, runs_dir: Path, cfg: StudyConfig) -> dict[str, Path
     return dict(zip(names, map(Path, done)))
 
 
-def _candidates(run: Path) -> list[Path]:
-    rows = list(csv.DictReader(open(run / "metrics.csv")))
-    best = max(rows, key=lambda r: (float(r["val_stay_accuracy"]), int(r["epoch"])))
-    final = rows[-1]
-    epochs = dict.fromkeys([int(final["epoch"]), int(best["epoch"])])
-    return [run / "epochs" / f"epoch_{e:03d}" for e in epochs]
-
-
-def _stay_accuracy(checkpoint: Path) -> float:
-    epoch = int(checkpoint.name.split("_")[-1])
-    rows = list(csv.DictReader(open(checkpoint.parent.parent / "metrics.csv")))
-    return float(rows[epoch - 1]["val_stay_accuracy"])
+def _candidates(run: Path) -> list[tuple[Path, float]]:
+    """(checkpoint, held-out stay accuracy) of the final epoch and of the best-stay epoch."""
+    rows = {int(r["epoch"]): float(r["val_stay_accuracy"]) for r in csv.DictReader(open(run / "metrics.csv"))}
+    best = max(rows, key=lambda e: (rows[e], e))
+    return [(run / "epochs" / f"epoch_{e:03d}", rows[e]) for e in dict.fromkeys([max(rows), best])]
 
 
 def select_models(scene: Scene, runs: dict[str, Path], models_dir: Path, out: Path,
                   cfg: StudyConfig) -> tuple[dict[str, Path], list[dict]]:
     """Pick each run's checkpoint on `val` (see the module docstring); copy it to models_dir."""
     val = load_suite(cfg.val_episodes, scene)
-    candidates = []  # (model name, epoch checkpoint, its staged copy, policy spec)
+    candidates = []  # (model name, epoch checkpoint, stay accuracy, its staged copy, policy spec)
     for name, run in runs.items():
-        for ckpt in _candidates(run):
+        for ckpt, stay in _candidates(run):
             tmp = models_dir / ".candidates" / f"{name}@{ckpt.name}"
             shutil.copytree(ckpt, tmp)
-            candidates.append((name, ckpt, tmp, irl_spec(tmp, cfg)))
-    metrics = evaluate(scene, val, [c[3] for c in candidates], cfg.val_runs, cfg.seed, out,
+            candidates.append((name, ckpt, stay, tmp, irl_spec(tmp, cfg)))
+    metrics = evaluate(scene, val, [c[4] for c in candidates], cfg.val_runs, cfg.seed, out,
                        SimConfig(), cfg.workers, progress=True)
     table, chosen = [], {}
     for name in runs:
         rows = []
-        for model, ckpt, tmp, spec in candidates:
+        for model, ckpt, stay, tmp, spec in candidates:
             if model != name:
                 continue
             runs_of = [m.success for m in metrics if m.policy == policy_label(spec)]
             rows.append({"model": name, "checkpoint": ckpt.name,
                          "val_success": sum(runs_of) / max(1, len(runs_of)),
-                         "val_stay_accuracy": _stay_accuracy(ckpt), "staged": tmp})
+                         "val_stay_accuracy": stay, "staged": tmp})
         best = max(rows, key=lambda r: (r["val_success"], r["val_stay_accuracy"]))
         best["selected"] = True
-        shutil.copytree(best["staged"], models_dir / name)
+        shutil.move(best["staged"], models_dir / name)
         chosen[name] = models_dir / name
         table += [{k: v for k, v in r.items() if k != "staged"} for r in rows]
     shutil.rmtree(models_dir / ".candidates")
@@ -140,7 +133,11 @@ def select_models(scene: Scene, runs: dict[str, Path], models_dir: Path, out: Pa
 
 def run_study(out: Path, cfg: StudyConfig = StudyConfig(),
               say: Callable[[str], None] = print) -> dict:
-    """Run every stage into `out`; returns {"timings", "selection", "metrics", "models"}."""
+    """Run every stage into `out`.
+
+    Returns {"timings", "selection", "metrics", "models", "policies", "scene", "episodes"}
+    (the last: the reported suite).
+    """
     timings: dict[str, float] = {}
 
     def stage(name: str, t0: float) -> None:
@@ -149,8 +146,7 @@ def run_study(out: Path, cfg: StudyConfig = StudyConfig(),
 
     scene = load_scene("doorway")
     t0 = time.perf_counter()
-    demo_eps = (random_episodes(scene, cfg.demos, cfg.seed) if cfg.demo_episodes == "random"
-                else load_suite(cfg.demo_episodes, scene))
+    demo_eps = demo_episodes(scene, cfg.demo_episodes, cfg.demos, cfg.seed)
     (out / "demos").mkdir(parents=True)
     write_manifest(out / "demos", scene, record_demos(scene, demo_eps, cfg.demos, cfg.seed, out / "demos"))
     stage("expert demonstrations", t0)
@@ -165,12 +161,12 @@ def run_study(out: Path, cfg: StudyConfig = StudyConfig(),
     stage("checkpoint selection on val", t0)
     t0 = time.perf_counter()
     policies = list(cfg.baselines) + [irl_spec(p, cfg) for p in models.values()]
-    metrics: list[EpisodeMetrics] = evaluate(scene, load_suite(cfg.episodes, scene), policies,
-                                             cfg.runs, cfg.seed, out / "evaluation", SimConfig(),
-                                             cfg.workers)
+    episodes = load_suite(cfg.episodes, scene)
+    metrics: list[EpisodeMetrics] = evaluate(scene, episodes, policies, cfg.runs, cfg.seed,
+                                             out / "evaluation", SimConfig(), cfg.workers)
     stage(f"evaluation on {cfg.episodes}", t0)
     return {"timings": timings, "selection": selection, "metrics": metrics, "models": models,
-            "policies": policies, "scene": scene}
+            "policies": policies, "scene": scene, "episodes": episodes}
 
 
 def run_scaling(out: Path, sizes: tuple[int, ...], cfg: StudyConfig,

@@ -85,7 +85,7 @@ def demo_targets(positions: np.ndarray, window: Grid, free: np.ndarray, horizon:
     frames, paths = [], []
     for t in np.flatnonzero(ok_now):
         path = action_path(cells[t:], inside[t:], free, horizon, mode)
-        if path is not None and free[path[:, 0], path[:, 1]].all():
+        if path is not None:  # every cell of a path is free by construction
             frames.append(t)
             paths.append(path)
     if not paths:

@@ -21,8 +21,9 @@ import torch
 from smedirl.agents.base import Observation, Task
 from smedirl.errors import InputError
 from smedirl.features import FeatureSet, irl_free, rasterize
-from smedirl.irl.inference import load_reward_model, predict_reward, soft_policy
 from smedirl.irl.checkpoint import load_checkpoint
+from smedirl.irl.inference import predict_reward, soft_policy
+from smedirl.irl.net import fuse_for_inference
 from smedirl.irl.paths import most_likely_path, sample_path
 from smedirl.scene import path_field
 
@@ -42,14 +43,15 @@ def load_model(run_dir: str | Path) -> RewardModel:
     """The reward model of a training run (cached per process)."""
     key = str(Path(run_dir).resolve())
     if key not in _MODELS:
-        config = load_checkpoint(run_dir).config
+        checkpoint = load_checkpoint(run_dir)
+        config = checkpoint.config
         channels = tuple(config.get("channels", ()))
         matches = [fs for fs in FeatureSet if tuple(c.value for c in fs.channels) == channels]
         if not matches:
             raise InputError(Path(run_dir) / "config.json", "channels",
                              f"no feature set has the channels {list(channels)}")
         horizon = int(config.get("horizon", 10))
-        _MODELS[key] = RewardModel(load_reward_model(run_dir), matches[0], horizon)
+        _MODELS[key] = RewardModel(fuse_for_inference(checkpoint.net), matches[0], horizon)
     return _MODELS[key]
 
 

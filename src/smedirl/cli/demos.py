@@ -12,7 +12,7 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-from smedirl.demos import Demo, import_csv, random_episodes, read_demos, record_demos, write_manifest
+from smedirl.demos import Demo, demo_episodes, import_csv, read_demos, record_demos, write_manifest
 from smedirl.episodes import load_suite
 from smedirl.errors import InputError
 from smedirl.io_utils import staged_output
@@ -47,10 +47,7 @@ def run_record(args: argparse.Namespace) -> int:
     if args.count < 1:
         raise InputError(None, "--count", "must be at least 1")
     scene = load_scene(args.scene)
-    if args.episodes == "random":
-        episodes = random_episodes(scene, args.count, args.seed)
-    else:
-        episodes = load_suite(args.episodes, scene)
+    episodes = demo_episodes(scene, args.episodes, args.count, args.seed)
     with staged_output(args.out) as tmp, tqdm(total=args.count, desc="demos", unit="demo") as bar:
         demos = record_demos(scene, episodes, args.count, args.seed, tmp, args.policy, progress=bar)
         write_manifest(tmp, scene, demos)

@@ -17,6 +17,7 @@ from pathlib import Path
 from smedirl.errors import InputError
 from smedirl.evaluation import policy_label
 from smedirl.io_utils import staged_output
+from smedirl.sim import SimConfig
 from smedirl.study import StudyConfig, irl_spec, model_name, run_study
 
 
@@ -59,21 +60,20 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _figures(out: Path, result: dict, cfg: StudyConfig) -> list[Path]:
-    from smedirl.episodes import load_suite
     from smedirl.viz.figures import draw_evaluation_figures
 
     pair = [irl_spec(result["models"][model_name(m, cfg.train_seeds[0])], cfg) for m in ("s-medirl", "medirl")
             if model_name(m, cfg.train_seeds[0]) in result["models"]]
-    return draw_evaluation_figures(out / "evaluation", result["scene"], load_suite(cfg.episodes, result["scene"]),
-                                   result["policies"], result["metrics"], 120.0, reward_pair=pair)
+    return draw_evaluation_figures(out / "evaluation", result["scene"], result["episodes"],
+                                   result["policies"], result["metrics"], SimConfig().timeout,
+                                   reward_pair=pair)
 
 
 def _write_report(out: Path, result: dict, cfg: StudyConfig, figures: list[Path], total: float) -> None:
-    from smedirl.episodes import load_suite
     from smedirl.report import method_table, policy_table
 
     metrics = result["metrics"]
-    conflicts = {e.id for e in load_suite(cfg.episodes, result["scene"]) if e.conflict}
+    conflicts = {e.id for e in result["episodes"] if e.conflict}
     models = {m: [policy_label(irl_spec(result["models"][model_name(m, s)], cfg)) for s in cfg.train_seeds]
               for m in cfg.methods}
     (out / "study.json").write_text(json.dumps({"config": asdict(cfg), "timings": result["timings"],
@@ -88,11 +88,11 @@ def _write_report(out: Path, result: dict, cfg: StudyConfig, figures: list[Path]
         f"deployment; checkpoints selected on `{cfg.val_episodes}` ({cfg.val_runs} run per episode); "
         f"reported on `{cfg.episodes}` x {cfg.runs} runs.", "",
         "## Learned methods (every seed counts)", "",
-        method_table(metrics, models, conflicts, 120.0),
+        method_table(metrics, models, conflicts, SimConfig().timeout),
         "## Every policy", "",
         "Conflict times count a failed run as 120 s, as the paper's figure does; human delay is the",
         "median over successful runs; plan deviation is how far ORCA had to depart from the plan.", "",
-        policy_table(metrics, conflicts, 120.0),
+        policy_table(metrics, conflicts, SimConfig().timeout),
         "## Checkpoint selection on val", "",
         "| model | checkpoint | val success | held-out stay accuracy | selected |", "|---|---|---|---|---|",
         *[f"| {r['model']} | {r['checkpoint']} | {100 * r['val_success']:.0f} % | "

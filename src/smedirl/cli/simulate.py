@@ -10,7 +10,6 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from smedirl.agents import make_policy
 from smedirl.cli.common import add_world_args, load_world
 from smedirl.errors import InputError
 from smedirl.evaluation import evaluate
@@ -34,8 +33,6 @@ def run(args: argparse.Namespace) -> int:
     if args.runs < 1:
         raise InputError(None, "--runs", "must be at least 1")
     scene, episodes, config = load_world(args)
-    for spec in args.policy:
-        make_policy(spec)
     with staged_output(args.out) as tmp:
         metrics = evaluate(scene, episodes, args.policy, args.runs, args.seed, tmp, config, args.workers)
         if args.figures:

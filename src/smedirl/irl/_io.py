@@ -12,7 +12,7 @@ from safetensors.torch import load as load_tensors
 from safetensors.torch import save as save_tensors
 
 from smedirl.errors import InputError
-from smedirl.io_utils import write_atomic
+from smedirl.io_utils import atomic_write_text, write_atomic
 
 
 def save_tensors_atomic(path: Path, tensors: dict[str, torch.Tensor]) -> str:
@@ -24,7 +24,7 @@ def save_tensors_atomic(path: Path, tensors: dict[str, torch.Tensor]) -> str:
 
 def save_json_atomic(path: Path, obj: dict) -> None:
     """Save a dict as indented JSON atomically."""
-    write_atomic(path, (json.dumps(obj, indent=2, sort_keys=False) + "\n").encode())
+    atomic_write_text(path, json.dumps(obj, indent=2, sort_keys=False) + "\n")
 
 
 def read_bytes(path: Path) -> bytes:
@@ -71,11 +71,6 @@ def require(obj: dict, path: Path, field: str, kind: type | tuple[type, ...]):
         names = kind.__name__ if isinstance(kind, type) else " or ".join(k.__name__ for k in kind)
         raise InputError(path, field, f"must be {names}, got {type(value).__name__}")
     return value
-
-
-def sha256_of(path: Path) -> str:
-    """The sha256 hex digest of a file."""
-    return hashlib.sha256(read_bytes(path)).hexdigest()
 
 
 def require_format(obj: dict, path: Path, name: str, version: int) -> None:

@@ -28,6 +28,7 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import shortest_path
 
 from smedirl.irl.data import Samples
+from smedirl.irl.mdp import MOVES
 
 #: Translation (metres) within which an agent counts as standing still.
 STOP_RADIUS = 0.05
@@ -149,7 +150,7 @@ def _descend(dist: torch.Tensor, start: torch.Tensor, horizon: int,
     step moves to a 4-neighbour one step closer (ties broken at random), staying at the goal."""
     m, h, w = dist.shape
     n = start.shape[1]
-    moves = torch.tensor(((-1, 0), (1, 0), (0, -1), (0, 1)), device=dist.device)
+    moves = torch.tensor(MOVES[1:], device=dist.device)  # the four moves, stay left out
     padded = F.pad(dist, (1, 1, 1, 1), value=-1).view(m, 1, -1)
     frames = torch.arange(m, device=dist.device).view(m, 1)
     cells = [start]

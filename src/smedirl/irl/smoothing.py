@@ -23,13 +23,7 @@ import math
 import torch
 import torch.nn.functional as F
 
-
-def _check(reward: torch.Tensor, free: torch.Tensor) -> None:
-    if reward.dim() != 3 or not reward.is_floating_point():
-        raise ValueError(f"reward must be a float [B, H, W] tensor, got {reward.dtype} {list(reward.shape)}")
-    if free.shape != reward.shape or free.dtype != torch.bool:
-        raise ValueError(f"free must be a bool {list(reward.shape)} tensor, got {free.dtype} "
-                         f"{list(free.shape)}")
+from smedirl.irl.mdp import _check_maps
 
 
 def _pair_views(x: torch.Tensor, dy: int, dx: int) -> tuple[torch.Tensor, torch.Tensor]:
@@ -67,7 +61,7 @@ def bilateral_loss(
     above its neighbours (0.7 at the default sigma_c, a quarter of the reward's range) would
     be sharpened, the opposite of what the loss is for.
     """
-    _check(reward, free)
+    _check_maps(reward, free)
     if radius < 1 or not (sigma_s > 0 and sigma_c > 0):
         raise ValueError(f"radius >= 1 and sigma_s, sigma_c > 0 required, got {radius}, {sigma_s}, {sigma_c}")
     total = reward.new_zeros(reward.shape[0])
@@ -110,7 +104,7 @@ def count_local_maxima(reward: torch.Tensor, free: torch.Tensor, connectivity: i
     around it. Walls and cells off the grid are ignored; plateaus do not count. The map's
     global maximum is one of them, so a perfectly smooth map with one peak scores 1.
     """
-    _check(reward, free)
+    _check_maps(reward, free)
     if connectivity not in _NEIGHBOURS:
         raise ValueError(f"connectivity must be 4 or 8, got {connectivity}")
     r = F.pad(reward, (1, 1, 1, 1))
@@ -130,7 +124,7 @@ def total_variation(reward: torch.Tensor, free: torch.Tensor) -> torch.Tensor:
     Anisotropic total variation divided by the number of such pairs, so maps with different
     free areas compare (0 for a map without any pair).
     """
-    _check(reward, free)
+    _check_maps(reward, free)
     total = reward.new_zeros(reward.shape[0])
     pairs = reward.new_zeros(reward.shape[0])
     for dy, dx in ((1, 0), (0, 1)):

@@ -30,7 +30,7 @@ import torch
 from tqdm import tqdm
 
 from smedirl.errors import InputError
-from smedirl.io_utils import write_atomic
+from smedirl.io_utils import atomic_write_text
 from smedirl.irl.augment import augment_samples
 from smedirl.irl.checkpoint import CONFIG_FILE, load_checkpoint, restore_optimizer, save_checkpoint
 from smedirl.irl.data import SAMPLES_FILE, STOP_TENSORS, Dataset, Samples
@@ -206,7 +206,7 @@ def write_metrics(path: Path, history: list[dict]) -> None:
     writer.writeheader()
     for row in history:
         writer.writerow({k: "" if v is None else v for k, v in row.items()})
-    write_atomic(path, out.getvalue().encode())
+    atomic_write_text(path, out.getvalue())
 
 
 class Trainer:
@@ -221,6 +221,9 @@ class Trainer:
             raise InputError(dataset.path, "channels", f"{self.samples.features.shape[1]} channels "
                              f"but the net takes {config.net.in_channels}")
         self.dataset, self.config, self.run_dir = dataset, config, Path(run_dir)
+        if not resume and (self.run_dir / CONFIG_FILE).exists():  # refuse before any heavy setup
+            raise InputError(self.run_dir / CONFIG_FILE, None, "a checkpoint is already there: "
+                             "resume it or train into another directory")
         self.progress, self.device = progress, torch.device(config.device)
         self.terms = loss_terms(config)
         self.targets = training_samples(dataset, config)  # indexed like self.samples
@@ -236,9 +239,6 @@ class Trainer:
         self._workspace: dict[int, SoftPolicy] = {}
         if resume:
             self._resume()
-        elif (self.run_dir / CONFIG_FILE).exists():
-            raise InputError(self.run_dir / CONFIG_FILE, None, "a checkpoint is already there: "
-                             "resume it or train into another directory")
 
     @property
     def epoch(self) -> int:

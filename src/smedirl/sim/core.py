@@ -192,30 +192,24 @@ class Simulation:
     def _check_end(self, row: np.ndarray) -> None:
         c, ep, t = self.config, self.episode, self.time
         hx, hy = row[4], row[5]
-        if math.isnan(self.human_goal_time) and \
-                math.hypot(hx - ep.human_goal[0], hy - ep.human_goal[1]) <= c.goal_tolerance:
+        at_goals = math.hypot(hx - ep.human_goal[0], hy - ep.human_goal[1]) <= c.goal_tolerance
+        if at_goals and math.isnan(self.human_goal_time):
             self.human_goal_time = t
         if self.robot >= 0:
             rx, ry = row[0], row[1]
-            if math.isnan(self.robot_goal_time) and \
-                    math.hypot(rx - ep.robot_goal[0], ry - ep.robot_goal[1]) <= c.goal_tolerance:
+            robot_ok = math.hypot(rx - ep.robot_goal[0], ry - ep.robot_goal[1]) <= c.goal_tolerance
+            if robot_ok and math.isnan(self.robot_goal_time):
                 self.robot_goal_time = t
+            at_goals = at_goals and robot_ok
             if math.hypot(rx - hx, ry - hy) < self._min_gap or \
                     self._clear(rx, ry) < self.scene.robot_radius - c.collision_tolerance or \
                     self._clear(hx, hy) < self.scene.human_radius - c.collision_tolerance:
                 self.status = "collision"
                 return
-        if self._at_goals(row):
+        if at_goals:
             self.status = "success"
         elif self.step_index >= c.max_steps:
             self.status = "timeout"
-
-    def _at_goals(self, row: np.ndarray) -> bool:
-        ep, tol = self.episode, self.config.goal_tolerance
-        human_ok = math.hypot(row[4] - ep.human_goal[0], row[5] - ep.human_goal[1]) <= tol
-        if self.robot < 0:
-            return human_ok
-        return human_ok and math.hypot(row[0] - ep.robot_goal[0], row[1] - ep.robot_goal[1]) <= tol
 
     def _clear(self, x: float, y: float) -> float:
         g = self._fine

@@ -38,7 +38,7 @@ from smedirl.episodes import Episode, jittered, load_suite, validate_episode
 from smedirl.scene import Scene, load_scene, path_field
 from smedirl.sim.core import SimConfig, Simulation
 from smedirl.sim.log import TrajectoryLog
-from smedirl.sim.run import make_log
+from smedirl.sim.run import finite_or_none, make_log
 
 ENV_ID = "smedirl/DoorCrossing-v0"
 ENTRY_POINT = "smedirl.sim.env:DoorCrossingEnv"
@@ -175,10 +175,9 @@ class DoorCrossingEnv(gym.Env):
 
     def _info(self) -> dict:
         sim = self.sim
-        arrived = lambda t: None if np.isnan(t) else float(t)  # noqa: E731
         return {"status": sim.status, "time": float(sim.time), "episode_id": sim.episode.id,
-                "robot_goal_time": arrived(sim.robot_goal_time),
-                "human_goal_time": arrived(sim.human_goal_time),
+                "robot_goal_time": finite_or_none(sim.robot_goal_time),
+                "human_goal_time": finite_or_none(sim.human_goal_time),
                 "distance_to_goal": self._distance_now}
 
     def trajectory_log(self, policy_name: str = "env") -> TrajectoryLog:

@@ -37,8 +37,9 @@ def make_log(sim: Simulation, policy_name: str, seed: int, run: int) -> Trajecto
         "human_model": sim.config.human_model, "config": dataclasses.asdict(sim.config),
         "radii": {"robot": scene.robot_radius, "human": scene.human_radius},
         "outcome": {"status": sim.status, "steps": sim.step_index, "duration": sim.time},
-        "robot_goal_time": _num(sim.robot_goal_time), "human_goal_time": _num(sim.human_goal_time),
-        "human_solo_time": _num(human_solo_time(scene, ep, sim.config)),
+        "robot_goal_time": finite_or_none(sim.robot_goal_time),
+        "human_goal_time": finite_or_none(sim.human_goal_time),
+        "human_solo_time": finite_or_none(human_solo_time(scene, ep, sim.config)),
     }
     return TrajectoryLog(
         time=np.arange(len(s)) * dt,
@@ -49,5 +50,6 @@ def make_log(sim: Simulation, policy_name: str, seed: int, run: int) -> Trajecto
         waypoint=s[:, 8:10].copy(), meta=meta)
 
 
-def _num(x: float):
-    return None if math.isnan(x) else float(x)
+def finite_or_none(x: float) -> float | None:
+    """x as a float, or None where it is not finite (a time never reached)."""
+    return float(x) if math.isfinite(x) else None

@@ -44,11 +44,6 @@ class RVOWorld:
         self._sim.process_obstacles()
         self._n = 0
 
-    @property
-    def num_agents(self) -> int:
-        """Number of agents added so far."""
-        return self._n
-
     def add_agent(self, position, params: AgentParams) -> int:
         """Add an agent at `position`; returns its index."""
         if params.neighbor_dist <= 0 or params.radius <= 0 or params.max_speed < 0:

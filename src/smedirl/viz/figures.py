@@ -11,6 +11,7 @@ from matplotlib.figure import Figure
 
 from smedirl.evaluation import log_path, policy_label, safe_name
 from smedirl.metrics import EpisodeMetrics
+from smedirl.report import conflict_runs
 from smedirl.sim import load_log
 from smedirl.viz.animate import plot_timelapse, render_log
 
@@ -49,15 +50,11 @@ def plot_conflict_times(metrics: list[EpisodeMetrics], conflicts: set[str], time
                         out: Path) -> None:
     """Robot and human time on the conflict episodes, per policy; a failed run counts as the timeout."""
     policies = _policies(metrics)
+    runs = [conflict_runs(metrics, {p}, conflicts, timeout) for p in policies]
     fig = _figure(max(6.0, 1.3 * len(policies) + 2), 3.4)
-    for panel, (field, label) in enumerate((("robot_time", "robot time (s)"), ("human_time", "human time (s)"))):
+    for panel, label in enumerate(("robot time (s)", "human time (s)")):
         ax = fig.add_subplot(1, 2, panel + 1)
-        data = []
-        for policy in policies:
-            values = [getattr(m, field) if m.success else timeout
-                      for m in metrics if m.policy == policy and m.episode in conflicts]
-            data.append(values or [np.nan])
-        ax.boxplot(data, showfliers=True)
+        ax.boxplot([r[panel] or [np.nan] for r in runs], showfliers=True)
         ax.set_xticks(np.arange(1, len(policies) + 1), [policy_label(p) for p in policies],
                       rotation=30, ha="right", fontsize=7)
         ax.set_ylabel(label)
