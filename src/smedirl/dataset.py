@@ -1,11 +1,13 @@
 """Building the IRL training dataset from a demo folder, cached by a hash of its inputs.
 
-One sample per demo frame (every 0.1 s) whose robot stands in a free window cell: the feature
+One sample per demo frame (every 0.1 s, within the demo's labelled span) whose robot stands in
+a free window cell: the feature
 stack of that moment (`smedirl.features.rasterize`, the same function the online policy uses),
 the robot's next `horizon` grid actions (`smedirl.targets`), the IRL grid's free mask and the
 frame's demo index; plus what S-MEDIRL's augmentations need at training time: the robot's next
 stop (detected from the log, lasting at least `STOP_DETECT_SECONDS`; the trainer's
-`--stop-threshold` selects the longer ones) and a fallback goal cell `horizon` ticks ahead.
+`--stop-threshold` selects the longer ones), a fallback goal cell `horizon` ticks ahead and
+the human's path over the same `horizon` ticks.
 The on-disk format is `smedirl.irl.data`'s.
 """
 
@@ -28,7 +30,7 @@ from smedirl.sim import TrajectoryLog
 from smedirl.targets import demo_targets
 
 #: Bump when the builder's output changes for the same inputs (invalidates caches).
-BUILDER_VERSION = 2
+BUILDER_VERSION = 3
 #: Stops shorter than this (s) are not recorded; training can only raise the threshold.
 STOP_DETECT_SECONDS = 0.5
 
@@ -82,7 +84,7 @@ def build_dataset(demos_dir: Path, out: Path, options: DatasetOptions = DatasetO
         source = log.meta["scene"]["source"] or log.meta["scene"]["name"]
         if source not in scenes:
             scenes[source] = load_scene(source if Path(source).exists() else log.meta["scene"]["name"])
-        parts.append(demo_samples(scenes[source], log, index, options))
+        parts.append(demo_samples(scenes[source], log, index, options, demo.labelled(log.time)))
     samples = Samples(**{k: torch.cat([p[k] for p in parts]) for k in parts[0]})
     meta = DatasetMeta(tuple(c.value for c in options.feature_set.channels), options.horizon, digest,
                        {"demos": str(demos_dir), "options": options.__dict__,
@@ -92,10 +94,15 @@ def build_dataset(demos_dir: Path, out: Path, options: DatasetOptions = DatasetO
     return True
 
 
-def demo_samples(scene: Scene, log: TrajectoryLog, index: int, options: DatasetOptions) -> dict:
-    """The tensors of one demo's samples (dict of Samples' fields)."""
+def demo_samples(scene: Scene, log: TrajectoryLog, index: int, options: DatasetOptions,
+                 labelled: np.ndarray | None = None) -> dict:
+    """The tensors of one demo's samples (dict of Samples' fields); with `labelled` ([S] bool
+    over the log's steps) only the frames it marks."""
     free = irl_free(scene)
     frames, paths = demo_targets(log.robot_position, scene.window, free, options.horizon, options.targets)
+    if labelled is not None:
+        keep = labelled[frames]
+        frames, paths = frames[keep], paths[keep]
     goal = np.asarray(log.meta["episode"]["robot"]["goal"], dtype=np.float64)
     feats = np.stack([rasterize(scene, log.robot_position[: t + 1], log.human_position[: t + 1], goal,
                                 log.dt, options.feature_set) for t in frames]) if len(frames) else \
@@ -107,11 +114,12 @@ def demo_samples(scene: Scene, log: TrajectoryLog, index: int, options: DatasetO
             "free": torch.from_numpy(np.broadcast_to(free, (n,) + free.shape).copy()),
             "demo": torch.full((n,), index, dtype=torch.int64),
             "frame": torch.from_numpy(frames),
-            **stop_tensors(scene, log, frames, options.horizon)}
+            **augmentation_tensors(scene, log, frames, options.horizon)}
 
 
-def stop_tensors(scene: Scene, log: TrajectoryLog, frames: np.ndarray, horizon: int) -> dict:
-    """stop_cell, stop_step, stop_duration and goal_cell of the given frames (see smedirl.irl.data)."""
+def augmentation_tensors(scene: Scene, log: TrajectoryLog, frames: np.ndarray, horizon: int) -> dict:
+    """stop_cell, stop_step, stop_duration, goal_cell and human_path of the given frames (see
+    smedirl.irl.data)."""
     positions = log.robot_position
     stops = detect_stops(positions, log.dt, min_duration=STOP_DETECT_SECONDS)
     ticks, start, duration = next_stops(stops, len(positions), log.dt)
@@ -120,7 +128,12 @@ def stop_tensors(scene: Scene, log: TrajectoryLog, frames: np.ndarray, horizon: 
     first = start[frames]
     stop_cell = np.where((first >= 0)[:, None], cells[np.maximum(first, 0)], -1)
     goal_cell = cells[np.minimum(frames + horizon, len(positions) - 1)]
+    ticks_ahead = np.minimum(frames[:, None] + np.arange(horizon + 1), len(positions) - 1)
+    human = log.human_position[ticks_ahead]  # [N, T + 1, 2] metres
+    human_path = np.stack([(human[..., 1] - w.y0) / w.resolution - 0.5,
+                           (human[..., 0] - w.x0) / w.resolution - 0.5], axis=-1)
     return {"stop_cell": torch.from_numpy(stop_cell.astype(np.int64)),
             "stop_step": torch.from_numpy(ticks[frames].astype(np.int64)),
             "stop_duration": torch.from_numpy(duration[frames].astype(np.float32)),
-            "goal_cell": torch.from_numpy(goal_cell.astype(np.int64))}
+            "goal_cell": torch.from_numpy(goal_cell.astype(np.int64)),
+            "human_path": torch.from_numpy(human_path.astype(np.float32))}

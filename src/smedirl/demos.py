@@ -6,6 +6,10 @@ A demo folder holds `manifest.json` and one trajectory log per demonstration:
      "demos": [{"file": "demo_000.npz", "episode": "train-01", "run": 0, "seed": 0,
                 "policy": "expert", "status": "success"}, ...]}
 
+A demo may also give `label_from` and `label_until` (seconds): only its frames in that span are
+demonstrations (a correction: the learner drove before `label_from`, the expert after it; see
+`smedirl.corrections`). Without them every frame counts.
+
 Imported demonstrations come from a CSV with a header and the columns
 `time, robot_x, robot_y, human_x, human_y` (seconds, metres, world frame), resampled to 0.1 s.
 """
@@ -47,6 +51,13 @@ class Demo:
     seed: int
     policy: str
     status: str
+    label_from: float = 0.0  # s: frames before this are not demonstrations
+    label_until: float | None = None  # s: nor frames after this (None: to the end)
+
+    def labelled(self, time: np.ndarray) -> np.ndarray:
+        """Bool mask over a log's `time` [S]: the frames that are demonstrations."""
+        upper = np.inf if self.label_until is None else self.label_until
+        return (time >= self.label_from - 1e-9) & (time <= upper + 1e-9)
 
 
 def random_episodes(scene: Scene, count: int, seed: int) -> list[Episode]:
@@ -123,7 +134,8 @@ def read_demos(folder: Path) -> list[tuple[Demo, TrajectoryLog]]:
     for k, entry in enumerate(f.items("demos")):
         e = Fields(entry, path, f"demos[{k}]")
         demo = Demo(e.text("file"), e.text("episode"), e.integer("run"), e.integer("seed"),
-                    e.text("policy"), e.text("status"))
+                    e.text("policy"), e.text("status"), e.number("label_from", 0.0, minimum=0.0),
+                    None if e.raw("label_until", None) is None else e.number("label_until"))
         out.append((demo, load_log(Path(folder) / demo.file)))
     return out
 

@@ -15,6 +15,11 @@ Feature sets (channels in this order):
     HUMAN_SPEED    the human's speed (m/s) on the same disk, else 0
     ROBOT_GOAL     1 on a disk of radius 2 cells around the robot's goal, else 0
 
+`social` (9 channels): the `paper` channels, then HUMAN_FUTURE (below). The paper's encoding
+    shows a standing human only as part of its past trail (heading and speed are 0 on its
+    disk), and a walking one as a 2-cell disk; HUMAN_FUTURE shows its body where it is now
+    and where it will be if it keeps its velocity.
+
 `improved` (10 channels): R, G, B as above, then
     ROBOT_RECENT / HUMAN_RECENT  past positions weighted by exp(-age / 2 s): recent ones stand out
     HUMAN_VX / HUMAN_VY          the human's velocity (m/s) on its disk (no angle wrap-around)
@@ -59,15 +64,18 @@ class FeatureSet(enum.Enum):
     """Named feature sets; `channels` fixes their order."""
 
     PAPER = "paper"
+    SOCIAL = "social"
     IMPROVED = "improved"
 
     @property
     def channels(self) -> tuple[Channel, ...]:
         """The set's channels, in order."""
         C = Channel
+        paper = (C.R, C.G, C.B, C.ROBOT_PAST, C.HUMAN_PAST, C.HUMAN_HEADING, C.HUMAN_SPEED, C.ROBOT_GOAL)
         if self is FeatureSet.PAPER:
-            return (C.R, C.G, C.B, C.ROBOT_PAST, C.HUMAN_PAST, C.HUMAN_HEADING, C.HUMAN_SPEED,
-                    C.ROBOT_GOAL)
+            return paper
+        if self is FeatureSet.SOCIAL:
+            return (*paper, C.HUMAN_FUTURE)
         return (C.R, C.G, C.B, C.ROBOT_RECENT, C.HUMAN_RECENT, C.HUMAN_VX, C.HUMAN_VY,
                 C.HUMAN_FUTURE, C.GOAL_DISTANCE, C.FREE)
 

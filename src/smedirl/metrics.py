@@ -13,7 +13,9 @@ Definitions (d_t = surface distance robot-human at step t: centre distance minus
 | human_delay | human_time minus the same human's time walking alone (s) |
 | robot_path / human_path | sum of step lengths (m) |
 | min_distance | min over t of d_t (m) |
-| intrusion | share of steps with d_t < 0.45 m (personal space) |
+| contact | min_distance < 0.10 m: the robot came close enough to touch |
+| intrusion | share of steps with d_t < 0.45 m (Hall's intimate zone) |
+| intimate_time / personal_time | seconds with d_t < 0.45 m / d_t < 1.2 m (Hall's intimate and personal zones) |
 | robot_jerk | mean magnitude of the third finite difference of the robot's position / dt^3 (m/s^3) |
 | plan_deviation | mean over policy periods of the distance between where the robot's plan would have put it (its waypoint, approached at up to its max speed for one period) and where ORCA actually took it (m): how much the safety layer had to step in |
 """
@@ -29,7 +31,9 @@ from smedirl.sim.log import TrajectoryLog
 
 STILL_DISTANCE = 0.1  # m
 STILL_SECONDS = 5.0  # s
-PERSONAL_SPACE = 0.45  # m
+CONTACT_DISTANCE = 0.10  # m, surface to surface
+INTIMATE_ZONE = 0.45  # m, Hall's intimate zone
+PERSONAL_ZONE = 1.2  # m, Hall's personal zone
 
 
 @dataclass(frozen=True)
@@ -51,7 +55,10 @@ class EpisodeMetrics:
     robot_path: float
     human_path: float
     min_distance: float
+    contact: bool
     intrusion: float
+    intimate_time: float
+    personal_time: float
     robot_jerk: float
     plan_deviation: float
 
@@ -81,11 +88,16 @@ def still_mask(log: TrajectoryLog) -> np.ndarray:
     return mask
 
 
+def surface_gap(log: TrajectoryLog) -> np.ndarray:
+    """[S] surface distance robot-human at every step (m): centre distance minus both radii."""
+    radii = log.meta["radii"]
+    return np.linalg.norm(log.robot_position - log.human_position, axis=1) - radii["robot"] - radii["human"]
+
+
 def episode_metrics(log: TrajectoryLog) -> EpisodeMetrics:
     """All metrics of one run."""
     meta = log.meta
-    radii = meta["radii"]
-    gap = np.linalg.norm(log.robot_position - log.human_position, axis=1) - radii["robot"] - radii["human"]
+    gap = surface_gap(log)
     stuck = still_mask(log)
     status = meta["outcome"]["status"]
     robot_time = _nan(meta["robot_goal_time"])
@@ -97,7 +109,10 @@ def episode_metrics(log: TrajectoryLog) -> EpisodeMetrics:
         robot_time=robot_time, human_time=human_time,
         human_delay=human_time - _nan(meta["human_solo_time"]),
         robot_path=_path_length(log.robot_position), human_path=_path_length(log.human_position),
-        min_distance=float(gap.min()), intrusion=float(np.mean(gap < PERSONAL_SPACE)),
+        min_distance=float(gap.min()), contact=bool(gap.min() < CONTACT_DISTANCE),
+        intrusion=float(np.mean(gap < INTIMATE_ZONE)),
+        intimate_time=float(np.sum(gap < INTIMATE_ZONE) * log.dt),
+        personal_time=float(np.sum(gap < PERSONAL_ZONE) * log.dt),
         robot_jerk=_jerk(log.robot_position, log.dt),
         plan_deviation=plan_deviation(log),
     )
@@ -105,17 +120,22 @@ def episode_metrics(log: TrajectoryLog) -> EpisodeMetrics:
 
 def plan_deviation(log: TrajectoryLog) -> float:
     """Mean distance (m) between the planned and the executed position after each policy period."""
+    deviation = plan_deviations(log)[1]
+    return float(deviation.mean()) if len(deviation) else 0.0
+
+
+def plan_deviations(log: TrajectoryLog) -> tuple[np.ndarray, np.ndarray]:
+    """Per policy period: its start time (s) and how far (m) the executed position after it
+    departed from the planned one (the waypoint approached at up to max speed for a period)."""
     cfg = log.meta["config"]
     k = int(round(cfg["policy_period"] / cfg["dt"]))
     reach = cfg["robot_max_speed"] * cfg["policy_period"]
     ticks = np.arange(0, len(log.time) - k, k)
-    if len(ticks) == 0:
-        return 0.0
     p = log.robot_position[ticks]
     step = log.waypoint[ticks + 1] - p
     d = np.linalg.norm(step, axis=1, keepdims=True)
     intended = p + step * np.minimum(1.0, reach / np.maximum(d, 1e-12))
-    return float(np.linalg.norm(log.robot_position[ticks + k] - intended, axis=1).mean())
+    return log.time[ticks], np.linalg.norm(log.robot_position[ticks + k] - intended, axis=1)
 
 
 def _nan(x) -> float:
@@ -133,21 +153,22 @@ def _jerk(p: np.ndarray, dt: float) -> float:
     return float(np.linalg.norm(third, axis=1).mean())
 
 
-SUMMARY_MEDIANS = ("robot_time", "human_time", "human_delay", "min_distance", "intrusion", "robot_jerk",
-                   "plan_deviation")
+SUMMARY_MEDIANS = ("robot_time", "human_time", "human_delay", "min_distance", "intrusion", "intimate_time",
+                   "personal_time", "robot_jerk", "plan_deviation")
+SUMMARY_RATES = ("success", "collision", "contact", "timeout", "deadlock_ever", "deadlock_end")
 
 
 def summarize(metrics: list[EpisodeMetrics]) -> dict[str, dict]:
-    """Per policy: run count, rates of success/collision/timeout/deadlocks and medians.
+    """Per policy: run count, rates of success/collision/contact/timeout/deadlocks and medians.
 
     Times are medians over successful runs only (a failed run has no arrival time); the
-    other medians are over all runs. Quartiles are given beside each median.
+    other medians are over all runs. Quartiles and the mean are given beside each median.
     """
     out: dict[str, dict] = {}
     for policy in dict.fromkeys(m.policy for m in metrics):
         ms = [m for m in metrics if m.policy == policy]
         s: dict = {"runs": len(ms)}
-        for flag in ("success", "collision", "timeout", "deadlock_ever", "deadlock_end"):
+        for flag in SUMMARY_RATES:
             s[f"{flag}_rate"] = float(np.mean([getattr(m, flag) for m in ms]))
         ok = [m for m in ms if m.success]
         for name in SUMMARY_MEDIANS:
@@ -156,25 +177,34 @@ def summarize(metrics: list[EpisodeMetrics]) -> dict[str, dict]:
             values = values[np.isfinite(values)]
             if len(values):
                 q1, med, q3 = np.percentile(values, [25, 50, 75])
-                s[name] = {"median": float(med), "q1": float(q1), "q3": float(q3)}
+                s[name] = {"median": float(med), "q1": float(q1), "q3": float(q3),
+                           "mean": float(values.mean())}
             else:
-                s[name] = {"median": None, "q1": None, "q3": None}
+                s[name] = {"median": None, "q1": None, "q3": None, "mean": None}
         out[policy] = s
     return out
 
 
 def summary_markdown(summary: dict[str, dict]) -> str:
-    """The summary as a Markdown table, one row per policy."""
-    head = ("| policy | runs | success | collision | timeout | deadlock ever | stuck at end | "
-            "robot time (s) | human time (s) | human delay (s) | min distance (m) |")
-    lines = [head, "|" + "|".join(["---"] * 11) + "|"]
+    """The summary as a Markdown table, one row per policy.
+
+    Intrusion and the zone times are means over runs, so that rare close passes show.
+    """
+    head = ("| policy | runs | success | collision | contact | timeout | deadlock ever | stuck at end | "
+            "robot time (s) | human time (s) | human delay (s) | min distance (m) | intrusion | "
+            "intimate time (s) | personal time (s) |")
+    lines = [head, "|" + "|".join(["---"] * 15) + "|"]
     for policy, s in summary.items():
-        cells = [policy, str(s["runs"])] + [f"{100 * s[k]:.0f} %" for k in
-                 ("success_rate", "collision_rate", "timeout_rate", "deadlock_ever_rate", "deadlock_end_rate")]
+        cells = [policy, str(s["runs"])] + [f"{100 * s[f'{k}_rate']:.0f} %" for k in SUMMARY_RATES]
         cells += [_fmt(s[k]["median"]) for k in ("robot_time", "human_time", "human_delay", "min_distance")]
+        cells += [_pct(s["intrusion"]["mean"])] + [_fmt(s[k]["mean"]) for k in ("intimate_time", "personal_time")]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 
 
 def _fmt(x) -> str:
     return "n/a" if x is None else f"{x:.2f}"
+
+
+def _pct(x) -> str:
+    return "n/a" if x is None else f"{100 * x:.1f} %"

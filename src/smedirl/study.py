@@ -3,8 +3,9 @@
 `run_study` is what `smedirl reproduce` calls. Learned methods are trained with several seeds
 (the spread is reported, never only the best). Each seed's checkpoint is selected on the `val`
 episodes, never on `test`: the candidates are the final epoch and the epoch with the best stay
-accuracy on held-out demo frames; the one with the higher closed-loop success on `val` wins
-(ties: the better stay accuracy). Only then is the `test` suite run, once. Learned models are
+accuracy on held-out demo frames; the one with more polite successes on `val` wins (runs that
+reach the goal without contact, min surface distance >= 0.10 m; ties: the higher success,
+then the better stay accuracy). Only then is the `test` suite run, once. Learned models are
 deployed as `irl_spec` says: a seeded sampled plan of `plan_horizon` steps by default.
 """
 
@@ -17,9 +18,12 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Callable
 
+import numpy as np
+
+from smedirl.corrections import record_corrections
 from smedirl.dataset import DatasetOptions, build_dataset
-from smedirl.demos import demo_episodes, record_demos, write_manifest
-from smedirl.episodes import load_suite
+from smedirl.demos import demo_episodes, read_demos, record_demos, write_manifest
+from smedirl.episodes import Episode, load_suite
 from smedirl.evaluation import evaluate, policy_label
 from smedirl.metrics import EpisodeMetrics
 from smedirl.parallel import parallel_map
@@ -42,6 +46,7 @@ class StudyConfig:
     epochs: int = 8
     stop_threshold: float = 1.0  # s; the expert's waits last 1-2 s, the paper's 3 s finds none
     extrapolate_radius: float = 15.0  # IRL window cells (1.5 m; the paper's 0.5 m is 5); tuned on val
+    extrapolate_clearance: float = 0.0  # cells kept from the human's path (0: the paper's, human-blind)
     episodes: str = "test"
     runs: int = 5
     val_episodes: str = "val"
@@ -49,6 +54,7 @@ class StudyConfig:
     plan_horizon: int = 20  # planning steps at deployment (training windows are 10); tuned on val
     sample_plan: bool = True  # deploy with a seeded sampled plan (irl-sample), not the most likely
     #   one (irl): the most likely plan freezes at reward maxima; tuned on val
+    corrections: int = 0  # DAgger-style correction rounds after the first training (smedirl.corrections)
     baselines: tuple[str, ...] = BASELINES
     workers: int | None = None
 
@@ -79,18 +85,41 @@ def _train_job(job: tuple[str, str, dict]) -> str:
     return run_dir
 
 
-def train_models(data: Path, runs_dir: Path, cfg: StudyConfig) -> dict[str, Path]:
-    """Train every (method, seed) in parallel worker processes; returns name -> run folder."""
-    jobs, names = [], []
-    for method in cfg.methods:
-        for seed in cfg.train_seeds:
-            overrides = {"method": method, "seed": seed, "epochs": cfg.epochs,
-                         "stop_threshold": cfg.stop_threshold,
-                         "extrapolate_radius": cfg.extrapolate_radius}
-            names.append(model_name(method, seed))
-            jobs.append((str(data), str(runs_dir / names[-1]), overrides))
+def model_runs(cfg: StudyConfig) -> dict[str, tuple[str, int]]:
+    """Every trained model of the study: name -> (method, training seed)."""
+    return {model_name(m, k): (m, k) for m in cfg.methods for k in cfg.train_seeds}
+
+
+def train_models(data: dict[str, Path], runs_dir: Path, cfg: StudyConfig) -> dict[str, Path]:
+    """Train every model on its dataset (name -> dataset folder) in parallel worker processes;
+    returns name -> run folder."""
+    jobs = []
+    for name, (method, seed) in model_runs(cfg).items():
+        overrides = {"method": method, "seed": seed, "epochs": cfg.epochs,
+                     "stop_threshold": cfg.stop_threshold, "extrapolate_radius": cfg.extrapolate_radius,
+                     "extrapolate_clearance": cfg.extrapolate_clearance}
+        jobs.append((str(data[name]), str(runs_dir / name), overrides))
     done = parallel_map(_train_job, jobs, cfg.workers)
-    return dict(zip(names, map(Path, done)))
+    return dict(zip(model_runs(cfg), map(Path, done)))
+
+
+def correction_round(scene: Scene, episodes: list[Episode], runs: dict[str, Path],
+                     demos: dict[str, Path], out: Path, cfg: StudyConfig) -> tuple[dict[str, Path], dict]:
+    """One DAgger round (`smedirl.corrections`): the expert corrects each model's final epoch,
+    deployed as the study deploys it, on `episodes`; the model's demonstrations plus these
+    corrections form its new demo folder and dataset, and it is trained again from scratch.
+
+    Returns the new runs and demo folders (name -> folder)."""
+    new_demos, data = {}, {}
+    for name, run in runs.items():
+        folder = out / "demos" / name
+        shutil.copytree(demos[name], folder)
+        fixes = record_corrections(scene, episodes, irl_spec(run, cfg), cfg.seed, folder,
+                                   workers=cfg.workers)
+        write_manifest(folder, scene, [d for d, _ in read_demos(demos[name])] + fixes)
+        build_dataset(folder, out / "data" / name, DatasetOptions(features=cfg.features))
+        new_demos[name], data[name] = folder, out / "data" / name
+    return train_models(data, out / "runs", cfg), new_demos
 
 
 def _candidates(run: Path) -> list[tuple[Path, float]]:
@@ -118,11 +147,13 @@ def select_models(scene: Scene, runs: dict[str, Path], models_dir: Path, out: Pa
         for model, ckpt, stay, tmp, spec in candidates:
             if model != name:
                 continue
-            runs_of = [m.success for m in metrics if m.policy == policy_label(spec)]
+            ms = [m for m in metrics if m.policy == policy_label(spec)]
             rows.append({"model": name, "checkpoint": ckpt.name,
-                         "val_success": sum(runs_of) / max(1, len(runs_of)),
+                         "val_polite": sum(m.success and not m.contact for m in ms) / max(1, len(ms)),
+                         "val_success": sum(m.success for m in ms) / max(1, len(ms)),
+                         "val_contact": sum(m.contact for m in ms) / max(1, len(ms)),
                          "val_stay_accuracy": stay, "staged": tmp})
-        best = max(rows, key=lambda r: (r["val_success"], r["val_stay_accuracy"]))
+        best = max(rows, key=lambda r: (r["val_polite"], r["val_success"], r["val_stay_accuracy"]))
         best["selected"] = True
         shutil.move(best["staged"], models_dir / name)
         chosen[name] = models_dir / name
@@ -154,8 +185,13 @@ def run_study(out: Path, cfg: StudyConfig = StudyConfig(),
     build_dataset(out / "demos", out / "data", DatasetOptions(features=cfg.features))
     stage("dataset", t0)
     t0 = time.perf_counter()
-    runs = train_models(out / "data", out / "runs", cfg)
+    runs = train_models({name: out / "data" for name in model_runs(cfg)}, out / "runs", cfg)
     stage(f"training ({len(runs)} runs)", t0)
+    demos = {name: out / "demos" for name in runs}
+    for k in range(cfg.corrections):
+        t0 = time.perf_counter()
+        runs, demos = correction_round(scene, demo_eps, runs, demos, out / f"corrections_{k + 1}", cfg)
+        stage(f"correction round {k + 1}", t0)
     t0 = time.perf_counter()
     models, selection = select_models(scene, runs, out / "models", out / "selection", cfg)
     stage("checkpoint selection on val", t0)
@@ -187,5 +223,8 @@ def run_scaling(out: Path, sizes: tuple[int, ...], cfg: StudyConfig,
             ms = [m for m in result["metrics"] if m.policy == label]
             rows.append({"demos": n, "model": r["model"], "val_success": r["val_success"],
                          "test_success": sum(m.success for m in ms) / len(ms),
-                         "test_collisions": sum(m.collision for m in ms)})
+                         "test_collisions": sum(m.collision for m in ms),
+                         "test_contact": sum(m.contact for m in ms) / len(ms),
+                         "test_min_distance": float(np.median([m.min_distance for m in ms])),
+                         "test_intrusion": float(np.mean([m.intrusion for m in ms]))})
     return rows

@@ -24,7 +24,7 @@ def test_reproduce_tiny(tmp_path):
     assert main(["reproduce", "--out", str(out), "--demos", "2", "--epochs", "1", "--train-seeds", "1",
                  "--runs", "1", "--episodes", str(suite), "--val-episodes", str(suite)]) == 0
     report = (out / "report.md").read_text()
-    for needle in ("Learned methods", "| s-medirl | 1 |", "| irl-sample:medirl_s0?horizon=20 |", "| orca-backoff |",
+    for needle in ("Learned methods", "| s-medirl | 0 |", "| s-medirl | pooled |", "contact", "| irl-sample:medirl_s0?horizon=20 |", "| orca-backoff |",
                    "Checkpoint selection on val", "Stage timings"):
         assert needle in report
     study = json.loads((out / "study.json").read_text())

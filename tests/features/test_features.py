@@ -24,6 +24,23 @@ def test_paper_channels_in_documented_order():
     assert len(FeatureSet.IMPROVED.channels) == 10
 
 
+def test_social_is_the_paper_set_plus_the_human_future_and_shows_a_standing_human(scene):
+    assert FeatureSet.SOCIAL.channels == (*FeatureSet.PAPER.channels, Channel.HUMAN_FUTURE)
+    robot = np.array([[-2.0, -1.0], [-1.9, -1.0]])
+    standing = np.array([[0.5, 0.2], [0.5, 0.2]])
+    goal = np.array([2.0, -1.5])
+    paper = rasterize(scene, robot, standing, goal, 0.1, FeatureSet.PAPER)
+    social = rasterize(scene, robot, standing, goal, 0.1, FeatureSet.SOCIAL)
+    assert np.array_equal(social[:8], paper)
+    hc = _cell(scene, standing[-1])
+    speed = FeatureSet.PAPER.channels.index(Channel.HUMAN_SPEED)
+    assert paper[speed][hc] == 0.0  # the paper's encoding cannot see a standing human's body
+    assert social[8][hc] == pytest.approx(1.0)  # its future channel does, at its true radius
+    body = np.argwhere(social[8] > 0)
+    reach = np.abs(body - np.array(hc)).max()
+    assert 2 <= reach <= 3  # 0.3 m radius at 0.1 m cells, nothing further ahead: it stands
+
+
 def test_known_positions_land_in_the_right_cells(scene):
     robot = np.array([[-2.0, -1.0], [-1.5, -1.0], [-1.0, -0.5]])
     human = np.array([[2.0, 0.5], [1.9, 0.5]])  # walking west at 1 m/s

@@ -15,8 +15,11 @@ from smedirl.irl.augment import (
     extrapolate,
     extrapolated_paths,
     geodesic_distance,
+    near_human,
     next_stops,
 )
+
+from smedirl.irl.data import Samples
 
 from .conftest import with_stops
 
@@ -183,3 +186,32 @@ def test_augment_samples_cuts_only_counted_stops_and_appends_targets(samples):
     end_d = dist[n, ends[..., 0], ends[..., 1]]
     used = grown.path_weight[:, 2:] > 0
     assert torch.equal(end_d[used], (start_d[used] - horizon).clamp(min=0))
+
+
+def test_near_human_marks_the_cells_within_the_clearance_of_its_path():
+    path = torch.tensor([[[5.0, 5.0], [5.0, 8.0]]])  # the human moves 3 cells along a row
+    m = near_human(path, (12, 14), 2.0)[0]
+    rows, cols = torch.meshgrid(torch.arange(12), torch.arange(14), indexing="ij")
+    d = torch.minimum(torch.hypot(rows - 5.0, cols - 5.0), torch.hypot(rows - 5.0, cols - 8.0))
+    assert torch.equal(m, d < 2.0)
+    assert m[5, 5] and m[5, 8] and not m[5, 7 + 3] and not m[2, 6]
+
+
+def test_human_aware_extrapolation_keeps_clear_of_the_human(samples):
+    s = with_stops(samples)
+    h, w = s.grid
+    # the human stands in the wall's gap (the only way across) for the whole window
+    gap = torch.tensor([h / 2 - 0.5, w // 2], dtype=torch.float32)
+    human = gap.expand(len(s), s.horizon + 1, 2).clone()
+    s = Samples(**s.tensors(), human_path=human)
+    kwargs = dict(counter_stops=False, extrapolate_n=4, radius_cells=4.0, stop_threshold=3.0)
+    blind = augment_samples(s, generator=torch.Generator().manual_seed(1), **kwargs)
+    aware = augment_samples(s, generator=torch.Generator().manual_seed(1), human_clearance=2.0, **kwargs)
+    blocked = near_human(human, s.grid, 2.0)
+    n = torch.arange(len(s)).view(-1, 1, 1)
+    used = aware.path_weight[:, 2:] > 0
+    cells = aware.paths[:, 2:]
+    on_blocked = blocked[n, cells[..., 0], cells[..., 1]]  # [N, 4, T + 1]
+    assert used.any() and not on_blocked[used].any()
+    blind_on = blocked[n, blind.paths[:, 2:, :, 0], blind.paths[:, 2:, :, 1]]
+    assert blind_on[blind.path_weight[:, 2:] > 0].any()  # the paper's walk straight through it

@@ -40,13 +40,27 @@ def test_straight_walk_figures():
     assert m.robot_jerk == pytest.approx(0.0, abs=1e-6)
 
 
-def test_intrusion_share_and_min_distance():
+def test_intrusion_share_zone_times_and_min_distance():
     robot = np.zeros((10, 2))
     human = np.stack([np.linspace(2.0, 0.7, 10), np.zeros(10)], 1)
     m = episode_metrics(_log(robot, human))
     d = np.linspace(2.0, 0.7, 10) - 0.6
     assert m.intrusion == pytest.approx(np.mean(d < 0.45))
+    assert m.intimate_time == pytest.approx(0.1 * np.sum(d < 0.45))
+    assert m.personal_time == pytest.approx(0.1 * np.sum(d < 1.2))
+    assert 0 < m.intimate_time < m.personal_time
     assert m.min_distance == pytest.approx(0.1)
+
+
+def test_contact_below_ten_centimetres():
+    robot = np.zeros((10, 2))
+    human = np.stack([np.linspace(2.0, 0.69, 10), np.zeros(10)], 1)
+    assert episode_metrics(_log(robot, human)).contact
+    near = np.stack([np.linspace(2.0, 0.71, 10), np.zeros(10)], 1)
+    assert not episode_metrics(_log(robot, near)).contact
+    far = np.stack([np.linspace(2.0, 1.5, 10), np.zeros(10)], 1)
+    m = episode_metrics(_log(robot, far))
+    assert not m.contact and m.intimate_time == 0.0
 
 
 def test_deadlock_ever_and_at_the_end():
@@ -70,13 +84,15 @@ def test_deadlock_ever_and_at_the_end():
 def test_summary_rates_and_medians():
     t = np.arange(31) * 0.1
     ok = _log(np.stack([t, 0 * t], 1), np.stack([t, 0 * t + 2], 1), robot_time=3.0, human_time=3.0, solo=3.0)
-    bad = _log(np.zeros((60, 2)), np.full((60, 2), 0.7), status="collision")
+    bad = _log(np.zeros((60, 2)), np.full((60, 2), 0.35), status="collision")
     ms = [episode_metrics(ok), episode_metrics(ok), episode_metrics(bad)]
     s = summarize(ms)["p"]
     assert s["runs"] == 3 and s["success_rate"] == pytest.approx(2 / 3)
     assert s["collision_rate"] == pytest.approx(1 / 3)
     assert s["robot_time"]["median"] == pytest.approx(3.0)
-    assert "| p | 3 | 67 % | 33 % |" in summary_markdown(summarize(ms))
+    assert s["contact_rate"] == pytest.approx(1 / 3)  # the colliding run overlaps the human
+    assert s["intrusion"]["mean"] == pytest.approx(1 / 3)
+    assert "| p | 3 | 67 % | 33 % | 33 % |" in summary_markdown(summarize(ms))
 
 
 def test_plan_deviation_is_zero_when_followed_and_the_reach_when_blocked():

@@ -69,6 +69,7 @@ class IRLPolicy:
         self.waypoint_step = waypoint_step
         self.goal_radius = goal_radius
         self.plan: np.ndarray | None = None  # the last plan's cells [T + 1, 2], for inspection
+        self.reward: np.ndarray | None = None  # the last reward map [H, W], for inspection
 
     @classmethod
     def from_run(cls, run_dir: str | Path, sample: bool = False, horizon: int | None = None,
@@ -115,6 +116,7 @@ class IRLPolicy:
         feats = rasterize(self.scene, obs.robot_history, obs.human_history, self.task.robot_goal,
                           self.task.dt, m.feature_set)
         reward = predict_reward(m.net, torch.from_numpy(feats)[None])
+        self.reward = reward[0].numpy()
         start = torch.from_numpy(cell)[None]
         with torch.inference_mode():
             if self.sample:

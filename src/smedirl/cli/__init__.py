@@ -14,7 +14,7 @@ from smedirl.errors import SmedirlError
 
 #: Modules under smedirl.cli that each add one or more sub-commands.
 COMMAND_MODULES = ["simulate", "episodes", "demos", "dataset", "render", "train", "bench", "reproduce", "scaling",
-                   "plot"]
+                   "plot", "diagnose"]
 
 
 def build_parser() -> argparse.ArgumentParser:

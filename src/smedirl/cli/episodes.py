@@ -1,13 +1,18 @@
-"""`smedirl episodes`: draw a suite of random crossings from the episode distribution."""
+"""`smedirl episodes`: draw a suite of random crossings from the episode distribution.
+
+Every field of `smedirl.episodes.EpisodeDistribution` is an option (`--start-along 2.8,4.0`,
+`--human-speed 1.2,1.5`, ...), so out-of-distribution suites are drawn with the same code.
+"""
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 from pathlib import Path
 
 import numpy as np
 
-from smedirl.episodes import load_suite, sample_episode, write_suite
+from smedirl.episodes import EpisodeDistribution, load_suite, sample_episode, write_suite
 from smedirl.errors import InputError
 from smedirl.scene import load_scene
 
@@ -23,7 +28,28 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--exclude", action="append", default=[],
                    help="suite(s) whose episodes must not be repeated")
     p.add_argument("--out", required=True, type=Path)
+    for f in dataclasses.fields(EpisodeDistribution):
+        kind = "MIN,MAX" if isinstance(f.default, tuple) else "VALUE"
+        p.add_argument(f"--{f.name.replace('_', '-')}", type=_pair if kind == "MIN,MAX" else float,
+                       metavar=kind, help=f"default {f.default}")
     p.set_defaults(func=run)
+
+
+def _pair(text: str) -> tuple[float, float]:
+    try:
+        low, high = (float(v) for v in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected MIN,MAX, got {text!r}") from None
+    if not low <= high:
+        raise argparse.ArgumentTypeError(f"MIN must not exceed MAX, got {text!r}")
+    return low, high
+
+
+def distribution(args: argparse.Namespace) -> EpisodeDistribution:
+    """The episode distribution with the options given on the command line."""
+    given = {f.name: getattr(args, f.name) for f in dataclasses.fields(EpisodeDistribution)
+             if getattr(args, f.name) is not None}
+    return dataclasses.replace(EpisodeDistribution(), **given)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -33,13 +59,14 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(None, "--conflicts", "need 1 <= count and 0 <= conflicts <= count")
     scene = load_scene(args.scene)
     taken = [e for suite in args.exclude for e in load_suite(suite, scene)]
+    dist = distribution(args)
     rng = np.random.default_rng(args.seed)
     flags = np.array([True] * conflicts + [False] * (args.count - conflicts))
     rng.shuffle(flags)
     episodes = []
     for k, conflict in enumerate(flags):
         while True:
-            ep = sample_episode(scene, rng, f"{args.prefix}-{k + 1:02d}", bool(conflict))
+            ep = sample_episode(scene, rng, f"{args.prefix}-{k + 1:02d}", bool(conflict), dist=dist)
             if not any(np.allclose(ep.robot_start, t.robot_start) for t in taken + episodes):
                 break
         episodes.append(ep)

@@ -15,6 +15,7 @@ from dataclasses import asdict, replace
 from pathlib import Path
 
 from smedirl.errors import InputError
+from smedirl.features import FeatureSet
 from smedirl.evaluation import policy_label
 from smedirl.io_utils import staged_output
 from smedirl.sim import SimConfig
@@ -29,8 +30,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--seed", type=int, default=d.seed)
     p.add_argument("--demos", type=int, default=d.demos, help=f"expert demos (default {d.demos})")
     p.add_argument("--demo-episodes", default=d.demo_episodes, help="suite of the demos, or 'random'")
-    p.add_argument("--features", default=d.features, choices=["paper", "improved"])
+    p.add_argument("--features", default=d.features, choices=[f.value for f in FeatureSet])
     p.add_argument("--epochs", type=int, default=d.epochs)
+    p.add_argument("--extrapolate-clearance", type=float, default=d.extrapolate_clearance,
+                   help="cells S-MEDIRL's extrapolated demonstrations keep from the human's path "
+                   f"(0: the paper's, human-blind; default {d.extrapolate_clearance})")
+    p.add_argument("--corrections", type=int, default=d.corrections,
+                   help=f"DAgger-style expert correction rounds (default {d.corrections})")
     p.add_argument("--train-seeds", type=int, default=len(d.train_seeds), help="seeds per method")
     p.add_argument("--runs", type=int, default=d.runs, help="test runs per episode")
     p.add_argument("--episodes", default=d.episodes, help="the suite reported on")
@@ -43,8 +49,11 @@ def run(args: argparse.Namespace) -> int:
     """Run the study, then write the report."""
     if min(args.demos, args.epochs, args.train_seeds, args.runs) < 1:
         raise InputError(None, "arguments", "--demos, --epochs, --train-seeds and --runs must be >= 1")
+    if args.extrapolate_clearance < 0 or args.corrections < 0:
+        raise InputError(None, "arguments", "--extrapolate-clearance and --corrections must be >= 0")
     cfg = replace(StudyConfig(), seed=args.seed, demos=args.demos, demo_episodes=args.demo_episodes,
                   features=args.features, epochs=args.epochs,
+                  extrapolate_clearance=args.extrapolate_clearance, corrections=args.corrections,
                   train_seeds=tuple(range(args.train_seeds)), runs=args.runs, episodes=args.episodes,
                   val_episodes=args.val_episodes, workers=args.workers)
     start = time.perf_counter()
@@ -69,6 +78,20 @@ def _figures(out: Path, result: dict, cfg: StudyConfig) -> list[Path]:
                                    reward_pair=pair)
 
 
+def _recipe(cfg: StudyConfig, resolution: float) -> str:
+    """One paragraph: how the study's models were made, selected and reported."""
+    aware = (f"human-aware: kept {cfg.extrapolate_clearance * resolution:g} m from the human's path"
+             if cfg.extrapolate_clearance > 0 else "human-blind as the paper's")
+    fixes = f"{cfg.corrections} round(s) of expert corrections; " if cfg.corrections else ""
+    return (f"Seed {cfg.seed}; {cfg.demos} expert demonstrations on `{cfg.demo_episodes}`; features "
+            f"`{cfg.features}`; {len(cfg.train_seeds)} training seeds per method, {cfg.epochs} epochs, "
+            f"counter-stop threshold {cfg.stop_threshold} s, extrapolated demonstrations within "
+            f"{cfg.extrapolate_radius * resolution:g} m (S-MEDIRL), {aware}; {fixes}"
+            f"{'sampled' if cfg.sample_plan else 'most likely'} plans of {cfg.plan_horizon} steps at "
+            f"deployment; checkpoints selected on `{cfg.val_episodes}` ({cfg.val_runs} run per episode); "
+            f"reported on `{cfg.episodes}` x {cfg.runs} runs.")
+
+
 def _write_report(out: Path, result: dict, cfg: StudyConfig, figures: list[Path], total: float) -> None:
     from smedirl.report import method_table, policy_table
 
@@ -80,23 +103,24 @@ def _write_report(out: Path, result: dict, cfg: StudyConfig, figures: list[Path]
                                                 "selection": result["selection"]}, indent=2, default=str))
     lines = [
         "# smedirl reproduce", "",
-        f"Seed {cfg.seed}; {cfg.demos} expert demonstrations on `{cfg.demo_episodes}`; features "
-        f"`{cfg.features}`; {len(cfg.train_seeds)} training seeds per method, {cfg.epochs} epochs, "
-        f"counter-stop threshold {cfg.stop_threshold} s, extrapolated demonstrations within "
-        f"{cfg.extrapolate_radius * result['scene'].window.resolution:g} m (S-MEDIRL); "
-        f"{'sampled' if cfg.sample_plan else 'most likely'} plans of {cfg.plan_horizon} steps at "
-        f"deployment; checkpoints selected on `{cfg.val_episodes}` ({cfg.val_runs} run per episode); "
-        f"reported on `{cfg.episodes}` x {cfg.runs} runs.", "",
+        _recipe(cfg, result["scene"].window.resolution), "",
         "## Learned methods (every seed counts)", "",
-        method_table(metrics, models, conflicts, SimConfig().timeout),
+        "Contact: runs whose min surface distance to the human fell below 0.10 m; intrusion: mean",
+        "share of the run inside 0.45 m (Hall's intimate zone); intimate / personal time: mean",
+        "seconds inside 0.45 m / 1.2 m; time vs expert: the median of the robot's time over the",
+        "expert's on the same runs.", "",
+        method_table(metrics, models),
         "## Every policy", "",
         "Conflict times count a failed run as 120 s, as the paper's figure does; human delay is the",
         "median over successful runs; plan deviation is how far ORCA had to depart from the plan.", "",
         policy_table(metrics, conflicts, SimConfig().timeout),
         "## Checkpoint selection on val", "",
-        "| model | checkpoint | val success | held-out stay accuracy | selected |", "|---|---|---|---|---|",
-        *[f"| {r['model']} | {r['checkpoint']} | {100 * r['val_success']:.0f} % | "
-          f"{r['val_stay_accuracy']:.2f} | {'yes' if r.get('selected') else ''} |" for r in result["selection"]],
+        "Polite: runs that succeed without contact; the most polite candidate is selected.", "",
+        "| model | checkpoint | val polite | val success | val contact | held-out stay accuracy | selected |",
+        "|---|---|---|---|---|---|---|",
+        *[f"| {r['model']} | {r['checkpoint']} | {100 * r['val_polite']:.0f} % | {100 * r['val_success']:.0f} % | "
+          f"{100 * r['val_contact']:.0f} % | {r['val_stay_accuracy']:.2f} | {'yes' if r.get('selected') else ''} |"
+          for r in result["selection"]],
         "", "## Figures", "",
         *[f"- {p.relative_to(out)}" for p in figures],
         "", "## Stage timings", "",

@@ -16,6 +16,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from smedirl.errors import InputError
+from smedirl.features import FeatureSet
 from smedirl.io_utils import staged_output
 from smedirl.study import StudyConfig, run_scaling
 
@@ -36,9 +37,14 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--sizes", type=_sizes, default=(15, 30, 60, 120))
     p.add_argument("--methods", default="s-medirl", help="comma-separated, default s-medirl")
     p.add_argument("--demo-episodes", default="random")
-    p.add_argument("--features", default=d.features, choices=["paper", "improved"])
+    p.add_argument("--features", default=d.features, choices=[f.value for f in FeatureSet])
     p.add_argument("--train-seeds", type=int, default=len(d.train_seeds))
     p.add_argument("--epochs", type=int, default=d.epochs)
+    p.add_argument("--extrapolate-clearance", type=float, default=d.extrapolate_clearance,
+                   help="cells S-MEDIRL's extrapolated demonstrations keep from the human's path "
+                   f"(0: the paper's, human-blind; default {d.extrapolate_clearance})")
+    p.add_argument("--corrections", type=int, default=d.corrections,
+                   help=f"DAgger-style expert correction rounds (default {d.corrections})")
     p.add_argument("--runs", type=int, default=d.runs)
     p.add_argument("--episodes", default=d.episodes)
     p.add_argument("--val-episodes", default=d.val_episodes)
@@ -51,8 +57,11 @@ def run(args: argparse.Namespace) -> int:
     """Run every size, then write the table and the curve."""
     if min(args.sizes) < 1 or args.train_seeds < 1 or args.epochs < 1:
         raise InputError(None, "arguments", "--sizes, --train-seeds and --epochs must be >= 1")
+    if args.extrapolate_clearance < 0 or args.corrections < 0:
+        raise InputError(None, "arguments", "--extrapolate-clearance and --corrections must be >= 0")
     cfg = replace(StudyConfig(), seed=args.seed, demo_episodes=args.demo_episodes,
-                  features=args.features,
+                  features=args.features, extrapolate_clearance=args.extrapolate_clearance,
+                  corrections=args.corrections,
                   methods=tuple(args.methods.split(",")), train_seeds=tuple(range(args.train_seeds)),
                   epochs=args.epochs, runs=args.runs, episodes=args.episodes,
                   val_episodes=args.val_episodes, workers=args.workers)
@@ -62,9 +71,11 @@ def run(args: argparse.Namespace) -> int:
             writer = csv.DictWriter(f, fieldnames=list(rows[0]))
             writer.writeheader()
             writer.writerows(rows)
-        lines = ["| demos | model | val success | test success | test collisions |", "|---|---|---|---|---|"]
+        lines = ["| demos | model | val success | test success | test collisions | test contact | "
+                 "test min distance (m) | test intrusion |", "|---|---|---|---|---|---|---|---|"]
         lines += [f"| {r['demos']} | {r['model']} | {100 * r['val_success']:.0f} % | "
-                  f"{100 * r['test_success']:.0f} % | {r['test_collisions']} |" for r in rows]
+                  f"{100 * r['test_success']:.0f} % | {r['test_collisions']} | {100 * r['test_contact']:.0f} % | "
+                  f"{r['test_min_distance']:.2f} | {100 * r['test_intrusion']:.1f} % |" for r in rows]
         (tmp / "scaling.md").write_text("\n".join(lines) + "\n")
         from smedirl.viz.figures import plot_scaling
 

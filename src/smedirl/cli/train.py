@@ -37,6 +37,7 @@ _TRAIN_OPTIONS = {"epochs": "epochs", "batch_size": "batch_size", "lr": "lr",
                   "val_fraction": "val_fraction", "method": "method", "extrapolate": "extrapolate",
                   "counter_stops": "counter_stops", "smoothing": "smoothing",
                   "extrapolate_n": "extrapolate_n", "extrapolate_radius": "extrapolate_radius",
+                  "extrapolate_clearance": "extrapolate_clearance",
                   "stop_threshold": "stop_threshold", "smoothing_weight": "smoothing_weight",
                   "smoothing_radius": "smoothing_radius", "sigma_s": "sigma_s", "sigma_c": "sigma_c"}
 _NET_OPTIONS = {"channels": "channels", "convs_per_block": "convs_per_block",
@@ -88,6 +89,9 @@ def _add_smedirl_options(p: argparse.ArgumentParser, d: TrainConfig) -> None:
                    help=f"extrapolated targets per frame, default {d.extrapolate_n}")
     p.add_argument("--extrapolate-radius", type=float, help="cells around the robot where they "
                    f"start, default {d.extrapolate_radius}")
+    p.add_argument("--extrapolate-clearance", type=float, help="cells; > 0 makes them human-aware: "
+                   "they keep this far from the human's path over the frame's window, default "
+                   f"{d.extrapolate_clearance} (off, the paper's)")
     p.add_argument("--counter-stops", action=on_off, help="cut targets at the robot's next stop")
     p.add_argument("--stop-threshold", type=float,
                    help=f"seconds a stop must last, default {d.stop_threshold}")

@@ -10,9 +10,12 @@ consecutive cells are equal (stay) or 4-adjacent.
   from translation alone (turning in place neither hides nor fakes one), `next_stops` turns
   them into the per-frame tensors a dataset stores, `counter_stop_paths` cuts targets.
 - Extrapolated demonstrations: extra targets from random free cells near the robot that
-  follow a static shortest path towards the robot's next stopping point (reference notes
-  section 2), sharing their frame's input. `extrapolated_paths` (one frame) and
-  `extrapolate` (a batch of frames).
+  follow a static shortest path towards the robot's next stopping point (as the authors'
+  code does), sharing their frame's input. `extrapolated_paths` (one frame) and
+  `extrapolate` (a batch of frames). Human-aware (our addition, off by default): cells
+  within a clearance of where the human is over the frame's window (`near_human`) are taken
+  out of the map they start in and walk on, so that they show the reward the way the expert
+  goes, around the human, and not straight through it.
 
 `augment_samples` applies both to a dataset's frames, as the trainer does once per run.
 """
@@ -167,6 +170,19 @@ def _descend(dist: torch.Tensor, start: torch.Tensor, horizon: int,
     return torch.stack(cells, dim=2)
 
 
+def near_human(human_path: torch.Tensor, grid: tuple[int, int], clearance: float) -> torch.Tensor:
+    """bool [M, H, W]: cells whose centre lies within `clearance` cells of any of the human's
+    positions human_path [M, T + 1, 2] (window cell coordinates)."""
+    h, w = grid
+    rows = torch.arange(h, dtype=torch.float32).view(1, 1, h, 1)
+    cols = torch.arange(w, dtype=torch.float32).view(1, 1, 1, w)
+    out = torch.zeros((human_path.shape[0], h, w), dtype=torch.bool)
+    for k in range(human_path.shape[1]):
+        p = human_path[:, k].view(-1, 2, 1, 1, 1)
+        out |= ((rows - p[:, 0]) ** 2 + (cols - p[:, 1]) ** 2 < clearance ** 2)[:, 0]
+    return out
+
+
 def extrapolate(free: torch.Tensor, start: torch.Tensor, goal: torch.Tensor, *, generator: torch.Generator,
                 n: int = 6, radius_cells: float = 5.0,
                 horizon: int = 10) -> tuple[torch.Tensor, torch.Tensor]:
@@ -208,15 +224,18 @@ def extrapolated_paths(free: torch.Tensor, start_cell, goal_cell, *, generator: 
 
 
 def augment_samples(samples: Samples, *, counter_stops: bool, extrapolate_n: int, radius_cells: float,
-                    stop_threshold: float, generator: torch.Generator) -> Samples:
+                    stop_threshold: float, generator: torch.Generator,
+                    human_clearance: float = 0.0) -> Samples:
     """S-MEDIRL's training targets for `samples`: a copy with new paths and path_weight.
 
     A stop counts when it lasts at least `stop_threshold` seconds (samples.stop_duration).
     With `counter_stops`, target 0 of every frame whose counted stop begins within the window
     is cut there (`counter_stop_paths`). With `extrapolate_n` > 0, that many extrapolated
     demonstrations (`extrapolate`, towards the counted stop's cell, else towards goal_cell)
-    are appended with weight 1 (0 where invalid), so K grows by `extrapolate_n`. Needs the
-    optional stop tensors, and goal_cell for extrapolation (`smedirl.irl.data`).
+    are appended with weight 1 (0 where invalid), so K grows by `extrapolate_n`. With
+    `human_clearance` > 0 (cells) they are human-aware: they start and walk only on free cells
+    outside `near_human` of the frame's human_path. Needs the optional stop tensors, goal_cell
+    for extrapolation and human_path for human-aware extrapolation (`smedirl.irl.data`).
     """
     paths, weight = samples.paths, samples.path_weight
     counted = (samples.stop_step >= 0) & (samples.stop_duration >= stop_threshold)
@@ -226,7 +245,10 @@ def augment_samples(samples: Samples, *, counter_stops: bool, extrapolate_n: int
         paths[:, 0] = counter_stop_paths(paths[:, 0], samples.stop_cell, step)
     if extrapolate_n > 0:
         goal = torch.where(counted.unsqueeze(1), samples.stop_cell, samples.goal_cell)
-        extra, valid = extrapolate(samples.free, samples.paths[:, 0, 0], goal, generator=generator,
+        free = samples.free
+        if human_clearance > 0:
+            free = free & ~near_human(samples.human_path, samples.grid, human_clearance)
+        extra, valid = extrapolate(free, samples.paths[:, 0, 0], goal, generator=generator,
                                    n=extrapolate_n, radius_cells=radius_cells, horizon=samples.horizon)
         paths = torch.cat((paths, extra), dim=1)
         weight = torch.cat((weight, valid.to(weight.dtype)), dim=1)

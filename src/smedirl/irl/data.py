@@ -25,6 +25,9 @@ augmentations (`smedirl.irl.augment`) on and off without a rebuild; a dataset ma
 - ``goal_cell`` [N, 2] int64: the fallback goal of extrapolated demonstrations when no stop
   follows: the window cell the robot is in 10 or more ticks later (along the demonstration's
   direction), clipped to the window.
+- ``human_path`` [N, T + 1, 2] float32: where the human is at the frame's tick and the T ticks
+  after it (held at the last tick), in window cell coordinates (row, col; cell centres at
+  integers, may lie off the window): what human-aware extrapolated demonstrations keep clear of.
 
 Reading validates everything (shapes, dtypes, missing or unknown tensors, version, paths
 inside the grid, 4-connected and on free cells, the optional tensors' ranges) and every error
@@ -63,6 +66,7 @@ OPTIONAL = {
     "stop_step": (torch.int64, 1),
     "stop_duration": (torch.float32, 1),
     "goal_cell": (torch.int64, 2),
+    "human_path": (torch.float32, 3),
 }
 #: Optional tensors that only come together.
 STOP_TENSORS = ("stop_cell", "stop_step", "stop_duration")
@@ -82,6 +86,7 @@ class Samples:
     stop_step: torch.Tensor | None = None  # [N] int64 ticks until it begins; 0 inside; -1 none
     stop_duration: torch.Tensor | None = None  # [N] float32 seconds it lasts; 0 none
     goal_cell: torch.Tensor | None = None  # [N, 2] int64 (row, col) fallback extrapolation goal
+    human_path: torch.Tensor | None = None  # [N, T + 1, 2] float32 the human's cells over the window
 
     def __post_init__(self) -> None:
         check_samples(self.tensors(), source=None)
@@ -153,7 +158,7 @@ def _check_layout(t: dict[str, torch.Tensor], source) -> None:
         _fail(source, "features" if n == 0 else "paths", "holds no samples")
     expect = {"paths": (n, k, steps, 2), "path_weight": (n, k), "free": (n, h, w),
               "demo": (n,), "frame": (n,), "stop_cell": (n, 2), "stop_step": (n,),
-              "stop_duration": (n,), "goal_cell": (n, 2)}
+              "stop_duration": (n,), "goal_cell": (n, 2), "human_path": (n, steps, 2)}
     expect = {name: shape for name, shape in expect.items() if name in t}
     for name, shape in expect.items():
         if tuple(t[name].shape) != shape or two != 2 or steps < 2:
@@ -175,6 +180,8 @@ def _check_optional(t: dict[str, torch.Tensor], source) -> None:
         _fail(source, missing, f"missing tensor ({', '.join(STOP_TENSORS)} come together)")
     if "goal_cell" in t and not _inside(t["goal_cell"], h, w).all():
         _fail(source, "goal_cell", f"cells must lie inside the {h}x{w} grid")
+    if "human_path" in t and not torch.isfinite(t["human_path"]).all():
+        _fail(source, "human_path", "holds NaN or inf")
     if not present:
         return
     cell, step, duration = (t[name] for name in STOP_TENSORS)

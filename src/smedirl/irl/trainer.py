@@ -80,6 +80,8 @@ class TrainConfig:
     smoothing: bool | None = None  # bilateral smoothing loss; None: as the method says
     extrapolate_n: int = 6  # extrapolated targets per frame
     extrapolate_radius: float = 5.0  # cells around the robot's cell they start in (0.5 m)
+    extrapolate_clearance: float = 0.0  # cells; > 0: human-aware extrapolation keeps this far
+    #   from the human's path over the frame's window (smedirl.irl.augment); 0: the paper's
     stop_threshold: float = 3.0  # seconds a stop must last to count (counter-stops, goals)
     smoothing_weight: float = 10.0  # of the bilateral loss, a mean over free pairs (see smoothing)
     smoothing_radius: int = 2  # the bilateral window is (2 radius + 1)^2 cells
@@ -87,8 +89,10 @@ class TrainConfig:
     sigma_c: float = 0.5  # range kernel width, reward units
 
     def __post_init__(self) -> None:
-        if self.extrapolate_n < 1 or not self.extrapolate_radius > 0 or self.stop_threshold < 0:
-            raise ValueError("extrapolate_n >= 1, extrapolate_radius > 0 and stop_threshold >= 0 required")
+        if (self.extrapolate_n < 1 or not self.extrapolate_radius > 0 or self.stop_threshold < 0
+                or self.extrapolate_clearance < 0):
+            raise ValueError("extrapolate_n >= 1, extrapolate_radius > 0, extrapolate_clearance >= 0 "
+                             "and stop_threshold >= 0 required")
         sigmas_ok = self.sigma_s > 0 and self.sigma_c > 0
         if self.smoothing_weight < 0 or self.smoothing_radius < 1 or not sigmas_ok:
             raise ValueError("smoothing_weight >= 0, smoothing_radius >= 1 and sigmas > 0 required")
@@ -156,9 +160,10 @@ def training_samples(dataset: Dataset, config: TrainConfig) -> Samples:
     pieces, samples = config.pieces(), dataset.samples
     if not (pieces.extrapolate or pieces.counter_stops):
         return samples
+    aware = ("human_path",) if config.extrapolate_clearance > 0 else ()
     needs = {"counter-stops": STOP_TENSORS if pieces.counter_stops else (),
-             "extrapolate": (*STOP_TENSORS, "goal_cell") if pieces.extrapolate else ()}
-    for name in (*STOP_TENSORS, "goal_cell"):
+             "extrapolate": (*STOP_TENSORS, "goal_cell", *aware) if pieces.extrapolate else ()}
+    for name in (*STOP_TENSORS, "goal_cell", "human_path"):
         users = [piece for piece, names in needs.items() if name in names]
         if users and getattr(samples, name) is None:
             raise InputError(dataset.path / SAMPLES_FILE, name, f"missing tensor: {config.method} "
@@ -167,7 +172,8 @@ def training_samples(dataset: Dataset, config: TrainConfig) -> Samples:
     return augment_samples(samples, counter_stops=pieces.counter_stops,
                            extrapolate_n=config.extrapolate_n if pieces.extrapolate else 0,
                            radius_cells=config.extrapolate_radius, stop_threshold=config.stop_threshold,
-                           generator=torch.Generator().manual_seed(config.seed + 2))
+                           generator=torch.Generator().manual_seed(config.seed + 2),
+                           human_clearance=config.extrapolate_clearance)
 
 
 def targets_summary(original: Samples, targets: Samples) -> dict:

@@ -5,10 +5,11 @@ Importing it registers `smedirl/DoorCrossing-v0` with Gymnasium (once).
 
 from smedirl.sim.core import HUMAN_MODELS, SimConfig, Simulation, human_solo_time
 from smedirl.sim.log import TrajectoryLog, load_log, save_log
-from smedirl.sim.run import make_log, run_episode
+from smedirl.sim.run import Takeover, make_log, run_episode
 from smedirl.sim.env import ENV_ID, DoorCrossingEnv, register_env
 
 register_env()
 
-__all__ = ["ENV_ID", "HUMAN_MODELS", "DoorCrossingEnv", "SimConfig", "Simulation", "TrajectoryLog",
+__all__ = ["ENV_ID", "HUMAN_MODELS", "DoorCrossingEnv", "SimConfig", "Simulation", "Takeover",
+           "TrajectoryLog",
            "human_solo_time", "load_log", "make_log", "register_env", "run_episode", "save_log"]

@@ -4,25 +4,57 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from dataclasses import dataclass
+from typing import Callable
 
 import numpy as np
 
-from smedirl.agents.base import Policy
+from smedirl.agents.base import Observation, Policy
 from smedirl.episodes import Episode, jittered, run_rng, run_seed
 from smedirl.scene import Scene
 from smedirl.sim.core import SimConfig, Simulation, human_solo_time
 from smedirl.sim.log import TrajectoryLog, headings
 
 
+@dataclass(frozen=True)
+class Takeover:
+    """Another policy drives from `time` (s) on: the expert correcting a learner, for instance."""
+
+    policy: Policy
+    time: float
+
+
+#: Called at every policy call with what the driving policy saw, the policy and its waypoint.
+Watcher = Callable[[Observation, Policy, tuple[float, float]], None]
+
+
 def run_episode(scene: Scene, episode: Episode, policy: Policy, config: SimConfig = SimConfig(),
-                seed: int = 0, run: int = 0, jitter: float = 1.0) -> TrajectoryLog:
-    """Simulate `policy` on `episode` as run `run` of seed `seed`; deterministic in both."""
+                seed: int = 0, run: int = 0, jitter: float = 1.0, takeover: Takeover | None = None,
+                watch: Watcher | None = None) -> TrajectoryLog:
+    """Simulate `policy` on `episode` as run `run` of seed `seed`; deterministic in both.
+
+    With `takeover`, its policy (reset with the same task) drives from its time on, and the
+    log's meta records it; `watch` sees every policy call.
+    """
     ep = jittered(episode, scene, run_rng(seed, run, episode.id), jitter)
     sim = Simulation(scene, ep, config)
-    policy.reset(sim.task(run_seed(seed, run, episode.id)))
+    task = sim.task(run_seed(seed, run, episode.id))
+    policy.reset(task)
+    if takeover is not None:
+        takeover.policy.reset(task)
+    driver = policy
     while not sim.done:
-        sim.advance(policy.act(sim.observation(policy.privileged)))
-    return make_log(sim, policy.name, seed, run)
+        if takeover is not None and sim.time >= takeover.time - 1e-9:
+            driver = takeover.policy
+        obs = sim.observation(driver.privileged)
+        waypoint = driver.act(obs)
+        if watch is not None:
+            watch(obs, driver, waypoint)
+        sim.advance(waypoint)
+    log = make_log(sim, policy.name, seed, run)
+    if takeover is not None:
+        log.meta["takeover"] = {"policy": takeover.policy.name, "time": takeover.time}
+    return log
 
 
 def make_log(sim: Simulation, policy_name: str, seed: int, run: int) -> TrajectoryLog:

@@ -1,0 +1,80 @@
+"""`smedirl diagnose`: where a policy loses its distance to the human, with pictures.
+
+    smedirl diagnose --policy irl-sample:RUN?horizon=20 --episodes test --runs 5 --out DIR
+
+Simulates the policy on the suite, takes its `--worst` runs by min surface distance and
+replays each (`smedirl.diagnose`): the closest approach, the point of no return (the latest
+moment from which the expert, taking over, still keeps out of the intimate zone), the cause
+(waiting spot, timing or ORCA). Writes DIR/diagnosis.md and diagnosis.csv (one row per
+diagnosed run), DIR/closest_approaches.png (the first `--figure` of them), and the
+simulation's metrics.csv, summary.json, summary.md and logs/.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+from collections import Counter
+from pathlib import Path
+
+from smedirl.cli.common import add_world_args, load_world
+from smedirl.errors import InputError
+from smedirl.evaluation import evaluate, policy_label
+from smedirl.io_utils import staged_output
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    """Add the `diagnose` sub-command."""
+    p = sub.add_parser("diagnose", help="explain a policy's closest approaches to the human")
+    add_world_args(p)
+    p.add_argument("--policy", required=True, help="policy spec, e.g. irl-sample:RUN?horizon=20")
+    p.add_argument("--worst", type=int, default=10, help="runs to diagnose (smallest min distance)")
+    p.add_argument("--figure", type=int, default=3, help="of those, runs drawn in the figure")
+    p.add_argument("--out", required=True, type=Path)
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Simulate, diagnose the worst runs, write the table and the figure."""
+    from smedirl.diagnose import diagnose_run, worst_runs
+    from smedirl.viz.closest import plot_closest_approaches
+
+    if args.runs < 1 or args.worst < 1 or args.figure < 0:
+        raise InputError(None, "--runs/--worst/--figure", "--runs and --worst must be >= 1, --figure >= 0")
+    scene, episodes, config = load_world(args)
+    by_id = {e.id: e for e in episodes}
+    with staged_output(args.out) as tmp:
+        metrics = evaluate(scene, episodes, [args.policy], args.runs, args.seed, tmp, config, args.workers)
+        rows, drawn = [], []
+        for episode, run_index, gap in worst_runs(metrics, policy_label(args.policy), args.worst):
+            d = diagnose_run(scene, by_id[episode], args.policy, args.seed, run_index, config)
+            rows.append({"episode": episode, "run": run_index, "min_distance": round(gap, 3),
+                         "closest_time": d.closest, "no_return_time": d.no_return,
+                         "lead_time": None if d.no_return is None else round(d.closest - d.no_return, 1),
+                         "cause": d.cause})
+            if len(drawn) < args.figure:
+                drawn.append((f"{episode} run {run_index}", d))
+        _write_tables(tmp, rows, policy_label(args.policy))
+        if drawn:
+            plot_closest_approaches(scene, drawn, tmp / "closest_approaches.png")
+    print((args.out / "diagnosis.md").read_text(), end="")
+    return 0
+
+
+def _write_tables(out: Path, rows: list[dict], label: str) -> None:
+    with open(out / "diagnosis.csv", "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=list(rows[0]))
+        writer.writeheader()
+        writer.writerows(rows)
+    counts = Counter(r["cause"] for r in rows)
+    lines = [f"# Closest approaches of {label}", "",
+             "| episode | run | min distance (m) | closest at (s) | point of no return (s) | lead (s) | cause |",
+             "|---|---|---|---|---|---|---|"]
+    lines += [f"| {r['episode']} | {r['run']} | {r['min_distance']:.2f} | {r['closest_time']:.1f} | "
+              f"{_seconds(r['no_return_time'])} | {_seconds(r['lead_time'])} | {r['cause']} |" for r in rows]
+    lines += ["", "Causes: " + ", ".join(f"{k} {v}" for k, v in counts.most_common()), ""]
+    (out / "diagnosis.md").write_text("\n".join(lines))
+
+
+def _seconds(x: float | None) -> str:
+    return "none" if x is None else f"{x:.1f}"

@@ -1,0 +1,80 @@
+"""DAgger-style corrections: the expert's answers in the states the learner itself reaches.
+
+Expert demonstrations never come near the human, so a learned reward is unconstrained exactly
+where the learner loses its distance. A correction round fixes that with the privileged
+expert: the learner drives a demonstration episode; at every `every` seconds while its surface
+distance to the human is below `near` (up to its closest approach), the expert takes over the
+learner's state (`smedirl.sim.Takeover`) and drives to the end. Each takeover that succeeds is
+a demonstration labelled over the `label_seconds` after the takeover only (`Demo.label_from`,
+`label_until`): before it the learner drove, and later frames are ordinary expert behaviour
+that the first demonstrations already show.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from smedirl.agents import make_policy
+from smedirl.demos import Demo
+from smedirl.episodes import Episode
+from smedirl.metrics import surface_gap
+from smedirl.parallel import parallel_map
+from smedirl.scene import Scene, load_scene
+from smedirl.sim import SimConfig, Takeover, run_episode, save_log
+
+
+@dataclass(frozen=True)
+class CorrectionConfig:
+    """When the expert takes over, and which of its frames are kept."""
+
+    near: float = 2.0  # m, surface distance below which the learner's states are corrected
+    every: float = 0.6  # s between two takeovers of one learner run
+    label_seconds: float = 2.0  # s of the expert's continuation kept as demonstration
+    runs: int = 3  # learner runs per episode
+
+
+def takeover_times(gap: np.ndarray, dt: float, period: float, cfg: CorrectionConfig) -> list[float]:
+    """Takeover times (s, on the policy period) of a learner run with surface distances `gap`
+    [S]: every `cfg.every` s from the first step below `cfg.near` up to the closest approach."""
+    near = np.flatnonzero(gap < cfg.near)
+    if len(near) == 0:
+        return []
+    first, closest = near[0] * dt, int(np.argmin(gap)) * dt
+    times = np.arange(first, closest + 1e-9, cfg.every)
+    return sorted({round(np.floor(t / period + 1e-9) * period, 6) for t in times})
+
+
+def _correct_one(job: tuple) -> list[tuple[str, dict]]:
+    """Worker: one learner run and its corrections; returns (log path, demo fields) per kept one."""
+    scene_source, episode, learner, seed, run, cfg, config, folder, stem = job
+    scene = load_scene(scene_source)
+    log = run_episode(scene, episode, make_policy(learner), config, seed=seed, run=run)
+    kept = []
+    for k, t in enumerate(takeover_times(surface_gap(log), config.dt, config.policy_period, cfg)):
+        fixed = run_episode(scene, episode, make_policy(learner), config, seed=seed, run=run,
+                            takeover=Takeover(make_policy("expert"), t))
+        if fixed.status != "success":
+            continue
+        path = Path(folder) / f"{stem}_t{k:02d}.npz"
+        save_log(fixed, path)
+        kept.append((path.name, {"episode": episode.id, "run": run, "seed": seed,
+                                 "policy": f"expert>{fixed.meta['policy']}", "status": fixed.status,
+                                 "label_from": t, "label_until": t + cfg.label_seconds}))
+    return kept
+
+
+def record_corrections(scene: Scene, episodes: list[Episode], learner: str, seed: int, out: Path,
+                       cfg: CorrectionConfig = CorrectionConfig(), config: SimConfig = SimConfig(),
+                       workers: int | None = None) -> list[Demo]:
+    """Correct `learner` (a policy spec) on `cfg.runs` runs of each episode; logs go into `out`.
+
+    Runs are numbered from 1000 on, so that they are not the runs the demonstrations came from.
+    """
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    jobs = [(scene.source, ep, learner, seed, 1000 + r, cfg, config, str(out), f"fix_{ep.id}_r{r}")
+            for ep in episodes for r in range(cfg.runs)]
+    return [Demo(name, **fields) for part in parallel_map(_correct_one, jobs, workers) for name, fields in part]

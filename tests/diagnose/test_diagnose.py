@@ -1,0 +1,91 @@
+"""Closest approaches explained: replay, point of no return, cause, figure; DAgger corrections."""
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from smedirl.corrections import CorrectionConfig, record_corrections, takeover_times
+from smedirl.demos import Demo
+from smedirl.diagnose import KEEP, diagnose_run, replay
+from smedirl.agents import OrcaPolicy
+from smedirl.episodes import load_suite
+from smedirl.metrics import surface_gap
+from smedirl.scene import load_scene
+from smedirl.viz.closest import plot_closest_approaches
+
+
+@pytest.fixture(scope="module")
+def scene():
+    return load_scene("doorway")
+
+
+@pytest.fixture(scope="module")
+def close_call(scene):
+    """A test conflict on which plain ORCA comes within contact distance of the human and
+    still gets through (a short run)."""
+    for ep in load_suite("test", scene):
+        log, _ = replay(scene, ep, OrcaPolicy(), seed=0, run=0)
+        if ep.conflict and surface_gap(log).min() < 0.1 and log.meta["outcome"]["status"] == "success":
+            return ep
+    pytest.fail("no close call of orca on test")
+
+
+def test_replay_is_the_run_and_keeps_every_policy_call(scene, close_call):
+    log, moments = replay(scene, close_call, OrcaPolicy(), seed=0, run=0)
+    again, _ = replay(scene, close_call, OrcaPolicy(), seed=0, run=0)
+    assert np.array_equal(log.robot_position, again.robot_position)
+    assert len(moments) == int(np.ceil((len(log.time) - 1) / 2))
+    assert all(m.reward is None for m in moments)  # orca has no reward map
+    first = moments[1]
+    assert np.allclose(first.robot, log.robot_position[2]) and first.time == pytest.approx(0.2)
+
+
+def test_diagnosis_finds_the_point_of_no_return_and_a_cause(scene, close_call, tmp_path):
+    d = diagnose_run(scene, close_call, "orca", seed=0, run=0)
+    gap = surface_gap(d.log)
+    assert d.closest == pytest.approx(d.log.time[np.argmin(gap)])
+    assert d.no_return is not None and d.no_return <= d.closest
+    assert surface_gap(d.correction).min() >= KEEP  # the expert from there keeps its distance
+    k = int(round(d.no_return / 0.1))
+    assert np.array_equal(d.correction.robot_position[: k + 1], d.log.robot_position[: k + 1])
+    assert surface_gap(d.expert).min() > 0.45  # the expert's own run keeps its distance
+    assert d.cause in ("orca", "waiting spot", "timing")
+    plot_closest_approaches(scene, [("orca", d)], tmp_path / "c.png")
+    assert Image.open(tmp_path / "c.png").size[0] > 1000
+
+
+def test_takeover_times_span_the_approach():
+    gap = np.concatenate([np.linspace(3.0, 0.0, 31), np.linspace(0.0, 3.0, 31)])
+    cfg = CorrectionConfig(near=2.0, every=0.6)
+    times = takeover_times(gap, 0.1, 0.2, cfg)
+    assert times[0] == pytest.approx(1.0)  # first below 2.0 m at step 11 (1.1 s), on the 0.2 s period
+    assert times[-1] <= 3.0 and np.all(np.diff(times) > 0)
+    assert takeover_times(np.full(10, 2.5), 0.1, 0.2, cfg) == []
+
+
+def test_corrections_are_expert_runs_labelled_after_their_takeover(scene, close_call, tmp_path):
+    fixes = record_corrections(scene, [close_call], "orca", 0, tmp_path,
+                               CorrectionConfig(runs=1, every=1.0), workers=1)
+    assert fixes and all(isinstance(f, Demo) for f in fixes)
+    for f in fixes:
+        assert f.label_until == pytest.approx(f.label_from + 2.0)
+        t = np.arange(0, 100) * 0.1
+        mask = f.labelled(t)
+        assert mask[int(round(f.label_from * 10))] and not mask[: int(round(f.label_from * 10))].any()
+        assert (tmp_path / f.file).exists()
+
+
+def test_diagnose_command_writes_table_and_figure(scene, close_call, tmp_path, capsys):
+    from smedirl.cli import main
+    from smedirl.episodes import write_suite
+
+    suite = tmp_path / "one.yaml"
+    write_suite(suite, scene, [close_call])
+    out = tmp_path / "diag"
+    assert main(["diagnose", "--policy", "orca", "--episodes", str(suite), "--runs", "1",
+                 "--worst", "1", "--figure", "1", "--workers", "1", "--out", str(out)]) == 0
+    table = (out / "diagnosis.md").read_text()
+    assert f"| {close_call.id} | 0 |" in table and "Causes:" in table
+    assert (out / "closest_approaches.png").stat().st_size > 10_000 and (out / "metrics.csv").exists()
+    assert main(["diagnose", "--policy", "orca", "--worst", "0", "--out", str(tmp_path / "x")]) == 2
+    assert "--worst" in capsys.readouterr().err and not (tmp_path / "x").exists()
