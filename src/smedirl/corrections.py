@@ -3,8 +3,9 @@
 Expert demonstrations never come near the human, so a learned reward is unconstrained exactly
 where the learner loses its distance. A correction round fixes that with the privileged
 expert: the learner drives a demonstration episode; at every `every` seconds while its surface
-distance to the human is below `near` (up to its closest approach), the expert takes over the
-learner's state (`smedirl.sim.Takeover`) and drives to the end. Each takeover that succeeds is
+distance to the human is below `near` (up to its closest approach, at most `max_takeovers`
+times), the expert takes over the learner's state (`smedirl.sim.Takeover`) and drives to the
+end. Each takeover that succeeds is
 a demonstration labelled over the `label_seconds` after the takeover only (`Demo.label_from`,
 `label_until`): before it the learner drove, and later frames are ordinary expert behaviour
 that the first demonstrations already show.
@@ -34,17 +35,19 @@ class CorrectionConfig:
     every: float = 0.6  # s between two takeovers of one learner run
     label_seconds: float = 2.0  # s of the expert's continuation kept as demonstration
     runs: int = 3  # learner runs per episode
+    max_takeovers: int = 10  # per learner run: the last ones before its closest approach
 
 
 def takeover_times(gap: np.ndarray, dt: float, period: float, cfg: CorrectionConfig) -> list[float]:
     """Takeover times (s, on the policy period) of a learner run with surface distances `gap`
-    [S]: every `cfg.every` s from the first step below `cfg.near` up to the closest approach."""
+    [S]: every `cfg.every` s from the first step below `cfg.near` up to the closest approach,
+    the last `cfg.max_takeovers` of them (a wandering learner can stay near for long)."""
     near = np.flatnonzero(gap < cfg.near)
     if len(near) == 0:
         return []
     first, closest = near[0] * dt, int(np.argmin(gap)) * dt
     times = np.arange(first, closest + 1e-9, cfg.every)
-    return sorted({round(np.floor(t / period + 1e-9) * period, 6) for t in times})
+    return sorted({round(np.floor(t / period + 1e-9) * period, 6) for t in times})[-cfg.max_takeovers:]
 
 
 def _correct_one(job: tuple) -> list[tuple[str, dict]]:

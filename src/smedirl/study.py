@@ -1,7 +1,9 @@
 """The whole experiment as library functions: demos -> dataset -> training -> selection -> test.
 
 `run_study` is what `smedirl reproduce` calls. Learned methods are trained with several seeds
-(the spread is reported, never only the best). Each seed's checkpoint is selected on the `val`
+(the spread is reported, never only the best), then corrected `corrections` times: the expert
+takes over each model's own runs near the human and the model is trained again on its
+demonstrations plus these corrections (`correction_round`). Each seed's checkpoint is selected on the `val`
 episodes, never on `test`: the candidates are the final epoch and the epoch with the best stay
 accuracy on held-out demo frames; the one with more polite successes on `val` wins (runs that
 reach the goal without contact, min surface distance >= 0.10 m; ties: the higher success,
@@ -40,13 +42,14 @@ class StudyConfig:
     seed: int = 0
     demos: int = 15  # expert demonstrations (the paper's 15)
     demo_episodes: str = "train"  # suite the demos come from, or "random"
-    features: str = "paper"
+    features: str = "social"  # the paper's channels plus the human's future (tuned on val)
     methods: tuple[str, ...] = ("medirl", "s-medirl")
     train_seeds: tuple[int, ...] = (0, 1, 2)
     epochs: int = 8
     stop_threshold: float = 1.0  # s; the expert's waits last 1-2 s, the paper's 3 s finds none
     extrapolate_radius: float = 15.0  # IRL window cells (1.5 m; the paper's 0.5 m is 5); tuned on val
-    extrapolate_clearance: float = 0.0  # cells kept from the human's path (0: the paper's, human-blind)
+    extrapolate_clearance: float = 10.5  # cells (1.05 m) kept from the human's path; 0: the paper's,
+    #   human-blind (tuned on val)
     episodes: str = "test"
     runs: int = 5
     val_episodes: str = "val"
@@ -54,7 +57,8 @@ class StudyConfig:
     plan_horizon: int = 20  # planning steps at deployment (training windows are 10); tuned on val
     sample_plan: bool = True  # deploy with a seeded sampled plan (irl-sample), not the most likely
     #   one (irl): the most likely plan freezes at reward maxima; tuned on val
-    corrections: int = 0  # DAgger-style correction rounds after the first training (smedirl.corrections)
+    corrections: int = 1  # DAgger-style correction rounds after the first training
+    #   (smedirl.corrections; tuned on val)
     baselines: tuple[str, ...] = BASELINES
     workers: int | None = None
 
@@ -188,9 +192,11 @@ def run_study(out: Path, cfg: StudyConfig = StudyConfig(),
     runs = train_models({name: out / "data" for name in model_runs(cfg)}, out / "runs", cfg)
     stage(f"training ({len(runs)} runs)", t0)
     demos = {name: out / "demos" for name in runs}
+    shown = {d.episode for d, _ in read_demos(out / "demos")}
     for k in range(cfg.corrections):
         t0 = time.perf_counter()
-        runs, demos = correction_round(scene, demo_eps, runs, demos, out / f"corrections_{k + 1}", cfg)
+        runs, demos = correction_round(scene, [e for e in demo_eps if e.id in shown], runs, demos,
+                                       out / f"corrections_{k + 1}", cfg)
         stage(f"correction round {k + 1}", t0)
     t0 = time.perf_counter()
     models, selection = select_models(scene, runs, out / "models", out / "selection", cfg)

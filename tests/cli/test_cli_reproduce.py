@@ -22,9 +22,10 @@ def test_reproduce_tiny(tmp_path):
     write_suite(suite, scene, [next(e for e in val if e.conflict), next(e for e in val if not e.conflict)])
     out = tmp_path / "rep"
     assert main(["reproduce", "--out", str(out), "--demos", "2", "--epochs", "1", "--train-seeds", "1",
-                 "--runs", "1", "--episodes", str(suite), "--val-episodes", str(suite)]) == 0
+                 "--runs", "1", "--episodes", str(suite), "--val-episodes", str(suite),
+                 "--corrections", "0"]) == 0
     report = (out / "report.md").read_text()
-    for needle in ("Learned methods", "| s-medirl | 0 |", "| s-medirl | pooled |", "contact", "| irl-sample:medirl_s0?horizon=20 |", "| orca-backoff |",
+    for needle in ("human-aware", "val polite", "Learned methods", "| s-medirl | 0 |", "| s-medirl | pooled |", "contact", "| irl-sample:medirl_s0?horizon=20 |", "| orca-backoff |",
                    "Checkpoint selection on val", "Stage timings"):
         assert needle in report
     study = json.loads((out / "study.json").read_text())
@@ -34,6 +35,8 @@ def test_reproduce_tiny(tmp_path):
         assert load_checkpoint(out / "models" / model).epoch == 1
     config = load_checkpoint(out / "models" / "s-medirl_s0").config
     assert config["train"]["extrapolate_radius"] == StudyConfig().extrapolate_radius
+    assert config["train"]["extrapolate_clearance"] == StudyConfig().extrapolate_clearance > 0
+    assert read_dataset(out / "data").samples.features.shape[1] == 9  # the social features
     rows = list(csv.DictReader(open(out / "evaluation" / "metrics.csv")))
     assert len(rows) == 2 * 5 and {r["policy"] for r in rows} >= {"expert", "irl-sample:s-medirl_s0?horizon=20"}
     assert json.loads((out / "evaluation" / "summary.json").read_text())["expert"]["runs"] == 2
@@ -53,7 +56,7 @@ def test_scaling_tiny(tmp_path):
     write_suite(suite, scene, [next(e for e in val if not e.conflict)])
     out = tmp_path / "scaling"
     assert main(["scaling", "--out", str(out), "--sizes", "2,3", "--epochs", "1", "--train-seeds", "1",
-                 "--features", "improved", "--runs", "1", "--episodes", str(suite),
+                 "--features", "improved", "--corrections", "0", "--runs", "1", "--episodes", str(suite),
                  "--val-episodes", str(suite)]) == 0
     rows = list(csv.DictReader(open(out / "scaling.csv")))
     assert [int(r["demos"]) for r in rows] == [2, 3]

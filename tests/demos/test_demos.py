@@ -103,6 +103,32 @@ def test_dataset_build_is_cached_and_rebuilds_on_change(demo_dir, tmp_path):
     assert read_dataset(out).meta.provenance["options"]["targets"] == "distinct"
 
 
+def test_labelled_span_keeps_only_its_frames_and_human_path_follows_the_log(demo_dir, scene, tmp_path):
+    import dataclasses
+    import shutil
+
+    folder = tmp_path / "labelled"
+    shutil.copytree(demo_dir, folder)
+    demos = [d for d, _ in read_demos(folder)]
+    write_manifest(folder, scene, [dataclasses.replace(demos[0], label_from=1.0, label_until=2.0), demos[1]])
+    build_dataset(folder, tmp_path / "data")
+    s = read_dataset(tmp_path / "data").samples
+    first = s.frame[s.demo == 0]
+    assert len(first) > 0 and first.min() >= 10 and first.max() <= 20
+    assert len(s.frame[s.demo == 1]) > 40  # the other demo keeps every frame
+    log = read_demos(folder)[1][1]
+    k = int(s.frame[s.demo == 1][0])
+    w = scene.window
+    expected = np.stack([(log.human_position[k:k + 11, 1] - w.y0) / w.resolution - 0.5,
+                         (log.human_position[k:k + 11, 0] - w.x0) / w.resolution - 0.5], -1)
+    assert np.allclose(s.human_path[s.demo == 1][0].numpy(), expected, atol=1e-4)
+    bad = json.loads((folder / "manifest.json").read_text())
+    bad["demos"][0]["label_from"] = "soon"
+    (folder / "manifest.json").write_text(json.dumps(bad))
+    with pytest.raises(InputError, match="label_from"):
+        read_demos(folder)
+
+
 def test_training_and_online_features_agree(demo_dir, scene):
     """A sample's features equal what the online path (rasterize on a live observation) gives."""
 

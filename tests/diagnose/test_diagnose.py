@@ -61,6 +61,8 @@ def test_takeover_times_span_the_approach():
     assert times[0] == pytest.approx(1.0)  # first below 2.0 m at step 11 (1.1 s), on the 0.2 s period
     assert times[-1] <= 3.0 and np.all(np.diff(times) > 0)
     assert takeover_times(np.full(10, 2.5), 0.1, 0.2, cfg) == []
+    few = takeover_times(gap, 0.1, 0.2, CorrectionConfig(near=2.0, every=0.6, max_takeovers=2))
+    assert few == times[-2:]
 
 
 def test_corrections_are_expert_runs_labelled_after_their_takeover(scene, close_call, tmp_path):

@@ -16,12 +16,12 @@ from smedirl.scene import load_scene
 from smedirl.sim import SimConfig, Simulation
 
 
-def bench_replan(repeats: int = 400, feature_set: FeatureSet = FeatureSet.PAPER,
+def bench_replan(repeats: int = 400, feature_set: FeatureSet = FeatureSet.SOCIAL,
                  horizon: int = 20) -> dict[str, float]:
     """Median and p95 ms of `IRLPolicy.act` over real observations of a doorway episode.
 
-    Both planners at the study's deployment horizon: the most likely plan and a sampled one.
-    The net is the default architecture with fresh weights (the cost does not depend on them).
+    Both planners at the study's deployment horizon and features: the most likely plan and a
+    sampled one. The net is the default architecture with fresh weights (the cost does not depend on them).
     """
     torch.set_num_threads(1)
     scene = load_scene("doorway")

@@ -1,9 +1,10 @@
 """`smedirl reproduce`: the whole study from nothing into one folder, with `report.md`.
 
 Stages (each timed): expert demonstrations on the `train` configurations, the dataset,
-MEDIRL and S-MEDIRL trained with several seeds in parallel, each seed's checkpoint selected on
-`val`, then all policies (orca, orca-backoff, expert and every trained model) on the `test`
-episodes x 5 runs, the figures and the report.
+MEDIRL and S-MEDIRL trained with several seeds in parallel, a round of expert corrections of
+each model and its retraining, each seed's checkpoint selected on `val`, then all policies
+(orca, orca-backoff, expert and every trained model) on the `test` episodes x 5 runs, the
+figures and the report.
 """
 
 from __future__ import annotations
