@@ -5,10 +5,9 @@ where the learner loses its distance. A correction round fixes that with the pri
 expert: the learner drives a demonstration episode; at every `every` seconds while its surface
 distance to the human is below `near` (up to its closest approach, at most `max_takeovers`
 times), the expert takes over the learner's state (`smedirl.sim.Takeover`) and drives to the
-end. Each takeover that succeeds is
-a demonstration labelled over the `label_seconds` after the takeover only (`Demo.label_from`,
-`label_until`): before it the learner drove, and later frames are ordinary expert behaviour
-that the first demonstrations already show.
+end. Each takeover that succeeds is a demonstration labelled over the `label_seconds` after
+the takeover only (`Demo.label_from`, `label_until`): before it the learner drove, and later
+frames are ordinary expert behaviour that the first demonstrations already show.
 """
 
 from __future__ import annotations

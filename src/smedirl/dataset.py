@@ -1,13 +1,12 @@
 """Building the IRL training dataset from a demo folder, cached by a hash of its inputs.
 
 One sample per demo frame (every 0.1 s, within the demo's labelled span) whose robot stands in
-a free window cell: the feature
-stack of that moment (`smedirl.features.rasterize`, the same function the online policy uses),
-the robot's next `horizon` grid actions (`smedirl.targets`), the IRL grid's free mask and the
-frame's demo index; plus what S-MEDIRL's augmentations need at training time: the robot's next
-stop (detected from the log, lasting at least `STOP_DETECT_SECONDS`; the trainer's
-`--stop-threshold` selects the longer ones), a fallback goal cell `horizon` ticks ahead and
-the human's path over the same `horizon` ticks.
+a free window cell: the feature stack of that moment (`smedirl.features.rasterize`, the same
+function the online policy uses), the robot's next `horizon` grid actions (`smedirl.targets`),
+the IRL grid's free mask and the frame's demo index; plus what S-MEDIRL's augmentations need
+at training time: the robot's next stop (detected from the log, lasting at least
+`STOP_DETECT_SECONDS`; the trainer's `--stop-threshold` selects the longer ones), a fallback
+goal cell `horizon` ticks ahead and the human's path over the same `horizon` ticks.
 The on-disk format is `smedirl.irl.data`'s.
 """
 

@@ -6,9 +6,9 @@ plan). For a run that came too close, `diagnose_run` finds:
 
 - the moment of closest approach (minimum surface distance);
 - the point of no return: the latest policy period, searched backwards from the closest
-  approach in steps of `SEARCH_STEP` over at most `SEARCH_SPAN`, from which the privileged expert, taking over the
-  learner's state (`smedirl.sim.Takeover`), still keeps the human out of the intimate zone
-  (`KEEP` m). The learner's choices after it lost the distance;
+  approach in steps of `SEARCH_STEP` over at most `SEARCH_SPAN`, from which the privileged
+  expert, taking over the learner's state (`smedirl.sim.Takeover`), still keeps the human out
+  of the intimate zone (`KEEP` m). The learner's choices after it lost the distance;
 - the expert's own run of the same (episode, seed, run), to show where it was at that moment;
 - a cause, from the replay alone, over the interval from the point of no return to the closest
   approach:
@@ -68,8 +68,7 @@ class Diagnosis:
 
 
 def replay(scene: Scene, episode: Episode, policy: Policy, seed: int, run: int,
-           config: SimConfig = SimConfig(), takeover: Takeover | None = None
-           ) -> tuple[TrajectoryLog, list[Moment]]:
+           config: SimConfig = SimConfig()) -> tuple[TrajectoryLog, list[Moment]]:
     """Run `policy` again on (episode, seed, run), keeping every policy call as a `Moment`."""
     moments: list[Moment] = []
 
@@ -79,7 +78,7 @@ def replay(scene: Scene, episode: Episode, policy: Policy, seed: int, run: int,
                               np.asarray(waypoint, float), None if reward is None else reward.copy(),
                               None if plan is None else plan.copy()))
 
-    log = run_episode(scene, episode, policy, config, seed=seed, run=run, takeover=takeover, watch=watch)
+    log = run_episode(scene, episode, policy, config, seed=seed, run=run, watch=watch)
     return log, moments
 
 

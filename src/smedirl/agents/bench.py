@@ -21,7 +21,8 @@ def bench_replan(repeats: int = 400, feature_set: FeatureSet = FeatureSet.SOCIAL
     """Median and p95 ms of `IRLPolicy.act` over real observations of a doorway episode.
 
     Both planners at the study's deployment horizon and features: the most likely plan and a
-    sampled one. The net is the default architecture with fresh weights (the cost does not depend on them).
+    sampled one. The net is the default architecture with fresh weights (the cost does not
+    depend on them).
     """
     torch.set_num_threads(1)
     scene = load_scene("doorway")

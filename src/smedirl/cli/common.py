@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 
 from smedirl.episodes import Episode, load_suite
+from smedirl.errors import InputError
 from smedirl.scene import Scene, load_scene
 from smedirl.sim import HUMAN_MODELS, SimConfig
 
@@ -29,3 +30,25 @@ def load_world(args: argparse.Namespace) -> tuple[Scene, list[Episode], SimConfi
     config = SimConfig(timeout=args.timeout, human_model=args.human_model,
                        human_stop_gap=args.human_stop_gap)
     return scene, episodes, config
+
+
+def add_recipe_args(p: argparse.ArgumentParser) -> None:
+    """--features, --extrapolate-clearance, --corrections: the learner's recipe in a study."""
+    from smedirl.features import FeatureSet
+    from smedirl.study import StudyConfig
+
+    d = StudyConfig()
+    p.add_argument("--features", default=d.features, choices=[f.value for f in FeatureSet])
+    p.add_argument("--extrapolate-clearance", type=float, default=d.extrapolate_clearance,
+                   help="cells S-MEDIRL's extrapolated demonstrations keep from the human's path "
+                   f"(0: the paper's, human-blind; default {d.extrapolate_clearance})")
+    p.add_argument("--corrections", type=int, default=d.corrections,
+                   help=f"DAgger-style expert correction rounds (default {d.corrections})")
+
+
+def recipe(args: argparse.Namespace) -> dict:
+    """The StudyConfig fields `add_recipe_args` set, checked."""
+    if args.extrapolate_clearance < 0 or args.corrections < 0:
+        raise InputError(None, "arguments", "--extrapolate-clearance and --corrections must be >= 0")
+    return {"features": args.features, "extrapolate_clearance": args.extrapolate_clearance,
+            "corrections": args.corrections}

@@ -15,8 +15,8 @@ import time
 from dataclasses import asdict, replace
 from pathlib import Path
 
+from smedirl.cli.common import add_recipe_args, recipe
 from smedirl.errors import InputError
-from smedirl.features import FeatureSet
 from smedirl.evaluation import policy_label
 from smedirl.io_utils import staged_output
 from smedirl.sim import SimConfig
@@ -31,13 +31,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--seed", type=int, default=d.seed)
     p.add_argument("--demos", type=int, default=d.demos, help=f"expert demos (default {d.demos})")
     p.add_argument("--demo-episodes", default=d.demo_episodes, help="suite of the demos, or 'random'")
-    p.add_argument("--features", default=d.features, choices=[f.value for f in FeatureSet])
     p.add_argument("--epochs", type=int, default=d.epochs)
-    p.add_argument("--extrapolate-clearance", type=float, default=d.extrapolate_clearance,
-                   help="cells S-MEDIRL's extrapolated demonstrations keep from the human's path "
-                   f"(0: the paper's, human-blind; default {d.extrapolate_clearance})")
-    p.add_argument("--corrections", type=int, default=d.corrections,
-                   help=f"DAgger-style expert correction rounds (default {d.corrections})")
+    add_recipe_args(p)
     p.add_argument("--train-seeds", type=int, default=len(d.train_seeds), help="seeds per method")
     p.add_argument("--runs", type=int, default=d.runs, help="test runs per episode")
     p.add_argument("--episodes", default=d.episodes, help="the suite reported on")
@@ -50,11 +45,8 @@ def run(args: argparse.Namespace) -> int:
     """Run the study, then write the report."""
     if min(args.demos, args.epochs, args.train_seeds, args.runs) < 1:
         raise InputError(None, "arguments", "--demos, --epochs, --train-seeds and --runs must be >= 1")
-    if args.extrapolate_clearance < 0 or args.corrections < 0:
-        raise InputError(None, "arguments", "--extrapolate-clearance and --corrections must be >= 0")
     cfg = replace(StudyConfig(), seed=args.seed, demos=args.demos, demo_episodes=args.demo_episodes,
-                  features=args.features, epochs=args.epochs,
-                  extrapolate_clearance=args.extrapolate_clearance, corrections=args.corrections,
+                  epochs=args.epochs, **recipe(args),
                   train_seeds=tuple(range(args.train_seeds)), runs=args.runs, episodes=args.episodes,
                   val_episodes=args.val_episodes, workers=args.workers)
     start = time.perf_counter()

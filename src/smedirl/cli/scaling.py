@@ -15,8 +15,8 @@ import csv
 from dataclasses import replace
 from pathlib import Path
 
+from smedirl.cli.common import add_recipe_args, recipe
 from smedirl.errors import InputError
-from smedirl.features import FeatureSet
 from smedirl.io_utils import staged_output
 from smedirl.study import StudyConfig, run_scaling
 
@@ -37,14 +37,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--sizes", type=_sizes, default=(15, 30, 60, 120))
     p.add_argument("--methods", default="s-medirl", help="comma-separated, default s-medirl")
     p.add_argument("--demo-episodes", default="random")
-    p.add_argument("--features", default=d.features, choices=[f.value for f in FeatureSet])
     p.add_argument("--train-seeds", type=int, default=len(d.train_seeds))
     p.add_argument("--epochs", type=int, default=d.epochs)
-    p.add_argument("--extrapolate-clearance", type=float, default=d.extrapolate_clearance,
-                   help="cells S-MEDIRL's extrapolated demonstrations keep from the human's path "
-                   f"(0: the paper's, human-blind; default {d.extrapolate_clearance})")
-    p.add_argument("--corrections", type=int, default=d.corrections,
-                   help=f"DAgger-style expert correction rounds (default {d.corrections})")
+    add_recipe_args(p)
     p.add_argument("--runs", type=int, default=d.runs)
     p.add_argument("--episodes", default=d.episodes)
     p.add_argument("--val-episodes", default=d.val_episodes)
@@ -57,11 +52,8 @@ def run(args: argparse.Namespace) -> int:
     """Run every size, then write the table and the curve."""
     if min(args.sizes) < 1 or args.train_seeds < 1 or args.epochs < 1:
         raise InputError(None, "arguments", "--sizes, --train-seeds and --epochs must be >= 1")
-    if args.extrapolate_clearance < 0 or args.corrections < 0:
-        raise InputError(None, "arguments", "--extrapolate-clearance and --corrections must be >= 0")
     cfg = replace(StudyConfig(), seed=args.seed, demo_episodes=args.demo_episodes,
-                  features=args.features, extrapolate_clearance=args.extrapolate_clearance,
-                  corrections=args.corrections,
+                  **recipe(args),
                   methods=tuple(args.methods.split(",")), train_seeds=tuple(range(args.train_seeds)),
                   epochs=args.epochs, runs=args.runs, episodes=args.episodes,
                   val_episodes=args.val_episodes, workers=args.workers)

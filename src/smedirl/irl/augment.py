@@ -174,12 +174,12 @@ def near_human(human_path: torch.Tensor, grid: tuple[int, int], clearance: float
     """bool [M, H, W]: cells whose centre lies within `clearance` cells of any of the human's
     positions human_path [M, T + 1, 2] (window cell coordinates)."""
     h, w = grid
-    rows = torch.arange(h, dtype=torch.float32).view(1, 1, h, 1)
-    cols = torch.arange(w, dtype=torch.float32).view(1, 1, 1, w)
+    rows = torch.arange(h, dtype=torch.float32).view(1, h, 1)
+    cols = torch.arange(w, dtype=torch.float32).view(1, 1, w)
     out = torch.zeros((human_path.shape[0], h, w), dtype=torch.bool)
-    for k in range(human_path.shape[1]):
-        p = human_path[:, k].view(-1, 2, 1, 1, 1)
-        out |= ((rows - p[:, 0]) ** 2 + (cols - p[:, 1]) ** 2 < clearance ** 2)[:, 0]
+    for k in range(human_path.shape[1]):  # one [M, H, W] test per tick keeps memory small
+        r, c = human_path[:, k, 0].view(-1, 1, 1), human_path[:, k, 1].view(-1, 1, 1)
+        out |= (rows - r) ** 2 + (cols - c) ** 2 < clearance ** 2
     return out
 
 
