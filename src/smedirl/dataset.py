@@ -20,13 +20,14 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from smedirl.configs import check_settings, setting
 from smedirl.demos import MANIFEST, read_demos
 from smedirl.features import FeatureSet, irl_free, rasterize
 from smedirl.irl.augment import detect_stops, next_stops
 from smedirl.irl.data import META_FILE, DatasetMeta, Samples, write_dataset
 from smedirl.scene import Scene, load_scene
 from smedirl.sim import TrajectoryLog
-from smedirl.targets import demo_targets
+from smedirl.targets import TARGET_MODES, demo_targets
 
 #: Bump when the builder's output changes for the same inputs (invalidates caches).
 BUILDER_VERSION = 3
@@ -38,9 +39,12 @@ STOP_DETECT_SECONDS = 0.5
 class DatasetOptions:
     """How samples are built from demos."""
 
-    features: str = "paper"  # a FeatureSet value
-    targets: str = "actions"  # a smedirl.targets mode
-    horizon: int = 10  # actions per target
+    features: str = setting("paper", "feature channels of each frame", choices=tuple(f.value for f in FeatureSet))
+    targets: str = setting("actions", "how a frame's target path is read from the demo", choices=TARGET_MODES)
+    horizon: int = setting(10, "actions per target path (the IRL window's time steps)", within="[1, 100]")
+
+    def __post_init__(self) -> None:
+        check_settings(self)
 
     @property
     def feature_set(self) -> FeatureSet:

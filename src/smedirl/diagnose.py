@@ -25,11 +25,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from smedirl.agents import make_policy
-from smedirl.agents.base import Observation, Policy
 from smedirl.episodes import Episode
 from smedirl.metrics import INTIMATE_ZONE, plan_deviations, surface_gap
 from smedirl.scene import Scene
-from smedirl.sim import SimConfig, Takeover, TrajectoryLog, run_episode
+from smedirl.sim import Observation, Policy, SimConfig, Takeover, TrajectoryLog, run_episode
 
 KEEP = INTIMATE_ZONE  # m, the distance the expert must keep from the point of no return on
 SEARCH_STEP = 0.4  # s between the takeover times tried

@@ -7,7 +7,6 @@ and `logs/<policy>/<episode>_run<k>.npz` (the trajectory logs).
 
 from __future__ import annotations
 
-import csv
 import dataclasses
 import json
 import os
@@ -16,9 +15,12 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from smedirl.agents import make_policy
+from smedirl.agents.spec import PolicySpec
 from smedirl.episodes import Episode, episode_from_dict
 from smedirl.errors import InputError
-from smedirl.metrics import METRIC_NAMES, EpisodeMetrics, episode_metrics, summarize, summary_markdown
+from smedirl.io_utils import atomic_write_text, write_csv
+from smedirl.metrics import METRIC_NAMES, EpisodeMetrics, episode_metrics, summarize
+from smedirl.report import summary_table
 from smedirl.parallel import parallel_map
 from smedirl.scene import Scene, load_scene
 from smedirl.sim import SimConfig, run_episode, save_log
@@ -58,12 +60,10 @@ def safe_name(text: str) -> str:
     return re.sub(r"[^A-Za-z0-9_.-]+", "_", text).strip("_")
 
 
-def policy_label(spec: str) -> str:
-    """A policy spec as tables and folders name it: a run folder shortened to its name
-    ("irl:out/models/s-medirl_s0" -> "irl:s-medirl_s0"), the same as the policy's `name`."""
-    name, _, arg = spec.partition(":")
-    path, _, query = arg.partition("?")
-    return f"{name}:{Path(path).name}" + (f"?{query}" if query else "") if arg else name
+def policy_label(spec: str | PolicySpec) -> str:
+    """A policy spec as tables and folders name it (`PolicySpec.label`): a run folder shortened
+    to its name ("irl:out/models/s-medirl_s0" -> "irl:s-medirl_s0"), the same as the policy's `name`."""
+    return PolicySpec.parse(spec).label
 
 
 def log_path(out: Path, policy: str, episode_id: str, run: int) -> Path:
@@ -93,11 +93,7 @@ def evaluate(scene: Scene, episodes: list[Episode], policies: list[str], runs: i
 
 def write_tables(results: list[EpisodeMetrics], out: Path) -> None:
     """Write metrics.csv, summary.json and summary.md."""
-    with open(out / "metrics.csv", "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=METRIC_NAMES)
-        writer.writeheader()
-        for m in results:
-            writer.writerow(m.row())
+    write_csv(out / "metrics.csv", [m.row() for m in results], METRIC_NAMES)
     summary = summarize(results)
-    (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
-    (out / "summary.md").write_text(summary_markdown(summary))
+    atomic_write_text(out / "summary.json", json.dumps(summary, indent=2) + "\n")
+    atomic_write_text(out / "summary.md", summary_table(summary))

@@ -3,10 +3,13 @@
 from __future__ import annotations
 
 import contextlib
+import csv
+import io
 import os
 import shutil
 import tempfile
 from pathlib import Path
+from typing import Any, Iterator
 
 
 def _umask() -> int:
@@ -39,6 +42,38 @@ def write_atomic(path: str | Path, data: bytes) -> None:
 def atomic_write_text(path: str | Path, text: str) -> None:
     """Write `text` to `path` atomically (see `write_atomic`)."""
     write_atomic(path, text.encode())
+
+
+def write_csv(path: str | Path, rows: list[dict], fieldnames: list[str] | None = None) -> None:
+    """Write `rows` (dicts) as a CSV file with a header, atomically; the columns are
+    `fieldnames`, else the first row's keys."""
+    buffer = io.StringIO(newline="")
+    writer = csv.DictWriter(buffer, fieldnames=fieldnames or list(rows[0]))
+    writer.writeheader()
+    writer.writerows(rows)
+    atomic_write_text(path, buffer.getvalue())
+
+
+def save_figure(fig: Any, path: str | Path, dpi: int) -> None:
+    """Save a matplotlib figure atomically, in the format its suffix names (.png, .svg, ...)."""
+    buffer = io.BytesIO()
+    fig.savefig(buffer, dpi=dpi, format=Path(path).suffix.lstrip(".") or "png")
+    write_atomic(path, buffer.getvalue())
+
+
+@contextlib.contextmanager
+def atomic_path(out: str | Path) -> Iterator[Path]:
+    """Yield a file path in a fresh temporary folder beside `out`, for writers that need a file
+    name (video encoders); on success that file replaces `out`, on any error nothing is left."""
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    folder = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name}.", suffix=".tmp"))
+    try:
+        tmp = folder / f"partial{out.suffix}"
+        yield tmp
+        os.replace(tmp, out)
+    finally:
+        shutil.rmtree(folder, ignore_errors=True)
 
 
 @contextlib.contextmanager

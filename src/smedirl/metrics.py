@@ -183,28 +183,3 @@ def summarize(metrics: list[EpisodeMetrics]) -> dict[str, dict]:
                 s[name] = {"median": None, "q1": None, "q3": None, "mean": None}
         out[policy] = s
     return out
-
-
-def summary_markdown(summary: dict[str, dict]) -> str:
-    """The summary as a Markdown table, one row per policy.
-
-    Intrusion and the zone times are means over runs, so that rare close passes show.
-    """
-    head = ("| policy | runs | success | collision | contact | timeout | deadlock ever | stuck at end | "
-            "robot time (s) | human time (s) | human delay (s) | min distance (m) | intrusion | "
-            "intimate time (s) | personal time (s) |")
-    lines = [head, "|" + "|".join(["---"] * 15) + "|"]
-    for policy, s in summary.items():
-        cells = [policy, str(s["runs"])] + [f"{100 * s[f'{k}_rate']:.0f} %" for k in SUMMARY_RATES]
-        cells += [_fmt(s[k]["median"]) for k in ("robot_time", "human_time", "human_delay", "min_distance")]
-        cells += [_pct(s["intrusion"]["mean"])] + [_fmt(s[k]["mean"]) for k in ("intimate_time", "personal_time")]
-        lines.append("| " + " | ".join(cells) + " |")
-    return "\n".join(lines) + "\n"
-
-
-def _fmt(x) -> str:
-    return "n/a" if x is None else f"{x:.2f}"
-
-
-def _pct(x) -> str:
-    return "n/a" if x is None else f"{100 * x:.1f} %"

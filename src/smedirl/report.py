@@ -1,14 +1,23 @@
-"""The study's report: tables of the test results per policy and per learned method.
+"""Every Markdown table and report the commands write, built by one helper (`markdown_table`).
 
-Conflict-episode times follow the paper's figure: a run that fails counts with the timeout
-(120 s) as its time, so a policy that deadlocks cannot look fast by succeeding rarely.
+The evaluation summary (`simulate`/`evaluate`), the study's report (`reproduce`: per policy,
+per learned method and seed, checkpoint selection), the data-scaling table (`scaling`) and the
+closest-approach diagnosis (`diagnose`). Conflict-episode times follow the paper's figure: a run
+that fails counts with the timeout (120 s) as its time, so a policy that deadlocks cannot look
+fast by succeeding rarely.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from smedirl.metrics import EpisodeMetrics
+from typing import TYPE_CHECKING
+
+from smedirl.metrics import SUMMARY_RATES, EpisodeMetrics
+from smedirl.sim import SimConfig
+
+if TYPE_CHECKING:
+    from smedirl.study import StudyConfig
 
 
 def _median(values) -> float:
@@ -38,8 +47,8 @@ def expert_ratios(metrics: list[EpisodeMetrics], policy: str, expert: str = "exp
             if m.policy == policy and m.success and (m.episode, m.run) in ref]
 
 
-MANNERS_HEAD = ("success | collisions | contact | min distance (m) | intrusion | intimate time (s) | "
-                "personal time (s) | human delay (s) | time vs expert")
+MANNERS_HEAD = ["success", "collisions", "contact", "min distance (m)", "intrusion", "intimate time (s)",
+                "personal time (s)", "human delay (s)", "time vs expert"]
 
 
 def manners_cells(metrics: list[EpisodeMetrics], policies: set[str]) -> list[str]:
@@ -56,31 +65,131 @@ def manners_cells(metrics: list[EpisodeMetrics], policies: set[str]) -> list[str
             f"{_median(m.human_delay for m in ms if m.success):.2f}", f"{ratio:.2f}"]
 
 
+def markdown_table(head: list[str], rows: list[list[str]]) -> str:
+    """A Markdown table: the header cells, a rule, one line per row of cells."""
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    lines += ["| " + " | ".join(map(str, row)) + " |" for row in rows]
+    return "\n".join(lines) + "\n"
+
+
 def policy_table(metrics: list[EpisodeMetrics], conflicts: set[str], timeout: float) -> str:
     """Markdown: per policy its manners (`manners_cells`), deadlocks, conflict times, plan deviation."""
-    head = (f"| policy | {MANNERS_HEAD} | deadlock ever | conflict robot time (s) | "
-            "conflict human time (s) | plan deviation (m) |")
-    lines = [head, _rule(head)]
+    head = ["policy", *MANNERS_HEAD, "deadlock ever", "conflict robot time (s)", "conflict human time (s)",
+            "plan deviation (m)"]
+    rows = []
     for policy in dict.fromkeys(m.policy for m in metrics):
         ms = [m for m in metrics if m.policy == policy]
         rt, ht = conflict_times(metrics, {policy}, conflicts, timeout)
-        cells = [policy, *manners_cells(metrics, {policy}),
-                 f"{100 * np.mean([m.deadlock_ever for m in ms]):.0f} %", f"{rt:.1f}", f"{ht:.1f}",
-                 f"{_median(m.plan_deviation for m in ms):.3f}"]
-        lines.append("| " + " | ".join(cells) + " |")
-    return "\n".join(lines) + "\n"
+        rows.append([policy, *manners_cells(metrics, {policy}),
+                     f"{100 * np.mean([m.deadlock_ever for m in ms]):.0f} %", f"{rt:.1f}", f"{ht:.1f}",
+                     f"{_median(m.plan_deviation for m in ms):.3f}"])
+    return markdown_table(head, rows)
 
 
 def method_table(metrics: list[EpisodeMetrics], models: dict[str, list[str]]) -> str:
     """Markdown: per learned method one row per seed (its manners), then the seeds pooled."""
-    head = f"| method | seed | {MANNERS_HEAD} |"
-    lines = [head, _rule(head)]
+    rows = []
     for method, policies in models.items():
-        for k, policy in enumerate(policies):
-            lines.append(f"| {method} | {k} | " + " | ".join(manners_cells(metrics, {policy})) + " |")
-        lines.append(f"| {method} | pooled | " + " | ".join(manners_cells(metrics, set(policies))) + " |")
-    return "\n".join(lines) + "\n"
+        rows += [[method, str(k), *manners_cells(metrics, {policy})] for k, policy in enumerate(policies)]
+        rows.append([method, "pooled", *manners_cells(metrics, set(policies))])
+    return markdown_table(["method", "seed", *MANNERS_HEAD], rows)
 
 
-def _rule(head: str) -> str:
-    return "|" + "|".join(["---"] * (head.count("|") - 1)) + "|"
+def summary_table(summary: dict[str, dict]) -> str:
+    """An evaluation summary (`smedirl.metrics.summarize`) as Markdown, one row per policy.
+
+    Intrusion and the zone times are means over runs, so that rare close passes show.
+    """
+    head = ["policy", "runs", "success", "collision", "contact", "timeout", "deadlock ever", "stuck at end",
+            "robot time (s)", "human time (s)", "human delay (s)", "min distance (m)", "intrusion",
+            "intimate time (s)", "personal time (s)"]
+    rows = []
+    for policy, s in summary.items():
+        cells = [policy, str(s["runs"])] + [f"{100 * s[f'{k}_rate']:.0f} %" for k in SUMMARY_RATES]
+        cells += [_fmt(s[k]["median"]) for k in ("robot_time", "human_time", "human_delay", "min_distance")]
+        cells += [_pct(s["intrusion"]["mean"])] + [_fmt(s[k]["mean"]) for k in ("intimate_time", "personal_time")]
+        rows.append(cells)
+    return markdown_table(head, rows)
+
+
+def selection_table(selection: list[dict]) -> str:
+    """The study's checkpoint candidates on val and which was selected."""
+    head = ["model", "checkpoint", "val polite", "val success", "val contact", "held-out stay accuracy", "selected"]
+    rows = [[r["model"], r["checkpoint"], f"{100 * r['val_polite']:.0f} %", f"{100 * r['val_success']:.0f} %",
+             f"{100 * r['val_contact']:.0f} %", f"{r['val_stay_accuracy']:.2f}", "yes" if r.get("selected") else ""]
+            for r in selection]
+    return markdown_table(head, rows)
+
+
+def scaling_table(rows: list[dict]) -> str:
+    """The data-scaling study (`smedirl.study.run_scaling`): one row per (size, model)."""
+    head = ["demos", "model", "val success", "test success", "test collisions", "test contact",
+            "test min distance (m)", "test intrusion"]
+    return markdown_table(head, [[r["demos"], r["model"], f"{100 * r['val_success']:.0f} %",
+                                  f"{100 * r['test_success']:.0f} %", r["test_collisions"],
+                                  f"{100 * r['test_contact']:.0f} %", f"{r['test_min_distance']:.2f}",
+                                  f"{100 * r['test_intrusion']:.1f} %"] for r in rows])
+
+
+def diagnosis_table(rows: list[dict]) -> str:
+    """`smedirl diagnose`'s closest approaches, one row per diagnosed run."""
+    head = ["episode", "run", "min distance (m)", "closest at (s)", "point of no return (s)", "lead (s)", "cause"]
+    return markdown_table(head, [[r["episode"], r["run"], f"{r['min_distance']:.2f}", f"{r['closest_time']:.1f}",
+                                  _seconds(r["no_return_time"]), _seconds(r["lead_time"]), r["cause"]]
+                                 for r in rows])
+
+
+def study_recipe(cfg: StudyConfig, resolution: float) -> str:
+    """One paragraph: how the study's models were made, selected and reported."""
+    t = cfg.train
+    aware = (f"human-aware: kept {t.extrapolate_clearance * resolution:g} m from the human's path"
+             if t.extrapolate_clearance > 0 else "human-blind as the paper's")
+    fixes = f"{cfg.corrections} round(s) of expert corrections; " if cfg.corrections else ""
+    return (f"Seed {cfg.seed}; {cfg.demos} expert demonstrations on `{cfg.demo_episodes}`; features "
+            f"`{cfg.dataset.features}`; {cfg.train_seeds} training seeds per method, {t.epochs} epochs, "
+            f"counter-stop threshold {t.stop_threshold} s, extrapolated demonstrations within "
+            f"{t.extrapolate_radius * resolution:g} m (S-MEDIRL), {aware}; {fixes}"
+            f"{'sampled' if cfg.sample_plan else 'most likely'} plans of {cfg.plan_horizon} steps at "
+            f"deployment; checkpoints selected on `{cfg.val_episodes}` ({cfg.val_runs} run per episode); "
+            f"reported on `{cfg.episodes}` x {cfg.runs} runs.")
+
+
+def study_report(result: dict, cfg: StudyConfig, figures: list[str], total: float) -> str:
+    """`report.md` of `smedirl reproduce` from `run_study`'s result (figures: relative paths)."""
+    metrics = result["metrics"]
+    conflicts = {e.id for e in result["episodes"] if e.conflict}
+    lines = [
+        "# smedirl reproduce", "",
+        study_recipe(cfg, result["scene"].window.resolution), "",
+        "## Learned methods (every seed counts)", "",
+        "Contact: runs whose min surface distance to the human fell below 0.10 m; intrusion: mean",
+        "share of the run inside 0.45 m (Hall's intimate zone); intimate / personal time: mean",
+        "seconds inside 0.45 m / 1.2 m; time vs expert: the median of the robot's time over the",
+        "expert's on the same runs.", "",
+        method_table(metrics, result["method_policies"]),
+        "## Every policy", "",
+        "Conflict times count a failed run as 120 s, as the paper's figure does; human delay is the",
+        "median over successful runs; plan deviation is how far ORCA had to depart from the plan.", "",
+        policy_table(metrics, conflicts, SimConfig().timeout),
+        "## Checkpoint selection on val", "",
+        "Polite: runs that succeed without contact; the most polite candidate is selected.", "",
+        selection_table(result["selection"]),
+        "## Figures", "",
+        *[f"- {p}" for p in figures],
+        "", "## Stage timings", "",
+        *[f"- {stage}: {seconds:.1f} s" for stage, seconds in result["timings"].items()],
+        f"- total: {total:.1f} s", "",
+    ]
+    return "\n".join(lines)
+
+
+def _fmt(x) -> str:
+    return "n/a" if x is None else f"{x:.2f}"
+
+
+def _pct(x) -> str:
+    return "n/a" if x is None else f"{100 * x:.1f} %"
+
+
+def _seconds(x: float | None) -> str:
+    return "none" if x is None else f"{x:.1f}"

@@ -22,11 +22,14 @@ from typing import Callable
 
 import numpy as np
 
+from smedirl.agents.spec import PolicySpec
+from smedirl.configs import check_settings, setting, updated
 from smedirl.corrections import record_corrections
 from smedirl.dataset import DatasetOptions, build_dataset
 from smedirl.demos import demo_episodes, read_demos, record_demos, write_manifest
 from smedirl.episodes import Episode, load_suite
 from smedirl.evaluation import evaluate, policy_label
+from smedirl.irl.trainer import METHODS, TrainConfig
 from smedirl.metrics import EpisodeMetrics
 from smedirl.parallel import parallel_map
 from smedirl.scene import Scene, load_scene
@@ -35,32 +38,51 @@ from smedirl.sim import SimConfig
 BASELINES = ("orca", "orca-backoff", "expert")
 
 
+#: The study's training recipe, where it differs from `TrainConfig`'s defaults (tuned on val): the
+#: expert's waits last 1-2 s (the paper's 3 s counter-stop threshold finds none); extrapolated
+#: demonstrations start within 1.5 m (the paper's 0.5 m is 5 cells) and keep 1.05 m from the
+#: human's path (human-aware; 0 is the paper's, human-blind).
+STUDY_TRAINING = TrainConfig(epochs=8, stop_threshold=1.0, extrapolate_radius=15.0, extrapolate_clearance=10.5)
+
+
+#: Settings the study sets per model (method, training seed) or takes from its dataset (the
+#: net's input channels), so they are no flags of `reproduce` and `scaling`.
+STUDY_FLAGS_SKIP = ("train.method", "train.seed", "train.net.in_channels")
+
+
 @dataclass(frozen=True)
 class StudyConfig:
     """Every choice of the study; the defaults are `smedirl reproduce`'s."""
 
-    seed: int = 0
-    demos: int = 15  # expert demonstrations (the paper's 15)
-    demo_episodes: str = "train"  # suite the demos come from, or "random"
-    features: str = "social"  # the paper's channels plus the human's future (tuned on val)
-    methods: tuple[str, ...] = ("medirl", "s-medirl")
-    train_seeds: tuple[int, ...] = (0, 1, 2)
-    epochs: int = 8
-    stop_threshold: float = 1.0  # s; the expert's waits last 1-2 s, the paper's 3 s finds none
-    extrapolate_radius: float = 15.0  # IRL window cells (1.5 m; the paper's 0.5 m is 5); tuned on val
-    extrapolate_clearance: float = 10.5  # cells (1.05 m) kept from the human's path; 0: the paper's,
-    #   human-blind (tuned on val)
-    episodes: str = "test"
-    runs: int = 5
-    val_episodes: str = "val"
-    val_runs: int = 1
-    plan_horizon: int = 20  # planning steps at deployment (training windows are 10); tuned on val
-    sample_plan: bool = True  # deploy with a seeded sampled plan (irl-sample), not the most likely
-    #   one (irl): the most likely plan freezes at reward maxima; tuned on val
-    corrections: int = 1  # DAgger-style correction rounds after the first training
-    #   (smedirl.corrections; tuned on val)
-    baselines: tuple[str, ...] = BASELINES
-    workers: int | None = None
+    seed: int = setting(0, "seed of the demos, the evaluation jitter and the sampled plans",
+                        within="[0, 4294967295]")
+    demos: int = setting(15, "expert demonstrations (the paper's 15)", within="[1, 100000]")
+    demo_episodes: str = setting("train", "suite the demos come from, or 'random' configurations")
+    methods: tuple[str, ...] = setting(("medirl", "s-medirl"), "learned methods", choices=tuple(METHODS))
+    train_seeds: int = setting(3, "training seeds per method (0 .. n-1; every seed is reported)",
+                               within="[1, 100]")
+    dataset: DatasetOptions = setting(help="samples", default_factory=lambda: DatasetOptions(features="social"))
+    train: TrainConfig = setting(help="training", default_factory=lambda: STUDY_TRAINING)
+    corrections: int = setting(1, "DAgger-style expert correction rounds after the first training "
+                               "(smedirl.corrections)", within="[0, 10]")
+    val_episodes: str = setting("val", "the suite checkpoints are selected on")
+    val_runs: int = setting(1, "selection runs per val episode", within="[1, 100]")
+    episodes: str = setting("test", "the suite reported on")
+    runs: int = setting(5, "reported runs per episode (jitter seeds)", within="[1, 1000]")
+    plan_horizon: int = setting(20, "planning steps at deployment (training windows are 10)",
+                                within="[1, 200]")
+    sample_plan: bool = setting(True, "deploy with a seeded sampled plan (irl-sample), not the most likely "
+                                "one (irl), which freezes at reward maxima")
+    baselines: tuple[str, ...] = setting(BASELINES, "baseline policies evaluated beside the learned ones")
+    workers: int | None = setting(None, "worker processes (default: the cores)", within="[1, 256]")
+
+    def __post_init__(self) -> None:
+        check_settings(self)
+
+    @property
+    def seeds(self) -> range:
+        """The training seeds: 0 .. train_seeds - 1."""
+        return range(self.train_seeds)
 
 
 def model_name(method: str, seed: int) -> str:
@@ -70,7 +92,7 @@ def model_name(method: str, seed: int) -> str:
 
 def irl_spec(model: Path, cfg: StudyConfig) -> str:
     """The policy spec of a selected model, deployed with the study's planner and horizon."""
-    return f"irl{'-sample' if cfg.sample_plan else ''}:{model}?horizon={cfg.plan_horizon}"
+    return str(PolicySpec("irl-sample" if cfg.sample_plan else "irl", str(model), (("horizon", str(cfg.plan_horizon)),)))
 
 
 def _train_job(job: tuple[str, str, dict]) -> str:
@@ -78,31 +100,26 @@ def _train_job(job: tuple[str, str, dict]) -> str:
     import torch
 
     from smedirl.irl.data import read_dataset
-    from smedirl.irl.trainer import TrainConfig, Trainer
+    from smedirl.irl.trainer import Trainer
 
     torch.set_num_threads(1)
-    data, run_dir, overrides = job
+    data, run_dir, config = job
     dataset = read_dataset(data)
-    config = TrainConfig.from_dict(overrides | {"net": overrides.get("net", {}) |
-                                                {"in_channels": dataset.samples.features.shape[1]}})
+    config = updated(TrainConfig.from_dict(config), {"net": {"in_channels": dataset.samples.features.shape[1]}})
     Trainer(dataset, config, run_dir, progress=False).fit()
     return run_dir
 
 
 def model_runs(cfg: StudyConfig) -> dict[str, tuple[str, int]]:
     """Every trained model of the study: name -> (method, training seed)."""
-    return {model_name(m, k): (m, k) for m in cfg.methods for k in cfg.train_seeds}
+    return {model_name(m, k): (m, k) for m in cfg.methods for k in cfg.seeds}
 
 
 def train_models(data: dict[str, Path], runs_dir: Path, cfg: StudyConfig) -> dict[str, Path]:
     """Train every model on its dataset (name -> dataset folder) in parallel worker processes;
     returns name -> run folder."""
-    jobs = []
-    for name, (method, seed) in model_runs(cfg).items():
-        overrides = {"method": method, "seed": seed, "epochs": cfg.epochs,
-                     "stop_threshold": cfg.stop_threshold, "extrapolate_radius": cfg.extrapolate_radius,
-                     "extrapolate_clearance": cfg.extrapolate_clearance}
-        jobs.append((str(data[name]), str(runs_dir / name), overrides))
+    jobs = [(str(data[name]), str(runs_dir / name), replace(cfg.train, method=method, seed=seed).to_dict())
+            for name, (method, seed) in model_runs(cfg).items()]
     done = parallel_map(_train_job, jobs, cfg.workers)
     return dict(zip(model_runs(cfg), map(Path, done)))
 
@@ -121,7 +138,7 @@ def correction_round(scene: Scene, episodes: list[Episode], runs: dict[str, Path
         fixes = record_corrections(scene, episodes, irl_spec(run, cfg), cfg.seed, folder,
                                    workers=cfg.workers)
         write_manifest(folder, scene, [d for d, _ in read_demos(demos[name])] + fixes)
-        build_dataset(folder, out / "data" / name, DatasetOptions(features=cfg.features))
+        build_dataset(folder, out / "data" / name, cfg.dataset)
         new_demos[name], data[name] = folder, out / "data" / name
     return train_models(data, out / "runs", cfg), new_demos
 
@@ -170,8 +187,9 @@ def run_study(out: Path, cfg: StudyConfig = StudyConfig(),
               say: Callable[[str], None] = print) -> dict:
     """Run every stage into `out`.
 
-    Returns {"timings", "selection", "metrics", "models", "policies", "scene", "episodes"}
-    (the last: the reported suite).
+    Returns {"timings", "selection", "metrics", "models" (name -> folder), "method_policies"
+    (method -> its policies' labels, one per seed), "policies", "scene", "episodes" (the
+    reported suite)}.
     """
     timings: dict[str, float] = {}
 
@@ -186,7 +204,7 @@ def run_study(out: Path, cfg: StudyConfig = StudyConfig(),
     write_manifest(out / "demos", scene, record_demos(scene, demo_eps, cfg.demos, cfg.seed, out / "demos"))
     stage("expert demonstrations", t0)
     t0 = time.perf_counter()
-    build_dataset(out / "demos", out / "data", DatasetOptions(features=cfg.features))
+    build_dataset(out / "demos", out / "data", cfg.dataset)
     stage("dataset", t0)
     t0 = time.perf_counter()
     runs = train_models({name: out / "data" for name in model_runs(cfg)}, out / "runs", cfg)
@@ -207,8 +225,9 @@ def run_study(out: Path, cfg: StudyConfig = StudyConfig(),
     metrics: list[EpisodeMetrics] = evaluate(scene, episodes, policies, cfg.runs, cfg.seed,
                                              out / "evaluation", SimConfig(), cfg.workers)
     stage(f"evaluation on {cfg.episodes}", t0)
+    by_method = {m: [policy_label(irl_spec(models[model_name(m, k)], cfg)) for k in cfg.seeds] for m in cfg.methods}
     return {"timings": timings, "selection": selection, "metrics": metrics, "models": models,
-            "policies": policies, "scene": scene, "episodes": episodes}
+            "method_policies": by_method, "policies": policies, "scene": scene, "episodes": episodes}
 
 
 def run_scaling(out: Path, sizes: tuple[int, ...], cfg: StudyConfig,

@@ -69,8 +69,8 @@ def action_path(cells: np.ndarray, inside: np.ndarray, free: np.ndarray, horizon
     return np.asarray(path, dtype=np.int64)
 
 
-def demo_targets(positions: np.ndarray, window: Grid, free: np.ndarray, horizon: int = 10,
-                 mode: str = "actions") -> tuple[np.ndarray, np.ndarray]:
+def demo_targets(positions: np.ndarray, window: Grid, free: np.ndarray, horizon: int,
+                 mode: str) -> tuple[np.ndarray, np.ndarray]:
     """Targets for every frame of a demo whose robot is in a free window cell.
 
     Returns (frames [N] int64 indices into `positions`, paths [N, horizon + 1, 2] int64).

@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 import torch
 
-from smedirl.agents.irl import IRLPolicy, RewardModel
+from smedirl.agents.irl import IRLPolicy
+from smedirl.irl.inference import RewardModel
 from smedirl.episodes import Episode
 from smedirl.features import FeatureSet, irl_free
 from smedirl.scene import load_scene

@@ -34,8 +34,8 @@ def test_reproduce_tiny(tmp_path):
     for model in ("medirl_s0", "s-medirl_s0"):
         assert load_checkpoint(out / "models" / model).epoch == 1
     config = load_checkpoint(out / "models" / "s-medirl_s0").config
-    assert config["train"]["extrapolate_radius"] == StudyConfig().extrapolate_radius
-    assert config["train"]["extrapolate_clearance"] == StudyConfig().extrapolate_clearance > 0
+    assert config["train"]["extrapolate_radius"] == StudyConfig().train.extrapolate_radius
+    assert config["train"]["extrapolate_clearance"] == StudyConfig().train.extrapolate_clearance > 0
     assert read_dataset(out / "data").samples.features.shape[1] == 9  # the social features
     rows = list(csv.DictReader(open(out / "evaluation" / "metrics.csv")))
     assert len(rows) == 2 * 5 and {r["policy"] for r in rows} >= {"expert", "irl-sample:s-medirl_s0?horizon=20"}

@@ -91,7 +91,7 @@ def test_hand_made_trajectory_gives_the_expected_cells():
     free = np.ones((10, 10), bool)
     # stay 2 ticks, then 0.2 m east in one tick, then diagonal up
     pos = np.array([[0.05, 0.05]] * 3 + [[0.25, 0.05], [0.35, 0.15]])
-    frames, paths = demo_targets(pos, g, free, horizon=6)
+    frames, paths = demo_targets(pos, g, free, horizon=6, mode="actions")
     assert frames.tolist() == [0, 1, 2, 3, 4]
     assert paths[0].tolist() == [[0, 0], [0, 0], [0, 0], [0, 1], [0, 2], [1, 2], [1, 3]]
     assert paths[4].tolist() == [[1, 3]] * 7  # end of the demo: padded with stays
@@ -103,7 +103,7 @@ def test_targets_are_clipped_at_the_window_edge():
     g = Grid(0.0, 0.0, 0.1, 3, 3)
     free = np.ones((3, 3), bool)
     pos = np.array([[0.15, 0.15], [0.25, 0.15], [0.35, 0.15], [0.45, 0.15]])
-    _, paths = demo_targets(pos, g, free, horizon=4)
+    _, paths = demo_targets(pos, g, free, horizon=4, mode="actions")
     assert paths[0].tolist() == [[1, 1], [1, 2], [1, 2], [1, 2], [1, 2]]
 
 
@@ -114,7 +114,7 @@ def test_demo_targets_are_4_connected_and_free(scene):
 
     log = run_episode(scene, load_suite("train", scene)[0], OrcaPolicy())
     free = irl_free(scene)
-    frames, paths = demo_targets(log.robot_position, scene.window, free)
+    frames, paths = demo_targets(log.robot_position, scene.window, free, 10, "actions")
     assert len(frames) > 20
     steps = np.abs(np.diff(paths, axis=1)).sum(-1)
     assert np.all(steps <= 1)

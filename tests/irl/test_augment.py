@@ -13,7 +13,6 @@ from smedirl.irl.augment import (
     counter_stop_paths,
     detect_stops,
     extrapolate,
-    extrapolated_paths,
     geodesic_distance,
     near_human,
     next_stops,
@@ -38,7 +37,7 @@ def _trajectory(segments, rng):
 
 def test_a_stop_of_3_5_s_is_found_and_one_of_2_s_is_not(rng):
     pos = _trajectory([(2, 1.0), (3.5, 0.0), (2, 1.0), (2, 0.0), (2, 1.0)], rng)
-    stops = detect_stops(pos, DT)
+    stops = detect_stops(pos, DT, 3.0)
     assert len(stops) == 1
     start, end = stops[0]
     assert abs(start - 19) <= 1 and abs(end - 54) <= 1  # ticks 19..54 stand at x = 2 m
@@ -52,12 +51,12 @@ def test_turning_in_place_is_a_stop_and_a_slow_crawl_is_not(rng):
     spin = np.linspace(0, 6 * np.pi, 40)  # heading spins 3 turns; the tracked point wobbles 1 cm
     spinning = np.stack((2 + 0.01 * np.cos(spin), 1 + 0.01 * np.sin(spin)), axis=1)
     pos = np.concatenate((_trajectory([(1, 1.0)], rng), spinning, _trajectory([(1, 1.0)], rng) + [2, 0]))
-    assert [(s, e) for s, e in detect_stops(pos, DT)] == [(10, 49)]
+    assert [(s, e) for s, e in detect_stops(pos, DT, 3.0)] == [(10, 49)]
     crawl = _trajectory([(6, 0.05)], rng)  # 5 cm/s, steady, for 6 s
-    assert detect_stops(crawl, DT) == []
-    assert len(detect_stops(_trajectory([(6, 0.005)], rng), DT)) == 1  # 5 mm/s: still
+    assert detect_stops(crawl, DT, 3.0) == []
+    assert len(detect_stops(_trajectory([(6, 0.005)], rng), DT, 3.0)) == 1  # 5 mm/s: still
     with pytest.raises(ValueError, match="positions"):
-        detect_stops(np.zeros((5, 3)), DT)
+        detect_stops(np.zeros((5, 3)), DT, 3.0)
 
 
 def test_next_stops_gives_ticks_until_each_stop():
@@ -111,6 +110,14 @@ def test_geodesic_distance_matches_a_plain_bfs(rng):
         assert dist[i].tolist() == _bfs(free[i].numpy(), tuple(goal[i].tolist())).tolist()
 
 
+def extrapolated_paths(free, start_cell, goal_cell, **options):
+    """One frame's valid extrapolated demonstrations [m, T + 1, 2]."""
+    start = torch.as_tensor(start_cell).view(1, 2)
+    goal = torch.as_tensor(goal_cell).view(1, 2)
+    paths, valid = extrapolate(free.unsqueeze(0), start, goal, **options)
+    return paths[0][valid[0]]
+
+
 def test_extrapolated_paths_are_connected_free_shortest_and_seeded():
     free = _door_map()
     start, goal = (6, 3), (9, 16)
@@ -144,7 +151,8 @@ def test_extrapolation_reaches_the_goal_then_stays_and_handles_odd_goals():
     assert (walled[:, -1] != torch.tensor([0, 10])).any(-1).all()
     cramped = torch.zeros((6, 6), dtype=torch.bool)
     cramped[2, 1:4] = True  # 3 free cells: only 2 starts besides the robot's own
-    few = extrapolated_paths(cramped, (2, 2), (2, 3), generator=torch.Generator().manual_seed(0), n=6)
+    few = extrapolated_paths(cramped, (2, 2), (2, 3), generator=torch.Generator().manual_seed(0),
+                             n=6, radius_cells=5.0, horizon=10)
     assert len(few) == 2 and cramped[few[..., 0], few[..., 1]].all()
 
 
@@ -152,11 +160,12 @@ def test_extrapolate_runs_batched_over_frames():
     free = _door_map().expand(3, 16, 20)
     start = torch.tensor([[6, 3], [8, 12], [0, 0]])
     goal = torch.tensor([[9, 16], [8, 13], [15, 19]])
-    paths, valid = extrapolate(free, start, goal, generator=torch.Generator().manual_seed(2), n=5)
+    paths, valid = extrapolate(free, start, goal, generator=torch.Generator().manual_seed(2), n=5,
+                               radius_cells=5.0, horizon=10)
     assert paths.shape == (3, 5, 11, 2) and valid.all()
     assert free[0][paths[valid][..., 0], paths[valid][..., 1]].all()
     with pytest.raises(ValueError, match="inside"):
-        extrapolate(free, start + 20, goal, generator=torch.Generator())
+        extrapolate(free, start + 20, goal, generator=torch.Generator(), n=6, radius_cells=5.0, horizon=10)
 
 
 def test_augment_samples_cuts_only_counted_stops_and_appends_targets(samples):

@@ -66,7 +66,7 @@ def test_plot_one_and_two_checkpoints_through_the_cli(runs, stop_dataset_dir, tm
 def test_reward_panels_show_each_models_reward_on_free_cells(runs, stop_dataset_dir):
     ds = read_dataset(stop_dataset_dir)
     frame = ds.samples.select(torch.tensor([2]))
-    rewards = [(run.name, predict_reward(load_reward_model(run), frame.features)[0]) for run in runs]
+    rewards = [(run.name, predict_reward(load_reward_model(run).net, frame.features)[0]) for run in runs]
     fig = reward_figure(frame, ds.meta.channels, rewards)
     panels = [ax for ax in fig.axes if ax.images and ax.get_label() != "<colorbar>"]
     assert len(panels) == 3

@@ -8,7 +8,7 @@ import csv
 import pytest
 
 from smedirl.cli import train as train_cli
-from smedirl.cli.bench import TARGETS
+from smedirl.bench import BENCHMARKS, format_figures
 from smedirl.errors import InputError
 from smedirl.irl.checkpoint import load_checkpoint
 
@@ -47,7 +47,9 @@ def test_bad_arguments_and_bench_target():
         _parse(["--data", "d", "--out", "o", "--method", "nope"])
     with pytest.raises(SystemExit):
         _parse(["--data", "d", "--out", "o", "--channels", "4,x"])
-    assert TARGETS["irl"] == "smedirl.irl.bench:bench_irl"
+    assert set(BENCHMARKS) == {"sim", "replan", "irl"}
+    assert format_figures({"steps/s": 41523.4, "ms": 0.66321, "n": 7}).splitlines() == [
+        "steps/s  41,523", "ms       0.6632", "n        7"]
 
 
 def test_cuda_refused_clearly_when_absent(dataset_dir, tmp_path):
@@ -86,6 +88,6 @@ def test_s_medirl_through_the_cli_with_its_flags(stop_dataset_dir, tmp_path, cap
     config = load_checkpoint(run2).config
     assert config["pieces"] == {"extrapolate": False, "counter_stops": True, "smoothing": False}
     assert config["augment"]["targets"] == 2 and "train_bilateral" not in config["history"][0]
-    args = _parse(["--data", str(stop_dataset_dir), "--out", str(tmp_path / "bad"), "--extrapolate-n", "0"])
-    with pytest.raises(InputError, match="extrapolate_n"):
-        args.func(args)
+    with pytest.raises(SystemExit):  # refused while parsing, by the field's own bounds
+        _parse(["--data", str(stop_dataset_dir), "--out", str(tmp_path / "bad"), "--extrapolate-n", "0"])
+    assert "argument --extrapolate-n: must be in [1, 64], got 0" in capsys.readouterr().err

@@ -17,8 +17,11 @@ def test_load_predict_and_plan(dataset_dir, tmp_path):
     ds = read_dataset(dataset_dir)
     run = tmp_path / "run"
     Trainer(ds, TrainConfig(epochs=1, net=RewardNetConfig(channels=(4, 8))), run, progress=False).fit()
-    net = load_reward_model(run)
-    assert not net.training
+    model = load_reward_model(run)
+    net = model.net
+    assert not net.training and model.horizon == ds.samples.horizon and model.feature_set is None  # synthetic channels
+    assert load_reward_model(run) is model  # once per process while the weights are unchanged
+    assert load_reward_model(run, fuse=False) is not load_reward_model(run, fuse=False)
     features, free = ds.samples.features[:3], ds.samples.free[:3]
     reward = predict_reward(net, features)
     with torch.no_grad():
@@ -31,6 +34,6 @@ def test_load_predict_and_plan(dataset_dir, tmp_path):
         assert path.shape == (3, 5, 2) and torch.equal(path[:, 0], start)
         path_actions(path)
         assert free[torch.arange(3)[:, None], path[..., 0], path[..., 1]].all()
-    train_mode = load_reward_model(run, fuse=False).train()
+    train_mode = load_reward_model(run, fuse=False).net.train()
     with pytest.raises(ValueError, match="eval mode"):
         predict_reward(train_mode, features)

@@ -51,13 +51,13 @@ def test_zero_on_a_constant_map_and_walls_take_no_part():
     free = torch.ones((1, 8, 8), dtype=torch.bool)
     free[0, :, 4] = False
     reward = torch.full((1, 8, 8), 1.7, requires_grad=True)
-    loss = bilateral_loss(reward, free)
+    loss = bilateral_loss(reward, free, 2, 1.0, 0.5)
     loss.backward()
     assert loss.item() == 0.0 and (reward.grad == 0).all()
     walls = torch.full((1, 8, 8), 1.7)
     walls[0, :, 4] = -3.0  # whatever the reward in walls, no pair touches it
-    assert bilateral_loss(walls, free).item() == 0.0
-    assert bilateral_loss(walls, torch.ones_like(free)).item() > 0
+    assert bilateral_loss(walls, free, 2, 1.0, 0.5).item() == 0.0
+    assert bilateral_loss(walls, torch.ones_like(free), 2, 1.0, 0.5).item() > 0
 
 
 def test_gradient_steps_lower_total_variation_of_a_noisy_map():
@@ -71,7 +71,7 @@ def test_gradient_steps_lower_total_variation_of_a_noisy_map():
     opt = torch.optim.SGD([reward], lr=100.0)  # the mean over ~4000 pairs makes each pull small
     for _ in range(10):
         opt.zero_grad()
-        bilateral_loss(reward, free).backward()
+        bilateral_loss(reward, free, 2, 1.0, 0.5).backward()
         opt.step()
     after = total_variation(reward.detach(), free)
     assert (after < 0.7 * before).all()
@@ -85,7 +85,7 @@ def test_differentiated_range_kernel_would_sharpen_a_strong_spike():
         reward = torch.zeros((1, 7, 7))
         reward[0, 3, 3] = 1.0  # 2 sigma_c above its neighbours
         reward.requires_grad_()
-        bilateral_loss(reward, free, differentiate_range=differentiate).backward()
+        bilateral_loss(reward, free, 2, 1.0, 0.5, differentiate_range=differentiate).backward()
         # gradient descent moves the spike by -grad: down when detached, up when not
         assert torch.sign(-reward.grad[0, 3, 3]).item() == sign
 

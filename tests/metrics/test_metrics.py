@@ -5,7 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from smedirl.metrics import episode_metrics, summarize, summary_markdown
+from smedirl.metrics import episode_metrics, summarize
+from smedirl.report import summary_table
 from smedirl.sim import SimConfig
 from smedirl.sim.log import TrajectoryLog
 
@@ -92,7 +93,7 @@ def test_summary_rates_and_medians():
     assert s["robot_time"]["median"] == pytest.approx(3.0)
     assert s["contact_rate"] == pytest.approx(1 / 3)  # the colliding run overlaps the human
     assert s["intrusion"]["mean"] == pytest.approx(1 / 3)
-    assert "| p | 3 | 67 % | 33 % | 33 % |" in summary_markdown(summarize(ms))
+    assert "| p | 3 | 67 % | 33 % | 33 % |" in summary_table(summarize(ms))
 
 
 def test_plan_deviation_is_zero_when_followed_and_the_reach_when_blocked():

@@ -17,11 +17,14 @@ from smedirl.episodes import Episode
 from smedirl.errors import InputError, SmedirlError
 from smedirl.scene import load_scene
 from smedirl.sim import SimConfig, run_episode, save_log
+from smedirl.sim.log import ARRAYS
 from smedirl.viz import HUMAN_COLOR, ROBOT_COLOR, frame_rows, plot_timelapse, render_log
+from smedirl.viz.animate import snapshot_rows, timelapse_figure
 
 #: The human walks from the start (no delay) while the robot crosses: both move in every frame.
 CROSSING = Episode("crossing", [-3.5, -0.8], [3.5, 0.8], [3.5, -1.0], [-3.5, 0.8], 4.0, 1.0, False)
 TOLERANCE = 8  # uint8 levels: Agg's rounding plus the GIF palette
+FIFTHS = (0.0, 0.25, 0.5, 0.75, 1.0)
 
 
 @pytest.fixture(scope="module")
@@ -128,7 +131,7 @@ def test_auto_stride_caps_frames():
 
 def test_timelapse_grid(tmp_path, scene, log):
     other = run_episode(scene, CROSSING, OrcaPolicy(), SimConfig(timeout=3.0), seed=2)
-    out = plot_timelapse({"orca": log, "short": other}, scene, [0.0, 2.0, 5.0], tmp_path / "tl.png",
+    out = plot_timelapse({"orca": log, "short": other}, scene, [0.0, 0.4, 1.0], tmp_path / "tl.png",
                          view=(-4.0, 4.0, -3.0, 3.0))
     image = iio.imread(out)[..., :3].astype(int)
     assert image.shape[1] > 1.5 * image.shape[0]  # 3 columns, 2 rows of 4:3 panels
@@ -137,6 +140,53 @@ def test_timelapse_grid(tmp_path, scene, log):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["tl.png"]
     with pytest.raises(InputError, match="figure type"):
         plot_timelapse({"orca": log}, scene, [1.0], tmp_path / "tl.gif")
+    with pytest.raises(SmedirlError, match=r"fractions must lie in \[0, 1\]"):  # seconds, not fractions
+        plot_timelapse({"orca": log}, scene, [0.0, 2.0, 5.0], tmp_path / "tl.png")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["tl.png"]
+
+
+def test_snapshot_rows_are_fractions_of_the_own_run():
+    np.testing.assert_array_equal(snapshot_rows(61, FIFTHS), [0, 15, 30, 45, 60])
+    np.testing.assert_array_equal(snapshot_rows(31, FIFTHS), [0, 8, 15, 22, 30])
+    np.testing.assert_array_equal(snapshot_rows(3, FIFTHS), [0, 1, 2])  # no row twice
+    np.testing.assert_array_equal(snapshot_rows(1, FIFTHS), [0])
+
+
+def _grid(fig, rows: int) -> np.ndarray:
+    """The figure's panels as [rows, cols] (subplots adds them row by row)."""
+    return np.array(fig.axes, dtype=object).reshape(rows, -1)
+
+
+def test_timelapse_rows_span_their_own_runs(scene, log):
+    other = run_episode(scene, CROSSING, OrcaPolicy(), SimConfig(timeout=3.0), seed=2)
+    tiny = dataclasses.replace(other, **{k: getattr(other, k)[:3] for k in ARRAYS})  # 0.2 s
+    logs = {"orca": log, "short": other, "tiny": tiny}
+    fig = timelapse_figure(logs, scene, FIFTHS)
+    for panels, run in zip(_grid(fig, 3), logs.values()):
+        titles = [ax.get_title() for ax in panels if ax.axison]
+        times = [float(t.split()[2]) for t in titles]
+        assert all(0 <= t <= run.time[-1] + 1e-9 for t in times), titles
+        assert np.all(np.diff(times) > 0), titles  # distinct moments, in order
+        assert titles[-1] == f"t = {run.time[-1]:.1f} s (end: {run.status})"
+        assert not any("end" in t for t in titles[:-1])
+    assert [len([a for a in p if a.axison]) for p in _grid(fig, 3)] == [5, 5, 3]  # tiny: 3 rows only
+
+
+def test_timelapse_labels_and_titles_do_not_overlap(scene, log):
+    names = ["orca", "irl:s-medirl_social_s0?sample", "orca-backoff"]
+    fig = timelapse_figure({name: log for name in names}, scene, FIFTHS, dpi=100)
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    labels = [t for ax in fig.axes for t in ax.texts if t.get_gid() == "row-label"]
+    assert [t.get_text().replace("\n", "") for t in labels] == names
+    texts = labels + [ax.title for ax in fig.axes]
+    boxes = [t.get_window_extent(renderer) for t in texts]
+    panels = [ax.get_window_extent(renderer) for ax in fig.axes]
+    for k, box in enumerate(boxes):
+        assert fig.bbox.containsx(box.x0) and fig.bbox.containsx(box.x1), texts[k].get_text()
+        assert fig.bbox.containsy(box.y0) and fig.bbox.containsy(box.y1), texts[k].get_text()
+        assert not any(box.overlaps(other) for other in boxes[k + 1:]), texts[k].get_text()
+        assert not any(box.overlaps(panel) for panel in panels), texts[k].get_text()
 
 
 def test_cli_render_end_to_end(tmp_path, capsys, log):

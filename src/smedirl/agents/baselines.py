@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 
 
-from smedirl.agents.base import Observation, Task
+from smedirl.sim import Observation, Task
 from smedirl.scene import path_field
 
 #: Stillness detector of the paper: both agents moved less than this (m) over STILL_STEPS.

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from smedirl.agents.base import Observation, Task
+from smedirl.sim import Observation, Task
 from smedirl.agents.spacetime import (PersonalSpace, SpaceTimeGrid, backward_values, best_move,
                                       cost_to_go, interpolate, make_moves)
 from smedirl.scene import Grid, PathField, Scene, path_field

@@ -18,72 +18,69 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from smedirl.agents.base import Observation, Task
+from smedirl.agents.spec import PolicySpec
+from smedirl.configs import check_settings, config_from_text, setting
 from smedirl.errors import InputError
 from smedirl.features import FeatureSet, irl_free, rasterize
-from smedirl.irl.checkpoint import load_checkpoint
-from smedirl.irl.inference import predict_reward, soft_policy
-from smedirl.irl.net import fuse_for_inference
+from smedirl.irl.inference import RewardModel, load_reward_model, predict_reward, soft_policy
 from smedirl.irl.paths import most_likely_path, sample_path
 from smedirl.scene import path_field
+from smedirl.sim import Observation, Task
+
 
 @dataclass(frozen=True)
-class RewardModel:
-    """What the policy plans with: a reward net, the features it reads, its planning horizon."""
+class DeployConfig:
+    """How a reward model is deployed: the options of its spec (irl:RUN?horizon=20&step=3)."""
 
-    net: torch.nn.Module  # [B, C, H, W] features -> [B, H, W] reward, in eval mode
-    feature_set: FeatureSet
-    horizon: int
+    horizon: int | None = setting(None, "planning steps per replan; none: the training windows'",
+                                  within="[1, 200]")
+    step: int = setting(3, "the waypoint is the plan's cell this many actions ahead", within="[1, 200]")
+    goal_radius: float = setting(0.4, "m; within it the robot heads straight for its goal",
+                                 within="[0, 10]")
 
+    def __post_init__(self) -> None:
+        check_settings(self)
 
-_MODELS: dict[str, RewardModel] = {}  # run dir -> model, loaded once per process
-
-
-def load_model(run_dir: str | Path) -> RewardModel:
-    """The reward model of a training run (cached per process)."""
-    key = str(Path(run_dir).resolve())
-    if key not in _MODELS:
-        checkpoint = load_checkpoint(run_dir)
-        config = checkpoint.config
-        channels = tuple(config.get("channels", ()))
-        matches = [fs for fs in FeatureSet if tuple(c.value for c in fs.channels) == channels]
-        if not matches:
-            raise InputError(Path(run_dir) / "config.json", "channels",
-                             f"no feature set has the channels {list(channels)}")
-        horizon = int(config.get("horizon", 10))
-        _MODELS[key] = RewardModel(fuse_for_inference(checkpoint.net), matches[0], horizon)
-    return _MODELS[key]
+    @classmethod
+    def from_options(cls, options: tuple[tuple[str, str], ...], where: str) -> DeployConfig:
+        """The config of a spec's options (text values); a bad one names the option and the spec."""
+        try:
+            return config_from_text(cls, options)
+        except ValueError as err:
+            raise InputError(None, "policy", f"{err} in {where}") from None
 
 
 class IRLPolicy:
-    """S-MEDIRL / MEDIRL in the loop, planning on a `RewardModel` (see `from_run`)."""
+    """S-MEDIRL / MEDIRL in the loop, planning on a `RewardModel` (see `from_spec`)."""
 
     privileged = False
 
     def __init__(self, model: RewardModel, name: str = "irl", sample: bool = False,
-                 waypoint_step: int = 3, goal_radius: float = 0.4, horizon: int | None = None):
+                 deploy: DeployConfig = DeployConfig()):
         self.name = name
         self.model = model
-        self.horizon = horizon or model.horizon  # planning horizon; the training one by default
+        self.horizon = deploy.horizon or model.horizon  # planning horizon; the training one by default
         self.sample = sample
-        self.waypoint_step = waypoint_step
-        self.goal_radius = goal_radius
+        self.waypoint_step = deploy.step
+        self.goal_radius = deploy.goal_radius
         self.plan: np.ndarray | None = None  # the last plan's cells [T + 1, 2], for inspection
         self.reward: np.ndarray | None = None  # the last reward map [H, W], for inspection
 
     @classmethod
-    def from_run(cls, run_dir: str | Path, sample: bool = False, horizon: int | None = None,
-                 step: int | None = None) -> "IRLPolicy":
-        """The policy of a trained run folder (`smedirl train --out RUN`)."""
-        name = f"irl{'-sample' if sample else ''}:{Path(run_dir).name}"
-        options = [f"{k}={v}" for k, v in (("horizon", horizon), ("step", step)) if v is not None]
-        if options:
-            name += "?" + "&".join(options)
-        return cls(load_model(run_dir), name, sample, waypoint_step=step or 3, horizon=horizon)
+    def from_spec(cls, spec: str | PolicySpec, sample: bool = False) -> IRLPolicy:
+        """The policy of a spec whose target is a trained run folder (`smedirl train --out RUN`)."""
+        spec = PolicySpec.parse(spec)
+        if not spec.target:
+            raise InputError(None, "policy", f"{spec.name} needs a run folder: {spec.name}:RUN")
+        deploy = DeployConfig.from_options(spec.options, str(spec))
+        model = load_reward_model(spec.target)
+        if model.feature_set is None:
+            raise InputError(Path(spec.target) / "config.json", "channels", "no feature set has the channels "
+                             f"{model.config.get('channels')}: the policy cannot build its features")
+        return cls(model, spec.label, sample, deploy)
 
     def reset(self, task: Task) -> None:
         """Precompute the window's free mask and the fallback path; seed the sampler."""
-        torch.set_num_threads(1)
         self.task = task
         self.scene = task.scene
         self.window = task.scene.window

@@ -17,9 +17,17 @@ COMMAND_MODULES = ["simulate", "episodes", "demos", "dataset", "render", "train"
                    "plot", "diagnose"]
 
 
+class Parser(argparse.ArgumentParser):
+    """argparse with one-line errors: "smedirl train: error: argument --lr: ..." and exit 2."""
+
+    def error(self, message: str):
+        """Print the message (and where to find the usage) on one line, exit 2."""
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
     """Build the argument parser with every registered sub-command."""
-    parser = argparse.ArgumentParser(prog="smedirl", description=__doc__.splitlines()[0])
+    parser = Parser(prog="smedirl", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
     for name in COMMAND_MODULES:
         importlib.import_module(f"smedirl.cli.{name}").register(sub)
@@ -28,7 +36,10 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the console script; returns the process exit code."""
-    args = build_parser().parse_args(argv)
+    try:
+        args = build_parser().parse_args(argv)
+    except SystemExit as done:  # --help, or a bad argument already reported
+        return int(done.code or 0)
     try:
         return int(args.func(args) or 0)
     except SmedirlError as err:

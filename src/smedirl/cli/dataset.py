@@ -5,9 +5,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from smedirl.cli.config_flags import add_config_flags, bounded, config_from_args
 from smedirl.dataset import DatasetOptions, build_dataset
-from smedirl.features import FeatureSet
-from smedirl.targets import TARGET_MODES
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -15,21 +14,18 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("dataset", help="build the IRL samples from a demo folder (cached)")
     p.add_argument("--demos", type=Path, required=True)
     p.add_argument("--out", type=Path, required=True)
-    p.add_argument("--features", choices=[f.value for f in FeatureSet], default="paper")
-    p.add_argument("--targets", choices=TARGET_MODES, default="actions")
-    p.add_argument("--horizon", type=int, default=10)
+    add_config_flags(p, DatasetOptions())
     p.set_defaults(func=run_dataset)
     s = sub.add_parser("show-sample", help="draw one sample's channels and target path")
     s.add_argument("data", type=Path)
-    s.add_argument("--index", type=int, default=0)
+    s.add_argument("--index", type=bounded(int, "[0, 100000000]"), default=0)
     s.add_argument("--out", type=Path, required=True)
     s.set_defaults(func=run_show)
 
 
 def run_dataset(args: argparse.Namespace) -> int:
     """Build (or confirm) the dataset."""
-    options = DatasetOptions(args.features, args.targets, args.horizon)
-    built = build_dataset(args.demos, args.out, options)
+    built = build_dataset(args.demos, args.out, config_from_args(args, DatasetOptions()))
     print(f"{'built' if built else 'up to date:'} {args.out}")
     return 0
 

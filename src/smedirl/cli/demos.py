@@ -12,6 +12,7 @@ from pathlib import Path
 
 from tqdm import tqdm
 
+from smedirl.cli.config_flags import bounded
 from smedirl.demos import Demo, demo_episodes, import_csv, read_demos, record_demos, write_manifest
 from smedirl.episodes import load_suite
 from smedirl.errors import InputError
@@ -25,8 +26,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("demos", help="record expert demonstrations (or `demos import CSV`)")
     p.add_argument("--scene", default="doorway")
     p.add_argument("--episodes", default="train", help="a suite, a suite file, or 'random'")
-    p.add_argument("--count", type=int, default=15)
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--count", type=bounded(int, "[1, 100000]"), default=15)
+    p.add_argument("--seed", type=bounded(int, "[0, 4294967295]"), default=0)
     p.add_argument("--policy", default="expert", help="the demonstrator (default: expert)")
     p.add_argument("--out", type=Path)
     p.set_defaults(func=run_record)
@@ -44,8 +45,6 @@ def run_record(args: argparse.Namespace) -> int:
     """Record demonstrations into a fresh folder."""
     if args.out is None:
         raise InputError(None, "--out", "required")
-    if args.count < 1:
-        raise InputError(None, "--count", "must be at least 1")
     scene = load_scene(args.scene)
     episodes = demo_episodes(scene, args.episodes, args.count, args.seed)
     with staged_output(args.out) as tmp, tqdm(total=args.count, desc="demos", unit="demo") as bar:

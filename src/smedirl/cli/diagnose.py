@@ -13,14 +13,14 @@ simulation's metrics.csv, summary.json, summary.md and logs/.
 from __future__ import annotations
 
 import argparse
-import csv
 from collections import Counter
 from pathlib import Path
 
 from smedirl.cli.common import add_world_args, load_world
-from smedirl.errors import InputError
+from smedirl.cli.config_flags import bounded
 from smedirl.evaluation import evaluate, policy_label
-from smedirl.io_utils import staged_output
+from smedirl.io_utils import atomic_write_text, staged_output, write_csv
+from smedirl.report import diagnosis_table
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -28,8 +28,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("diagnose", help="explain a policy's closest approaches to the human")
     add_world_args(p)
     p.add_argument("--policy", required=True, help="policy spec, e.g. irl-sample:RUN?horizon=20")
-    p.add_argument("--worst", type=int, default=10, help="runs to diagnose (smallest min distance)")
-    p.add_argument("--figure", type=int, default=3, help="of those, runs drawn in the figure")
+    p.add_argument("--worst", type=bounded(int, "[1, 10000]"), default=10,
+                   help="runs to diagnose (smallest min distance)")
+    p.add_argument("--figure", type=bounded(int, "[0, 20]"), default=3, help="of those, runs drawn in the figure")
     p.add_argument("--out", required=True, type=Path)
     p.set_defaults(func=run)
 
@@ -39,8 +40,6 @@ def run(args: argparse.Namespace) -> int:
     from smedirl.diagnose import diagnose_run, worst_runs
     from smedirl.viz.closest import plot_closest_approaches
 
-    if args.runs < 1 or args.worst < 1 or args.figure < 0:
-        raise InputError(None, "--runs/--worst/--figure", "--runs and --worst must be >= 1, --figure >= 0")
     scene, episodes, config = load_world(args)
     by_id = {e.id: e for e in episodes}
     with staged_output(args.out) as tmp:
@@ -62,19 +61,7 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _write_tables(out: Path, rows: list[dict], label: str) -> None:
-    with open(out / "diagnosis.csv", "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=list(rows[0]))
-        writer.writeheader()
-        writer.writerows(rows)
+    write_csv(out / "diagnosis.csv", rows)
     counts = Counter(r["cause"] for r in rows)
-    lines = [f"# Closest approaches of {label}", "",
-             "| episode | run | min distance (m) | closest at (s) | point of no return (s) | lead (s) | cause |",
-             "|---|---|---|---|---|---|---|"]
-    lines += [f"| {r['episode']} | {r['run']} | {r['min_distance']:.2f} | {r['closest_time']:.1f} | "
-              f"{_seconds(r['no_return_time'])} | {_seconds(r['lead_time'])} | {r['cause']} |" for r in rows]
-    lines += ["", "Causes: " + ", ".join(f"{k} {v}" for k, v in counts.most_common()), ""]
-    (out / "diagnosis.md").write_text("\n".join(lines))
-
-
-def _seconds(x: float | None) -> str:
-    return "none" if x is None else f"{x:.1f}"
+    causes = "Causes: " + ", ".join(f"{k} {v}" for k, v in counts.most_common())
+    atomic_write_text(out / "diagnosis.md", f"# Closest approaches of {label}\n\n{diagnosis_table(rows)}\n{causes}\n")

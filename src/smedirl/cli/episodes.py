@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
+from smedirl.cli.config_flags import bounded
 from smedirl.episodes import EpisodeDistribution, load_suite, sample_episode, write_suite
 from smedirl.errors import InputError
 from smedirl.scene import load_scene
@@ -21,9 +22,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     """Add the `episodes` sub-command."""
     p = sub.add_parser("episodes", help="draw random episodes into a suite file")
     p.add_argument("--scene", default="doorway")
-    p.add_argument("--count", type=int, required=True)
-    p.add_argument("--conflicts", type=int, default=None, help="how many conflict (default: all)")
-    p.add_argument("--seed", type=int, required=True)
+    p.add_argument("--count", type=bounded(int, "[1, 100000]"), required=True)
+    p.add_argument("--conflicts", type=bounded(int, "[0, 100000]"), default=None, help="how many conflict (default: all)")
+    p.add_argument("--seed", type=bounded(int, "[0, 4294967295]"), required=True)
     p.add_argument("--prefix", default="ep", help="episode ids are PREFIX-01, PREFIX-02, ...")
     p.add_argument("--exclude", action="append", default=[],
                    help="suite(s) whose episodes must not be repeated")

@@ -11,6 +11,7 @@ import argparse
 import math
 from pathlib import Path
 
+from smedirl.cli.config_flags import bounded
 from smedirl.errors import InputError
 from smedirl.scene import Scene, load_scene
 from smedirl.sim import TrajectoryLog, load_log
@@ -24,9 +25,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("render", help="animate a trajectory log into a .gif (or .mp4 with ffmpeg)")
     p.add_argument("log", type=Path, help="trajectory log (.npz) written by `smedirl simulate`")
     p.add_argument("--out", type=Path, required=True, help="output animation (.gif or .mp4)")
-    p.add_argument("--fps", type=int, default=10, help="frames per second (default 10: real time "
+    p.add_argument("--fps", type=bounded(int, "[1, 100]"), default=10, help="frames per second (default 10: real time "
                    "at stride 1)")
-    p.add_argument("--stride", type=int, default=None,
+    p.add_argument("--stride", type=bounded(int, "[1, 100000]"), default=None,
                    help=f"show every K-th step (default: 1, or enough to keep at most "
                         f"{MAX_AUTO_FRAMES} frames)")
     p.add_argument("--scene", default=None, help="scene name or file (default: the log's own)")
@@ -57,10 +58,6 @@ def auto_stride(n_rows: int, max_frames: int = MAX_AUTO_FRAMES) -> int:
 
 def run(args: argparse.Namespace) -> int:
     """Load the log and its scene, render the animation, print where it went."""
-    if args.fps < 1:
-        raise InputError(None, "--fps", f"must be >= 1, got {args.fps}")
-    if args.stride is not None and args.stride < 1:
-        raise InputError(None, "--stride", f"must be >= 1, got {args.stride}")
     log = load_log(args.log)
     scene = scene_for_log(log, args.log, args.scene)
     stride = args.stride if args.stride is not None else auto_stride(len(log.time))

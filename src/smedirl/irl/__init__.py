@@ -11,7 +11,6 @@ from smedirl.irl.augment import (
     counter_stop_paths,
     detect_stops,
     extrapolate,
-    extrapolated_paths,
     geodesic_distance,
     next_stops,
 )
@@ -66,7 +65,6 @@ __all__ = [
     "evaluate",
     "expected_visitation",
     "extrapolate",
-    "extrapolated_paths",
     "first_action_correct",
     "fuse_for_inference",
     "geodesic_distance",

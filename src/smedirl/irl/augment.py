@@ -37,7 +37,7 @@ from smedirl.irl.mdp import MOVES
 STOP_RADIUS = 0.05
 
 
-def detect_stops(positions: np.ndarray, dt: float, min_duration: float = 3.0,
+def detect_stops(positions: np.ndarray, dt: float, min_duration: float,
                  radius: float = STOP_RADIUS) -> list[tuple[int, int]]:
     """Stops of a trajectory: [(start_step, end_step)], inclusive, in time order.
 
@@ -45,8 +45,8 @@ def detect_stops(positions: np.ndarray, dt: float, min_duration: float = 3.0,
     metres of the position at `start`, lasting (end - start) * dt >= `min_duration` seconds.
     Only translation is looked at, so turning in place (the tracked point may wobble by a
     centimetre or two) is a stop, and a slow crawl is not unless it stays inside `radius`
-    for the whole duration, i.e. is slower than radius / min_duration (1.7 cm/s at the
-    defaults). The default radius, half a 0.1 m cell, tolerates the simulator's jitter.
+    for the whole duration, i.e. is slower than radius / min_duration (1.7 cm/s for 3 s
+    stops). The default radius, half a 0.1 m cell, tolerates the simulator's jitter.
     """
     pos = np.asarray(positions, dtype=float)
     if pos.ndim != 2 or pos.shape[1] != 2 or not np.isfinite(pos).all():
@@ -184,8 +184,7 @@ def near_human(human_path: torch.Tensor, grid: tuple[int, int], clearance: float
 
 
 def extrapolate(free: torch.Tensor, start: torch.Tensor, goal: torch.Tensor, *, generator: torch.Generator,
-                n: int = 6, radius_cells: float = 5.0,
-                horizon: int = 10) -> tuple[torch.Tensor, torch.Tensor]:
+                n: int, radius_cells: float, horizon: int) -> tuple[torch.Tensor, torch.Tensor]:
     """Extrapolated demonstrations of M frames: (paths [M, n, T + 1, 2], valid [M, n] bool).
 
     Per frame, n distinct random free cells within `radius_cells` (Euclidean, cells; 5 = the
@@ -210,17 +209,6 @@ def extrapolate(free: torch.Tensor, start: torch.Tensor, goal: torch.Tensor, *, 
     top, pick = keys.topk(n, dim=1)
     cells = torch.stack((pick // w, pick % w), dim=-1)
     return _descend(dist, cells, horizon, generator), top >= 0
-
-
-def extrapolated_paths(free: torch.Tensor, start_cell, goal_cell, *, generator: torch.Generator, n: int = 6,
-                       radius_cells: float = 5.0, horizon: int = 10) -> torch.Tensor:
-    """The extrapolated demonstrations [m, T + 1, 2] of one frame, m <= n: `extrapolate` on
-    free [H, W] bool, the robot's cell and the goal cell, keeping the valid ones."""
-    start = torch.as_tensor(start_cell, dtype=torch.int64).view(1, 2)
-    goal = torch.as_tensor(goal_cell, dtype=torch.int64).view(1, 2)
-    paths, valid = extrapolate(free.unsqueeze(0), start, goal, generator=generator, n=n,
-                               radius_cells=radius_cells, horizon=horizon)
-    return paths[0][valid[0]]
 
 
 def augment_samples(samples: Samples, *, counter_stops: bool, extrapolate_n: int, radius_cells: float,

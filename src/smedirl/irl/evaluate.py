@@ -3,7 +3,8 @@
 Scores target 0 of every frame (the frame's own demonstration window): its negative
 log-likelihood per step under the per-step soft policy (eq. 7 of `smedirl.irl.mdp`), whether
 its first action is the policy's strictly most likely one, and the same on frames whose
-first action is stay (reference notes section 8: select models by that, not by NLL). Also
+first action is stay (select models by that, not by NLL: memorising models have the lowest
+NLL, and whether a seed learned to wait at all decides its closed-loop success). Also
 numbers for the aberrations S-MEDIRL's smoothing is meant to remove: the strict local maxima
 of the predicted reward in free space (4-neighbourhood: where a planner freezes) and its total
 variation (`smedirl.irl.smoothing`), both averaged over the frames.

@@ -1,30 +1,65 @@
 """Using a trained reward net online: load it, predict reward maps, plan on them.
 
-    net = load_reward_model(run_dir)                    # eval mode, BatchNorm folded
-    reward = predict_reward(net, features)              # [B, H, W]
+    model = load_reward_model(run_dir)                  # net in eval mode, BatchNorm folded
+    reward = predict_reward(model.net, features)        # [B, H, W]
     policy = soft_policy(reward, free, horizon=10)      # per-step soft policy
     path = most_likely_path(reward, free, start, 10)    # or sample_path(policy, start, gen)
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import torch
 
-from smedirl.irl.checkpoint import load_checkpoint
+from smedirl.errors import InputError
+from smedirl.features import FeatureSet
+from smedirl.irl.checkpoint import CONFIG_FILE, MODEL_FILE, load_checkpoint
 from smedirl.irl.mdp import SoftPolicy, soft_value_iteration
 from smedirl.irl.net import RewardNet, fuse_for_inference
 
 
-def load_reward_model(run_dir: str | Path, device: str | torch.device = "cpu", *,
-                      fuse: bool = True) -> RewardNet:
-    """The reward net of the checkpoint in `run_dir`, in eval mode on `device`.
+@dataclass(frozen=True)
+class RewardModel:
+    """A trained reward net and what deploying it needs: the features it reads, its horizon."""
 
-    With `fuse` (default) BatchNorm is folded into the convs: same output, faster on CPU.
+    net: RewardNet  # [B, C, H, W] features -> [B, H, W] reward, in eval mode
+    feature_set: FeatureSet | None  # None: the run's channels are none of the shipped feature sets
+    horizon: int  # actions per training window
+    config: dict = field(default_factory=dict)  # the run's config.json (method, settings, history)
+
+
+_CACHE: dict[tuple, RewardModel] = {}  # (run, weights file stamp, device) -> fused model
+
+
+def load_reward_model(run_dir: str | Path, device: str | torch.device = "cpu", *,
+                      fuse: bool = True) -> RewardModel:
+    """The reward model of the training run `run_dir`, its net in eval mode on `device`.
+
+    With `fuse` (default) BatchNorm is folded into the convs (same output, faster on CPU) and
+    the model is loaded once per process while the run's weights file is unchanged: it is
+    shared, never modify it. Without, a fresh unfused copy comes back each call.
     """
-    net = load_checkpoint(run_dir, device).net
-    return fuse_for_inference(net) if fuse else net
+    run_dir = Path(run_dir)
+    try:
+        stat = (run_dir / MODEL_FILE).stat()
+        key = (str(run_dir.resolve()), stat.st_mtime_ns, stat.st_size, str(device))
+    except OSError:
+        key = None  # load_checkpoint names what is missing
+    if fuse and key in _CACHE:
+        return _CACHE[key]
+    checkpoint = load_checkpoint(run_dir, device)
+    config = checkpoint.config
+    channels = tuple(config.get("channels", ()))
+    feature_set = next((fs for fs in FeatureSet if tuple(c.value for c in fs.channels) == channels), None)
+    horizon = config.get("horizon")
+    if not isinstance(horizon, int) or horizon < 1:
+        raise InputError(run_dir / CONFIG_FILE, "horizon", f"must be a positive integer, got {horizon!r}")
+    if not fuse:
+        return RewardModel(checkpoint.net, feature_set, horizon, config)
+    _CACHE[key] = RewardModel(fuse_for_inference(checkpoint.net), feature_set, horizon, config)
+    return _CACHE[key]
 
 
 @torch.inference_mode()

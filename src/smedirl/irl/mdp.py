@@ -16,7 +16,8 @@ equation it implements, numbered as follows (finite horizon T, undiscounted, rew
     (8)  dL/dr       = (E[mu] - mu_D) / (T + 1),  L = -log P(tau) / (T + 1)   (paper eq. gradient)
 
 (6) and (7) give the test oracle E[mu] = dV_0(s_0)/dr. Backups run in log space, visitation in
-probabilities and without gradient (reference notes section 3). Masked moves use the finite
+probabilities and without gradient (exp-space partition functions over- and underflow on a
+60 x 60 grid; the gradient is taken analytically as E[mu] - mu_D). Masked moves use the finite
 MASKED = -1e9 (no all -inf row, so no NaN), which holds while (T + 1) * |r| stays far below
 1e9; the reward net's output is bounded by a few units.
 """

@@ -17,22 +17,25 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
+from smedirl.configs import check_settings, setting
+
 
 @dataclass(frozen=True)
 class RewardNetConfig:
     """Architecture of the reward U-Net; stored in every checkpoint's config.json."""
 
-    in_channels: int = 8  # feature channels C
-    channels: tuple[int, ...] = (16, 32, 48, 64, 96)  # width per level; depth = len - 1
-    convs_per_block: int = 1  # 3x3 conv + BatchNorm + ReLU layers per block
-    reward_scale: float = 3.0  # reward = reward_scale * tanh(head)
+    in_channels: int = setting(8, "feature channels C (read from the dataset)", within="[1, 256]",
+                               flag=False)
+    channels: tuple[int, ...] = setting((16, 32, 48, 64, 96), "U-Net width per level; depth = len - 1",
+                                        within="[1, 1024]")
+    convs_per_block: int = setting(1, "3x3 conv + BatchNorm + ReLU layers per block", within="[1, 8]")
+    reward_scale: float = setting(3.0, "reward = reward_scale * tanh(head)", within="(0, 100]")
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "channels", tuple(int(c) for c in self.channels))
-        if self.in_channels < 1 or len(self.channels) < 1 or min(self.channels) < 1:
-            raise ValueError(f"in_channels and channels must be positive, got {self}")
-        if self.convs_per_block < 1 or not self.reward_scale > 0:
-            raise ValueError(f"convs_per_block >= 1 and reward_scale > 0 required, got {self}")
+        if not 1 <= len(self.channels) <= 8:
+            raise ValueError(f"channels: 1 to 8 levels, got {len(self.channels)}")
+        check_settings(self)
 
     def to_dict(self) -> dict:
         """A JSON-ready dict (tuples as lists)."""

@@ -42,9 +42,9 @@ def _half_window(radius: int) -> list[tuple[int, int]]:
 def bilateral_loss(
     reward: torch.Tensor,
     free: torch.Tensor,
-    radius: int = 2,
-    sigma_s: float = 1.0,
-    sigma_c: float = 0.5,
+    radius: int,
+    sigma_s: float,
+    sigma_c: float,
     *,
     differentiate_range: bool = False,
 ) -> torch.Tensor:
@@ -100,7 +100,7 @@ def count_local_maxima(reward: torch.Tensor, free: torch.Tensor, connectivity: i
 
     A free cell counts when its reward is strictly above that of every free neighbour and it
     has at least one. Neighbours are the 4 cells a move reaches (default: where a planner on
-    the 4-connected grid MDP freezes, the failure of reference notes section 7) or the 8
+    the 4-connected grid MDP freezes: a most likely path that reaches one stays there) or the 8
     around it. Walls and cells off the grid are ignored; plateaus do not count. The map's
     global maximum is one of them, so a perfectly smooth map with one peak scores 1.
     """

@@ -12,7 +12,8 @@ and an Adam step whose weight decay is the prior term L_theta. Per epoch: held-o
 checkpoint in RUN that `resume` continues bit-identically (same seed, same data, same
 machine), and a copy of the weights in RUN/epochs/epoch_XXX/ (a checkpoint directory without
 optimizer state, loadable by `load_checkpoint`) for later selection by closed-loop success
-and stay accuracy on held-out episodes (reference notes section 8), not by NLL.
+and stay accuracy on held-out episodes, not by NLL (models that memorise their demonstrations
+have the lowest NLL; whether a seed learned to wait at all is what decides closed-loop success).
 """
 
 from __future__ import annotations
@@ -22,13 +23,14 @@ import hashlib
 import io
 import math
 import time
-from dataclasses import asdict, dataclass, field, replace
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import Callable
 
 import torch
 from tqdm import tqdm
 
+from smedirl.configs import check_settings, setting
 from smedirl.errors import InputError
 from smedirl.io_utils import atomic_write_text
 from smedirl.irl.augment import augment_samples
@@ -65,37 +67,43 @@ METHODS: dict[str, Pieces] = {
 class TrainConfig:
     """Everything that decides a training run; stored in the checkpoint's config.json."""
 
-    method: str = "medirl"  # a key of METHODS
-    epochs: int = 16  # total epochs (a resumed run continues up to this)
-    batch_size: int = 8  # frames per step
-    lr: float = 5e-4  # Adam learning rate
-    weight_decay: float = 1e-4  # Adam's L2 term: the prior log P(theta)
-    seed: int = 0  # seeds the net's initial weights, the shuffling and the split
-    device: str = "cpu"  # torch device for the net and the math
-    val_fraction: float = 0.2  # share of demonstrations held out (at least one if >= 2 demos)
-    val_demos: tuple[int, ...] | None = None  # explicit held-out demo ids (overrides fraction)
-    net: RewardNetConfig = field(default_factory=RewardNetConfig)
-    extrapolate: bool | None = None  # extrapolated demonstrations; None: as the method says
-    counter_stops: bool | None = None  # counter-stops; None: as the method says
-    smoothing: bool | None = None  # bilateral smoothing loss; None: as the method says
-    extrapolate_n: int = 6  # extrapolated targets per frame
-    extrapolate_radius: float = 5.0  # cells around the robot's cell they start in (0.5 m)
-    extrapolate_clearance: float = 0.0  # cells; > 0: human-aware extrapolation keeps this far
-    #   from the human's path over the frame's window (smedirl.irl.augment); 0: the paper's
-    stop_threshold: float = 3.0  # seconds a stop must last to count (counter-stops, goals)
-    smoothing_weight: float = 10.0  # of the bilateral loss, a mean over free pairs (see smoothing)
-    smoothing_radius: int = 2  # the bilateral window is (2 radius + 1)^2 cells
-    sigma_s: float = 1.0  # spatial kernel width, cells
-    sigma_c: float = 0.5  # range kernel width, reward units
+    method: str = setting("medirl", "MEDIRL or S-MEDIRL (turns on the three additions)",
+                          choices=tuple(METHODS))
+    epochs: int = setting(16, "total epochs (a resumed run continues up to this)", within="[1, 10000]")
+    batch_size: int = setting(8, "frames per step", within="[1, 4096]")
+    lr: float = setting(5e-4, "Adam learning rate", within="(0, 1]")
+    weight_decay: float = setting(1e-4, "Adam's L2 term: the prior log P(theta)", within="[0, 1]")
+    seed: int = setting(0, "seeds the net's initial weights, the shuffling and the split",
+                        within="[0, 4294967295]")
+    device: str = setting("cpu", "torch device for the net and the math (cpu, cuda, cuda:N)")
+    val_fraction: float = setting(0.2, "share of demonstrations held out (at least one if >= 2 demos; 0: none)",
+                                  within="[0, 1)")
+    val_demos: tuple[int, ...] | None = setting(None, "explicit held-out demo ids (overrides "
+                                                "--val-fraction)", within="[0, 1000000]")
+    net: RewardNetConfig = setting(help="the reward net", default_factory=RewardNetConfig)
+    extrapolate: bool | None = setting(None, "extrapolated demonstrations as extra targets; none: as "
+                                       "the method says")
+    counter_stops: bool | None = setting(None, "cut targets at the robot's next stop; none: as the "
+                                         "method says")
+    smoothing: bool | None = setting(None, "the bilateral loss on the reward map; none: as the method "
+                                     "says")
+    extrapolate_n: int = setting(6, "extrapolated targets per frame", within="[1, 64]")
+    extrapolate_radius: float = setting(5.0, "cells around the robot's cell they start in (0.5 m)",
+                                        within="(0, 1000]")
+    extrapolate_clearance: float = setting(0.0, "cells; > 0: human-aware extrapolation keeps this far "
+                                           "from the human's path over the frame's window; 0: the "
+                                           "paper's, human-blind", within="[0, 1000]")
+    stop_threshold: float = setting(3.0, "seconds a stop must last to count (counter-stops, goals)",
+                                    within="[0, 1000]")
+    smoothing_weight: float = setting(10.0, "weight of the bilateral loss, a mean over free pairs",
+                                      within="[0, 1e6]")
+    smoothing_radius: int = setting(2, "the bilateral window is (2 radius + 1)^2 cells", within="[1, 20]")
+    sigma_s: float = setting(1.0, "spatial kernel width of the bilateral loss, cells", within="(0, 1000]")
+    sigma_c: float = setting(0.5, "range kernel width of the bilateral loss, reward units",
+                             within="(0, 1000]")
 
     def __post_init__(self) -> None:
-        if (self.extrapolate_n < 1 or not self.extrapolate_radius > 0 or self.stop_threshold < 0
-                or self.extrapolate_clearance < 0):
-            raise ValueError("extrapolate_n >= 1, extrapolate_radius > 0, extrapolate_clearance >= 0 "
-                             "and stop_threshold >= 0 required")
-        sigmas_ok = self.sigma_s > 0 and self.sigma_c > 0
-        if self.smoothing_weight < 0 or self.smoothing_radius < 1 or not sigmas_ok:
-            raise ValueError("smoothing_weight >= 0, smoothing_radius >= 1 and sigmas > 0 required")
+        check_settings(self)
 
     def pieces(self) -> Pieces:
         """The additions this run uses: the method's, with the explicit on/off fields applied."""

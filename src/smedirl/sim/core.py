@@ -19,36 +19,45 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from smedirl.agents.base import Observation, Privileged, Task
+from smedirl.configs import check_settings, setting
+from smedirl.sim.interface import Observation, Privileged, Task
 from smedirl.episodes import Episode
 from smedirl.scene import Scene, path_field
 from smedirl.sim.rvo import AgentParams, RVOWorld
 
 HUMAN_MODELS = ("orca", "invisible")
-# columns of the per-step state buffer
+#: Columns of the per-step state buffer `Simulation.states`, and the named ranges of them that
+#: the simulator, its logs and the Gymnasium env read: positions (m), velocities (m/s) and the
+#: waypoint the robot headed for during the step.
 COLUMNS = ("rx", "ry", "rvx", "rvy", "hx", "hy", "hvx", "hvy", "wx", "wy")
+ROBOT_POSITION, ROBOT_VELOCITY, ROBOT_STATE = slice(0, 2), slice(2, 4), slice(0, 4)
+HUMAN_POSITION, HUMAN_VELOCITY, WAYPOINT = slice(4, 6), slice(6, 8), slice(8, 10)
 
 
 @dataclass(frozen=True)
 class SimConfig:
     """Simulator settings (SI units). Defaults follow the paper where it is explicit."""
 
-    dt: float = 0.1  # s, simulator step
-    policy_period: float = 0.2  # s, how often the robot's policy is asked
-    timeout: float = 120.0  # s
-    goal_tolerance: float = 0.2  # m, success when both agents are this close to their goals
-    collision_tolerance: float = 0.05  # m, overlap tolerated (a non-yielding human pushes ~4.5 cm)
-    neighbor_dist: float = 2.5  # m, ORCA's neighbour distance, centre to centre
-    robot_max_speed: float = 1.3  # m/s
-    robot_time_horizon: float = 4.0  # s
-    human_time_horizon: float = 4.0  # s
-    time_horizon_obst: float = 1.0  # s
-    human_model: str = "orca"
-    human_stop_gap: float = 0.15  # m, the "orca" human stops closing in on a robot this near
+    dt: float = setting(0.1, "s, simulator step", within="[0.01, 1]", flag=False)
+    policy_period: float = setting(0.2, "s, how often the robot's policy is asked", within="[0.01, 10]",
+                                   flag=False)
+    timeout: float = setting(120.0, "s per run", within="(0, 3600]")
+    goal_tolerance: float = setting(0.2, "m, success when both agents are this close to their goals",
+                                    within="(0, 10]", flag=False)
+    collision_tolerance: float = setting(0.05, "m, overlap tolerated (a non-yielding human pushes ~4.5 cm)",
+                                         within="[0, 1]", flag=False)
+    neighbor_dist: float = setting(2.5, "m, ORCA's neighbour distance, centre to centre", within="(0, 100]",
+                                   flag=False)
+    robot_max_speed: float = setting(1.3, "m/s", within="(0, 10]", flag=False)
+    robot_time_horizon: float = setting(4.0, "s, ORCA's horizon for the robot", within="(0, 100]", flag=False)
+    human_time_horizon: float = setting(4.0, "s, ORCA's horizon for the human", within="(0, 100]", flag=False)
+    time_horizon_obst: float = setting(1.0, "s, ORCA's horizon for walls", within="(0, 100]", flag=False)
+    human_model: str = setting("orca", "how the human moves", choices=HUMAN_MODELS)
+    human_stop_gap: float = setting(0.15, "m; the orca human stops closing in on a robot this near "
+                                    "(0: it pushes)", within="[0, 5]")
 
     def __post_init__(self) -> None:
-        if self.human_model not in HUMAN_MODELS:
-            raise ValueError(f"human_model must be one of {HUMAN_MODELS}, got {self.human_model!r}")
+        check_settings(self)
         ratio = self.policy_period / self.dt
         if abs(ratio - round(ratio)) > 1e-9 or ratio < 1:
             raise ValueError("policy_period must be a whole number of steps")
@@ -96,9 +105,9 @@ class Simulation:
             self.world.set_max_neighbors(self.human, 0)
         self.human_field = path_field(scene, scene.human_radius, episode.human_goal)
         self.states = np.zeros((c.max_steps + 1, len(COLUMNS)))
-        self.states[0, 0:2] = episode.robot_start
-        self.states[0, 4:6] = episode.human_start
-        self.states[0, 8:10] = episode.robot_start
+        self.states[0, ROBOT_POSITION] = episode.robot_start
+        self.states[0, HUMAN_POSITION] = episode.human_start
+        self.states[0, WAYPOINT] = episode.robot_start
         self.step_index = 0
         self.status = "running"
         self.robot_goal_time = math.nan
@@ -132,8 +141,9 @@ class Simulation:
         if privileged:
             ep = self.episode
             extra = Privileged(ep.human_goal, ep.human_speed, ep.human_delay, self.scene.human_radius)
-        return Observation(self.time, self.step_index, now[0:2].copy(), now[2:4].copy(),
-                           now[4:6].copy(), now[6:8].copy(), s[:, 0:2], s[:, 4:6], extra)
+        return Observation(self.time, self.step_index, now[ROBOT_POSITION].copy(),
+                           now[ROBOT_VELOCITY].copy(), now[HUMAN_POSITION].copy(),
+                           now[HUMAN_VELOCITY].copy(), s[:, ROBOT_POSITION], s[:, HUMAN_POSITION], extra)
 
     def advance(self, waypoint: tuple[float, float]) -> None:
         """Run one policy period with the robot heading for `waypoint` (or until the end).
@@ -144,7 +154,8 @@ class Simulation:
         c = self.config
         row = self.states[self.step_index]
         wx, wy = float(waypoint[0]), float(waypoint[1])
-        dx, dy = wx - row[0], wy - row[1]
+        rx, ry = row[ROBOT_POSITION]
+        dx, dy = wx - rx, wy - ry
         d = math.hypot(dx, dy)
         s = min(c.robot_max_speed, d / c.policy_period) / d if d > 1e-9 else 0.0
         for _ in range(c.policy_every):
@@ -155,7 +166,7 @@ class Simulation:
     def _step(self, vx: float, vy: float, wx: float, wy: float) -> None:
         c, ep, w = self.config, self.episode, self.world
         prev = self.states[self.step_index]
-        rx, ry, hx, hy = prev[0], prev[1], prev[4], prev[5]
+        (rx, ry), (hx, hy) = prev[ROBOT_POSITION], prev[HUMAN_POSITION]
         if self.robot >= 0:
             w.set_pref_velocity(self.robot, vx, vy)
         walking = self.time >= ep.human_delay - 1e-9
@@ -185,18 +196,18 @@ class Simulation:
         self.step_index += 1
         row = self.states[self.step_index]
         if self.robot >= 0:
-            row[0:4] = w.state(self.robot)
-        row[4:10] = (hx2, hy2, hvx, hvy, wx, wy)
+            row[ROBOT_STATE] = w.state(self.robot)
+        row[HUMAN_POSITION], row[HUMAN_VELOCITY], row[WAYPOINT] = (hx2, hy2), (hvx, hvy), (wx, wy)
         self._check_end(row)
 
     def _check_end(self, row: np.ndarray) -> None:
         c, ep, t = self.config, self.episode, self.time
-        hx, hy = row[4], row[5]
+        hx, hy = row[HUMAN_POSITION]
         at_goals = math.hypot(hx - ep.human_goal[0], hy - ep.human_goal[1]) <= c.goal_tolerance
         if at_goals and math.isnan(self.human_goal_time):
             self.human_goal_time = t
         if self.robot >= 0:
-            rx, ry = row[0], row[1]
+            rx, ry = row[ROBOT_POSITION]
             robot_ok = math.hypot(rx - ep.robot_goal[0], ry - ep.robot_goal[1]) <= c.goal_tolerance
             if robot_ok and math.isnan(self.robot_goal_time):
                 self.robot_goal_time = t

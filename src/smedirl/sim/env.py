@@ -36,7 +36,8 @@ from scipy import ndimage
 
 from smedirl.episodes import Episode, jittered, load_suite, validate_episode
 from smedirl.scene import Scene, load_scene, path_field
-from smedirl.sim.core import SimConfig, Simulation
+from smedirl.sim.core import (HUMAN_POSITION, HUMAN_VELOCITY, ROBOT_POSITION, ROBOT_VELOCITY, SimConfig,
+                              Simulation)
 from smedirl.sim.log import TrajectoryLog
 from smedirl.sim.run import finite_or_none, make_log
 
@@ -159,14 +160,14 @@ class DoorCrossingEnv(gym.Env):
         key = (float(ep.robot_goal[0]), float(ep.robot_goal[1]))
         if key not in self._distances:
             self._distances[key] = filled_distance(self.scene, self.scene.robot_radius, ep.robot_goal)
-        i, j = grid.to_cell(self.sim.states[self.sim.step_index, 0:2])
+        i, j = grid.to_cell(self.sim.states[self.sim.step_index, ROBOT_POSITION])
         return float(self._distances[key][np.clip(i, 0, grid.rows - 1), np.clip(j, 0, grid.cols - 1)])
 
     def _observation(self) -> dict[str, np.ndarray]:
         sim, space = self.sim, self.observation_space
         row = sim.states[sim.step_index]
-        values = {"robot_position": row[0:2], "robot_velocity": row[2:4],
-                  "human_position": row[4:6], "human_velocity": row[6:8],
+        values = {"robot_position": row[ROBOT_POSITION], "robot_velocity": row[ROBOT_VELOCITY],
+                  "human_position": row[HUMAN_POSITION], "human_velocity": row[HUMAN_VELOCITY],
                   "robot_goal": sim.episode.robot_goal, "time": np.array([sim.time])}
         obs = {k: np.clip(np.asarray(v, np.float32), space[k].low, space[k].high)
                for k, v in values.items()}

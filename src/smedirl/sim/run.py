@@ -9,10 +9,11 @@ from typing import Callable
 
 import numpy as np
 
-from smedirl.agents.base import Observation, Policy
+from smedirl.sim.interface import Observation, Policy
 from smedirl.episodes import Episode, jittered, run_rng, run_seed
 from smedirl.scene import Scene
-from smedirl.sim.core import SimConfig, Simulation, human_solo_time
+from smedirl.sim.core import (HUMAN_POSITION, HUMAN_VELOCITY, ROBOT_POSITION, ROBOT_VELOCITY, WAYPOINT,
+                              SimConfig, Simulation, human_solo_time)
 from smedirl.sim.log import TrajectoryLog, headings
 
 
@@ -75,11 +76,11 @@ def make_log(sim: Simulation, policy_name: str, seed: int, run: int) -> Trajecto
     }
     return TrajectoryLog(
         time=np.arange(len(s)) * dt,
-        robot_position=s[:, 0:2].copy(), robot_velocity=s[:, 2:4].copy(),
-        robot_heading=headings(s[:, 2:4], goal_dir(ep.robot_start, ep.robot_goal)),
-        human_position=s[:, 4:6].copy(), human_velocity=s[:, 6:8].copy(),
-        human_heading=headings(s[:, 6:8], goal_dir(ep.human_start, ep.human_goal)),
-        waypoint=s[:, 8:10].copy(), meta=meta)
+        robot_position=s[:, ROBOT_POSITION].copy(), robot_velocity=s[:, ROBOT_VELOCITY].copy(),
+        robot_heading=headings(s[:, ROBOT_VELOCITY], goal_dir(ep.robot_start, ep.robot_goal)),
+        human_position=s[:, HUMAN_POSITION].copy(), human_velocity=s[:, HUMAN_VELOCITY].copy(),
+        human_heading=headings(s[:, HUMAN_VELOCITY], goal_dir(ep.human_start, ep.human_goal)),
+        waypoint=s[:, WAYPOINT].copy(), meta=meta)
 
 
 def finite_or_none(x: float) -> float | None:

@@ -10,13 +10,12 @@ matplotlib's Figure and Agg canvas only, never pyplot.
 
 from __future__ import annotations
 
-import io
 from pathlib import Path
 
 import numpy as np
 
 from smedirl.diagnose import Diagnosis
-from smedirl.io_utils import write_atomic
+from smedirl.io_utils import save_figure
 from smedirl.metrics import CONTACT_DISTANCE, INTIMATE_ZONE, surface_gap
 from smedirl.scene import Scene
 from smedirl.sim import TrajectoryLog
@@ -119,6 +118,4 @@ def plot_closest_approaches(scene: Scene, diagnoses: list[tuple[str, Diagnosis]]
         row[0].legend(loc="lower left", fontsize=5)
         _scene_panel(row[2], scene, d)
         _distance_panel(row[3], d)
-    buffer = io.BytesIO()
-    fig.savefig(buffer, dpi=100, format="png")
-    write_atomic(Path(out), buffer.getvalue())
+    save_figure(fig, out, dpi=100)

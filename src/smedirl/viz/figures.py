@@ -9,7 +9,10 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from smedirl.agents.registry import LEARNED
+from smedirl.agents.spec import PolicySpec
 from smedirl.evaluation import log_path, policy_label, safe_name
+from smedirl.io_utils import save_figure
 from smedirl.metrics import EpisodeMetrics
 from smedirl.report import conflict_runs
 from smedirl.sim import load_log
@@ -43,7 +46,7 @@ def plot_success_per_episode(metrics: list[EpisodeMetrics], out: Path) -> None:
     ax.set_ylim(0, 1.05)
     ax.legend(fontsize=7, ncol=min(len(policies), 5), loc="lower left")
     fig.tight_layout()
-    fig.savefig(out, dpi=130)
+    save_figure(fig, out, dpi=130)
 
 
 def plot_conflict_times(metrics: list[EpisodeMetrics], conflicts: set[str], timeout: float,
@@ -60,7 +63,7 @@ def plot_conflict_times(metrics: list[EpisodeMetrics], conflicts: set[str], time
         ax.set_ylabel(label)
         ax.set_title(f"{label.split(' (')[0]} on conflict episodes", fontsize=9)
     fig.tight_layout()
-    fig.savefig(out, dpi=130)
+    save_figure(fig, out, dpi=130)
 
 
 def draw_evaluation_figures(out: Path, scene, episodes, policies, metrics, timeout: float,
@@ -79,19 +82,16 @@ def draw_evaluation_figures(out: Path, scene, episodes, policies, metrics, timeo
     plot_conflict_times(metrics, conflicts, timeout, made[1])
     shown = next((e for e in episodes if e.conflict), episodes[0])
     logs = {policy_label(p): load_log(log_path(out, p, shown.id, 0)) for p in policies}
-    ended = [float(log.time[-1]) for log in logs.values() if log.status == "success"]
-    duration = max(ended or [float(log.time[-1]) for log in logs.values()])
-    times = [round(duration * f, 1) for f in (0.0, 0.25, 0.5, 0.75, 1.0)]
-    plot_timelapse(logs, scene, times, made[2])
+    plot_timelapse(logs, scene, (0.0, 0.25, 0.5, 0.75, 1.0), made[2])  # of each policy's own run
     for policy, log in zip(policies, logs.values()):
         path = figures / f"{safe_name(policy_label(policy))}_{safe_name(shown.id)}.gif"
         render_log(log, scene, path, stride=max(1, len(log.time) // 300))
         made.append(path)
-    learned = reward_pair or [p for p in policies if p.partition(":")[0] in ("irl", "irl-sample")]
+    learned = reward_pair or [p for p in policies if PolicySpec.parse(p).name in LEARNED]
     if len(learned) >= 2:
         from smedirl.viz.rewards import plot_reward_maps_from_log
 
-        runs = [Path(p.partition(":")[2].partition("?")[0]) for p in learned[:2]]
+        runs = [Path(PolicySpec.parse(p).target) for p in learned[:2]]
         if plot_reward_maps_from_log(logs[policy_label(learned[0])], scene, runs, figures / "reward_maps.png"):
             made.append(figures / "reward_maps.png")
     return made
@@ -114,4 +114,4 @@ def plot_scaling(rows: list[dict], out: Path) -> None:
     ax.set_ylim(0, 1.05)
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(out, dpi=130)
+    save_figure(fig, out, dpi=130)

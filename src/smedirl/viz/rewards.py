@@ -1,9 +1,11 @@
 """Reward maps of one dataset frame under one or two models (the paper's smoothing figure).
 
-Panels: the frame's context (the top-down R, G, B channels when the dataset names them, else
-the free mask; the human's and robot's past trajectories when named), then each model's reward
-over the free cells on one shared colour scale (walls grey), its number of strict local maxima
-and total variation (`smedirl.irl.smoothing`) in the title. Every panel shows the frame's
+Panels: the frame's context (the scene's own top-down image in its real colours when the
+caller passes the frame's scene, as `plot_reward_maps_from_log` does; else the rescaled R, G,
+B feature channels when the dataset names them, else the free mask; the human's and robot's
+past trajectories when named), then each model's reward over the free cells on one shared
+colour scale (walls grey), its number of strict local maxima and total variation
+(`smedirl.irl.smoothing`) in the title. Every panel shows the frame's
 demonstrated target (solid), its other weighted targets (thin) and, on the rewards, the most
 likely path under that reward (dashed). matplotlib's Figure and Agg canvas only, never pyplot.
 """
@@ -16,10 +18,9 @@ import numpy as np
 import torch
 
 from smedirl.errors import InputError
-from smedirl.irl.checkpoint import load_checkpoint
+from smedirl.io_utils import save_figure
 from smedirl.irl.data import Samples
-from smedirl.irl.inference import predict_reward
-from smedirl.irl.net import fuse_for_inference
+from smedirl.irl.inference import load_reward_model, predict_reward
 from smedirl.irl.paths import most_likely_path
 from smedirl.irl.smoothing import count_local_maxima, total_variation
 
@@ -34,18 +35,37 @@ def _label(run: Path, config: dict) -> str:
     return f"{run.name}: {config.get('method', '?')}" + (f" ({', '.join(on)})" if on else "")
 
 
-def _context(ax, frame: Samples, channels: tuple[str, ...]) -> None:
-    """The top-down image, or the free mask, with the past trajectories named in `channels`."""
-    lower = [c.lower() for c in channels]
+def window_image(scene) -> np.ndarray:
+    """[H, W, 3] RGB in [0, 1]: the scene's own top-down image (`Scene.image`, the animation's
+    background) cut to its IRL window, the grid every dataset frame of that scene lies on."""
+    return np.clip(scene.window_view(scene.image.astype(np.float32), 0.0), 0.0, 1.0)
+
+
+def _top_down(ax, frame: Samples, lower: list[str], scene) -> None:
+    """The scene's real colours when `scene` is given; else the frame's R, G, B feature
+    channels (standardised, so only rescaled: not the real colours), else its free mask."""
     rgb = [next((i for i, c in enumerate(lower) if c in names), None) for names in _RGB_NAMES]
-    if None in rgb:
+    if scene is not None:
+        image = window_image(scene)
+        if image.shape[:2] != tuple(frame.free.shape[1:]):
+            raise ValueError(f"scene {scene.name}'s IRL window is {image.shape[:2]} cells, the frame "
+                             f"{tuple(frame.free.shape[1:])}: not the frame's scene")
+        ax.imshow(image, origin="lower", interpolation="nearest")
+        ax.set_title(f"top-down view ({scene.name})")
+    elif None in rgb:
         ax.imshow(frame.free[0].numpy(), cmap="gray", vmin=0, vmax=1.6, origin="lower")
         ax.set_title("free cells")
     else:
         image = frame.features[0, rgb].permute(1, 2, 0).numpy()
         span = image.max(axis=(0, 1)) - image.min(axis=(0, 1))
         ax.imshow((image - image.min(axis=(0, 1))) / np.where(span > 0, span, 1), origin="lower")
-        ax.set_title("top-down image")
+        ax.set_title("top-down features (rescaled)")
+
+
+def _context(ax, frame: Samples, channels: tuple[str, ...], scene=None) -> None:
+    """The top-down view (`_top_down`) with the past trajectories named in `channels`."""
+    lower = [c.lower() for c in channels]
+    _top_down(ax, frame, lower, scene)
     for who, colour in (("human", "tab:red"), ("robot", "tab:blue")):
         i = next((i for i, c in enumerate(lower)
                   if who in c and any(k in c for k in ("past", "recent", "traj"))), None)
@@ -68,9 +88,11 @@ def _paths(ax, frame: Samples, plan: torch.Tensor | None) -> None:
         ax.plot(plan[:, 1], plan[:, 0], "--", color="k", lw=1.2, label="most likely path")
 
 
-def reward_figure(frame: Samples, channels: tuple[str, ...], rewards: list[tuple[str, torch.Tensor]]):
-    """A Figure: the context of `frame` (a one-frame Samples), then one panel per
-    (label, reward [H, W]) on a shared colour scale over the free cells."""
+def reward_figure(frame: Samples, channels: tuple[str, ...], rewards: list[tuple[str, torch.Tensor]],
+                  scene=None):
+    """A Figure: the context of `frame` (a one-frame Samples; in `scene`'s real colours when
+    the frame's scene is given), then one panel per (label, reward [H, W]) on a shared colour
+    scale over the free cells."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
@@ -80,7 +102,7 @@ def reward_figure(frame: Samples, channels: tuple[str, ...], rewards: list[tuple
     fig = Figure(figsize=(3.6 * (1 + len(rewards)) + 0.8, 3.8), layout="constrained")
     FigureCanvasAgg(fig)
     axes = fig.subplots(1, 1 + len(rewards), squeeze=False)[0]
-    _context(axes[0], frame, channels)
+    _context(axes[0], frame, channels, scene)
     _paths(axes[0], frame, None)
     for ax, (label, reward) in zip(axes[1:], rewards):
         ax.set_facecolor("0.55")  # walls show through the mask
@@ -98,8 +120,9 @@ def reward_figure(frame: Samples, channels: tuple[str, ...], rewards: list[tuple
     return fig
 
 
-def plot_reward_maps(dataset, index: int, runs: list[Path], out: Path) -> None:
-    """Predict frame `index` of `dataset` with each run's checkpoint (one or two) and draw it."""
+def plot_reward_maps(dataset, index: int, runs: list[Path], out: Path, scene=None) -> None:
+    """Predict frame `index` of `dataset` with each run's checkpoint (one or two) and draw it
+    (its top-down panel in `scene`'s real colours when the frame's scene is given)."""
     if len(runs) > 2:
         raise InputError(None, "--checkpoint", f"at most two, got {len(runs)}")
     n = len(dataset.samples)
@@ -108,17 +131,12 @@ def plot_reward_maps(dataset, index: int, runs: list[Path], out: Path) -> None:
     frame = dataset.samples.select(torch.tensor([index]))
     rewards = []
     for run in runs:
-        ckpt = load_checkpoint(run)
-        if ckpt.net.config.in_channels != frame.features.shape[1]:
-            raise InputError(run / "config.json", "net.in_channels", f"{ckpt.net.config.in_channels} "
+        model = load_reward_model(run)
+        if model.net.config.in_channels != frame.features.shape[1]:
+            raise InputError(run / "config.json", "net.in_channels", f"{model.net.config.in_channels} "
                              f"but {dataset.path} has {frame.features.shape[1]} channels")
-        reward = predict_reward(fuse_for_inference(ckpt.net), frame.features)[0]
-        rewards.append((_label(run, ckpt.config), reward))
-    fig = reward_figure(frame, dataset.meta.channels, rewards)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(f".{out.name}.tmp.png")
-    fig.savefig(tmp, dpi=110)
-    tmp.replace(out)
+        rewards.append((_label(run, model.config), predict_reward(model.net, frame.features)[0]))
+    save_figure(reward_figure(frame, dataset.meta.channels, rewards, scene), out, dpi=110)
 
 
 def plot_reward_maps_from_log(log, scene, runs: list[Path], out: Path, fraction: float = 1 / 3) -> bool:
@@ -128,11 +146,12 @@ def plot_reward_maps_from_log(log, scene, runs: list[Path], out: Path, fraction:
     the feature set of the first run's checkpoint. Returns False (and draws nothing) when the
     robot never stood in a free cell of the IRL window.
     """
-    from smedirl.agents.irl import load_model
     from smedirl.dataset import DatasetOptions, demo_samples
     from smedirl.irl.data import Dataset, DatasetMeta
 
-    feature_set = load_model(runs[0]).feature_set
+    feature_set = load_reward_model(runs[0]).feature_set
+    if feature_set is None:
+        raise InputError(Path(runs[0]) / "config.json", "channels", "none of the shipped feature sets")
     tensors = demo_samples(scene, log, 0, DatasetOptions(features=feature_set.value))
     if len(tensors["frame"]) == 0:
         return False
@@ -140,5 +159,5 @@ def plot_reward_maps_from_log(log, scene, runs: list[Path], out: Path, fraction:
     index = int((tensors["frame"] - target).abs().argmin())
     samples = Samples(**tensors)
     meta = DatasetMeta(tuple(c.value for c in feature_set.channels), samples.horizon, "log")
-    plot_reward_maps(Dataset(samples, meta, "", Path("<log>")), index, runs, out)
+    plot_reward_maps(Dataset(samples, meta, "", Path("<log>")), index, runs, out, scene)
     return True

@@ -9,6 +9,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from smedirl.errors import InputError
+from smedirl.io_utils import save_figure
 
 
 def plot_sample(dataset, index: int, out: Path) -> None:
@@ -35,4 +36,4 @@ def plot_sample(dataset, index: int, out: Path) -> None:
     demo, frame = int(samples.demo[index]), int(samples.frame[index])
     fig.suptitle(f"sample {index}: demo {demo}, frame {frame} (target path in red)")
     fig.tight_layout()
-    fig.savefig(out, dpi=100)
+    save_figure(fig, out, dpi=100)

@@ -1,4 +1,5 @@
-"""The one policy protocol every robot agent implements (ORCA, backoff, expert, IRL).
+"""The simulator's interface to robot policies: what a policy is told (`Task`, `Observation`,
+`Privileged`) and the `Policy` protocol every agent implements (ORCA, backoff, expert, IRL).
 
 The simulator asks a policy for a waypoint every `policy_period` (0.2 s). The robot's ORCA
 controller then heads for that waypoint at the speed that reaches it within one period,
