@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import statistics
 import time
-from typing import Callable
+from collections.abc import Callable
 
 import numpy as np
 import torch
@@ -28,6 +28,7 @@ from smedirl.irl.paths import demo_visitation
 from smedirl.scene import load_scene
 from smedirl.sim import SimConfig, Simulation, run_episode
 
+
 def bench_sim(min_steps: int = 200_000) -> dict[str, float]:
     """Steps/s of the bare loop (policy + RVO2 + checks) and of whole runs (plus log, metrics' solo run)."""
     scene = load_scene("doorway")
@@ -37,7 +38,7 @@ def bench_sim(min_steps: int = 200_000) -> dict[str, float]:
         run_episode(scene, ep, policy)
     steps, loop_s, runs, run_steps, run_s = 0, 0.0, 0, 0, 0.0
     while steps < min_steps:
-        for k, ep in enumerate(episodes):
+        for ep in episodes:
             sim = Simulation(scene, jittered(ep, scene, run_rng(0, runs, ep.id)), SimConfig())
             policy.reset(sim.task())
             t0 = time.perf_counter()
@@ -50,13 +51,17 @@ def bench_sim(min_steps: int = 200_000) -> dict[str, float]:
             run_s += time.perf_counter() - t0
             run_steps += len(log.time) - 1
         runs += 1
-    return {"episodes x runs": len(episodes) * runs, "simulated steps": steps,
-            "steps/s (simulation loop)": steps / loop_s,
-            "steps/s (whole runs incl. log + solo human)": run_steps / run_s}
+    return {
+        "episodes x runs": len(episodes) * runs,
+        "simulated steps": steps,
+        "steps/s (simulation loop)": steps / loop_s,
+        "steps/s (whole runs incl. log + solo human)": run_steps / run_s,
+    }
 
 
-def bench_replan(repeats: int = 400, feature_set: FeatureSet = FeatureSet.SOCIAL,
-                 horizon: int = 20) -> dict[str, float]:
+def bench_replan(
+    repeats: int = 400, feature_set: FeatureSet = FeatureSet.SOCIAL, horizon: int = 20
+) -> dict[str, float]:
     """Median and p95 ms of `IRLPolicy.act` over real observations of a doorway episode.
 
     Both planners at the study's deployment horizon and features: the most likely plan and a
@@ -78,8 +83,7 @@ def bench_replan(repeats: int = 400, feature_set: FeatureSet = FeatureSet.SOCIAL
         sim.advance(driver.act(obs))
     out: dict[str, float] = {}
     for label, sample in (("most likely", False), ("sampled", True)):
-        policy = IRLPolicy(RewardModel(net, feature_set, 10), sample=sample,
-                           deploy=DeployConfig(horizon=horizon))
+        policy = IRLPolicy(RewardModel(net, feature_set, 10), sample=sample, deploy=DeployConfig(horizon=horizon))
         policy.reset(sim.task())
         times = _act_times(policy, observations, repeats)
         out[f"{label} T={horizon}: replan ms (median)"] = float(np.median(times))
@@ -118,8 +122,9 @@ def _synthetic(batch: int, generator: torch.Generator) -> dict[str, torch.Tensor
     """Bounded rewards, ~10 % walls, starts on free cells and a a stay-in-place target path."""
     h, w = GRID
     free = torch.rand((batch, h, w), generator=generator) > 0.1
-    start = torch.stack([torch.randint(0, h, (batch,), generator=generator),
-                         torch.randint(0, w, (batch,), generator=generator)], dim=1)
+    start = torch.stack(
+        [torch.randint(0, h, (batch,), generator=generator), torch.randint(0, w, (batch,), generator=generator)], dim=1
+    )
     free[torch.arange(batch), start[:, 0], start[:, 1]] = True
     return {
         "reward": 3 * torch.tanh(torch.randn((batch, h, w), generator=generator)),
@@ -133,8 +138,7 @@ def _synthetic(batch: int, generator: torch.Generator) -> dict[str, torch.Tensor
 def _signal_ms_per_sample(batch: int, generator: torch.Generator) -> float:
     d = _synthetic(batch, generator)
     h, w = GRID
-    out = SoftPolicy(policy=torch.empty(batch, HORIZON, 5, h, w),
-                     value=torch.empty(batch, HORIZON + 1, h, w))
+    out = SoftPolicy(policy=torch.empty(batch, HORIZON, 5, h, w), value=torch.empty(batch, HORIZON + 1, h, w))
 
     def run() -> None:
         with torch.inference_mode():
@@ -161,8 +165,7 @@ def _train_samples_per_s(batch: int, generator: torch.Generator) -> float:
     net = RewardNet(generator=generator).train()
     opt = torch.optim.Adam(net.parameters(), lr=5e-4, weight_decay=1e-4)
     h, w = GRID
-    out = SoftPolicy(policy=torch.empty(batch, HORIZON, 5, h, w),
-                     value=torch.empty(batch, HORIZON + 1, h, w))
+    out = SoftPolicy(policy=torch.empty(batch, HORIZON, 5, h, w), value=torch.empty(batch, HORIZON + 1, h, w))
 
     def step() -> None:
         reward = net(d["features"])
@@ -193,8 +196,7 @@ def bench_irl() -> dict[str, float]:
 
 
 #: bench target -> function returning {figure name: value}
-BENCHMARKS: dict[str, Callable[[], dict[str, float]]] = {
-    "sim": bench_sim, "replan": bench_replan, "irl": bench_irl}
+BENCHMARKS: dict[str, Callable[[], dict[str, float]]] = {"sim": bench_sim, "replan": bench_replan, "irl": bench_irl}
 
 
 def format_figures(figures: dict[str, float]) -> str:

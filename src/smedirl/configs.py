@@ -16,8 +16,8 @@ import math
 import re
 import types
 import typing
-from dataclasses import MISSING, dataclass, field
 from collections.abc import Mapping
+from dataclasses import MISSING, dataclass, field
 from typing import Any
 
 _INTERVAL = re.compile(r"^([\[(])\s*(\S+)\s*,\s*(\S+)\s*([\])])$")
@@ -54,13 +54,18 @@ class Interval:
         return f"{'(' if self.low_open else '['}{num(self.low)}, {num(self.high)}{')' if self.high_open else ']'}"
 
 
-def setting(default: Any = MISSING, help: str = "", *, within: str | None = None,
-            choices: tuple[str, ...] | None = None, flag: bool = True,
-            default_factory: Any = MISSING) -> Any:
+def setting(
+    default: Any = MISSING,
+    help: str = "",
+    *,
+    within: str | None = None,
+    choices: tuple[str, ...] | None = None,
+    flag: bool = True,
+    default_factory: Any = MISSING,
+) -> Any:
     """A dataclass field with its help text, bounds (`within`, an `Interval`; every element of a
     tuple value), allowed values (`choices`) and whether the command line offers it (`flag`)."""
-    meta = {"help": help, "within": Interval.parse(within) if within else None,
-            "choices": choices, "flag": flag}
+    meta = {"help": help, "within": Interval.parse(within) if within else None, "choices": choices, "flag": flag}
     return field(default=default, default_factory=default_factory, metadata=meta)
 
 
@@ -139,6 +144,9 @@ def check_settings(config: Any) -> None:
 
 def updated(config: Any, changes: dict[str, Any]) -> Any:
     """`config` with `changes` applied; a dict for a nested config field updates that config."""
-    nested = {k: updated(getattr(config, k), v) for k, v in changes.items()
-              if isinstance(v, dict) and dataclasses.is_dataclass(getattr(config, k))}
+    nested = {
+        k: updated(getattr(config, k), v)
+        for k, v in changes.items()
+        if isinstance(v, dict) and dataclasses.is_dataclass(getattr(config, k))
+    }
     return dataclasses.replace(config, **(changes | nested))

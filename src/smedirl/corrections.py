@@ -46,7 +46,7 @@ def takeover_times(gap: np.ndarray, dt: float, period: float, cfg: CorrectionCon
         return []
     first, closest = near[0] * dt, int(np.argmin(gap)) * dt
     times = np.arange(first, closest + 1e-9, cfg.every)
-    return sorted({round(np.floor(t / period + 1e-9) * period, 6) for t in times})[-cfg.max_takeovers:]
+    return sorted({round(np.floor(t / period + 1e-9) * period, 6) for t in times})[-cfg.max_takeovers :]
 
 
 def _correct_one(job: tuple) -> list[tuple[str, dict]]:
@@ -56,27 +56,55 @@ def _correct_one(job: tuple) -> list[tuple[str, dict]]:
     log = run_episode(scene, episode, make_policy(learner), config, seed=seed, run=run)
     kept = []
     for k, t in enumerate(takeover_times(surface_gap(log), config.dt, config.policy_period, cfg)):
-        fixed = run_episode(scene, episode, make_policy(learner), config, seed=seed, run=run,
-                            takeover=Takeover(make_policy("expert"), t))
+        fixed = run_episode(
+            scene,
+            episode,
+            make_policy(learner),
+            config,
+            seed=seed,
+            run=run,
+            takeover=Takeover(make_policy("expert"), t),
+        )
         if fixed.status != "success":
             continue
         path = Path(folder) / f"{stem}_t{k:02d}.npz"
         save_log(fixed, path)
-        kept.append((path.name, {"episode": episode.id, "run": run, "seed": seed,
-                                 "policy": f"expert>{fixed.meta['policy']}", "status": fixed.status,
-                                 "label_from": t, "label_until": t + cfg.label_seconds}))
+        kept.append(
+            (
+                path.name,
+                {
+                    "episode": episode.id,
+                    "run": run,
+                    "seed": seed,
+                    "policy": f"expert>{fixed.meta['policy']}",
+                    "status": fixed.status,
+                    "label_from": t,
+                    "label_until": t + cfg.label_seconds,
+                },
+            )
+        )
     return kept
 
 
-def record_corrections(scene: Scene, episodes: list[Episode], learner: str, seed: int, out: Path,
-                       cfg: CorrectionConfig = CorrectionConfig(), config: SimConfig = SimConfig(),
-                       workers: int | None = None) -> list[Demo]:
+def record_corrections(
+    scene: Scene,
+    episodes: list[Episode],
+    learner: str,
+    seed: int,
+    out: Path,
+    cfg: CorrectionConfig = CorrectionConfig(),
+    config: SimConfig = SimConfig(),
+    workers: int | None = None,
+) -> list[Demo]:
     """Correct `learner` (a policy spec) on `cfg.runs` runs of each episode; logs go into `out`.
 
     Runs are numbered from 1000 on, so that they are not the runs the demonstrations came from.
     """
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    jobs = [(scene.source, ep, learner, seed, 1000 + r, cfg, config, str(out), f"fix_{ep.id}_r{r}")
-            for ep in episodes for r in range(cfg.runs)]
+    jobs = [
+        (scene.source, ep, learner, seed, 1000 + r, cfg, config, str(out), f"fix_{ep.id}_r{r}")
+        for ep in episodes
+        for r in range(cfg.runs)
+    ]
     return [Demo(name, **fields) for part in parallel_map(_correct_one, jobs, workers) for name, fields in part]

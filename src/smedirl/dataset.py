@@ -89,16 +89,24 @@ def build_dataset(demos_dir: Path, out: Path, options: DatasetOptions = DatasetO
             scenes[source] = load_scene(source if Path(source).exists() else log.meta["scene"]["name"])
         parts.append(demo_samples(scenes[source], log, index, options, demo.labelled(log.time)))
     samples = Samples(**{k: torch.cat([p[k] for p in parts]) for k in parts[0]})
-    meta = DatasetMeta(tuple(c.value for c in options.feature_set.channels), options.horizon, digest,
-                       {"demos": str(demos_dir), "options": options.__dict__,
-                        "builder_version": BUILDER_VERSION,
-                        "demo_files": [d.file for d, _ in demos]})
+    meta = DatasetMeta(
+        tuple(c.value for c in options.feature_set.channels),
+        options.horizon,
+        digest,
+        {
+            "demos": str(demos_dir),
+            "options": options.__dict__,
+            "builder_version": BUILDER_VERSION,
+            "demo_files": [d.file for d, _ in demos],
+        },
+    )
     write_dataset(out, samples, meta)
     return True
 
 
-def demo_samples(scene: Scene, log: TrajectoryLog, index: int, options: DatasetOptions,
-                 labelled: np.ndarray | None = None) -> dict:
+def demo_samples(
+    scene: Scene, log: TrajectoryLog, index: int, options: DatasetOptions, labelled: np.ndarray | None = None
+) -> dict:
     """The tensors of one demo's samples (dict of Samples' fields); with `labelled` ([S] bool
     over the log's steps) only the frames it marks."""
     free = irl_free(scene)
@@ -107,17 +115,28 @@ def demo_samples(scene: Scene, log: TrajectoryLog, index: int, options: DatasetO
         keep = labelled[frames]
         frames, paths = frames[keep], paths[keep]
     goal = np.asarray(log.meta["episode"]["robot"]["goal"], dtype=np.float64)
-    feats = np.stack([rasterize(scene, log.robot_position[: t + 1], log.human_position[: t + 1], goal,
-                                log.dt, options.feature_set) for t in frames]) if len(frames) else \
-        np.zeros((0, len(options.feature_set.channels)) + free.shape, np.float32)
+    feats = (
+        np.stack(
+            [
+                rasterize(
+                    scene, log.robot_position[: t + 1], log.human_position[: t + 1], goal, log.dt, options.feature_set
+                )
+                for t in frames
+            ]
+        )
+        if len(frames)
+        else np.zeros((0, len(options.feature_set.channels)) + free.shape, np.float32)
+    )
     n = len(frames)
-    return {"features": torch.from_numpy(feats),
-            "paths": torch.from_numpy(paths[:, None]),
-            "path_weight": torch.ones(n, 1),
-            "free": torch.from_numpy(np.broadcast_to(free, (n,) + free.shape).copy()),
-            "demo": torch.full((n,), index, dtype=torch.int64),
-            "frame": torch.from_numpy(frames),
-            **augmentation_tensors(scene, log, frames, options.horizon)}
+    return {
+        "features": torch.from_numpy(feats),
+        "paths": torch.from_numpy(paths[:, None]),
+        "path_weight": torch.ones(n, 1),
+        "free": torch.from_numpy(np.broadcast_to(free, (n,) + free.shape).copy()),
+        "demo": torch.full((n,), index, dtype=torch.int64),
+        "frame": torch.from_numpy(frames),
+        **augmentation_tensors(scene, log, frames, options.horizon),
+    }
 
 
 def augmentation_tensors(scene: Scene, log: TrajectoryLog, frames: np.ndarray, horizon: int) -> dict:
@@ -133,10 +152,13 @@ def augmentation_tensors(scene: Scene, log: TrajectoryLog, frames: np.ndarray, h
     goal_cell = cells[np.minimum(frames + horizon, len(positions) - 1)]
     ticks_ahead = np.minimum(frames[:, None] + np.arange(horizon + 1), len(positions) - 1)
     human = log.human_position[ticks_ahead]  # [N, T + 1, 2] metres
-    human_path = np.stack([(human[..., 1] - w.y0) / w.resolution - 0.5,
-                           (human[..., 0] - w.x0) / w.resolution - 0.5], axis=-1)
-    return {"stop_cell": torch.from_numpy(stop_cell.astype(np.int64)),
-            "stop_step": torch.from_numpy(ticks[frames].astype(np.int64)),
-            "stop_duration": torch.from_numpy(duration[frames].astype(np.float32)),
-            "goal_cell": torch.from_numpy(goal_cell.astype(np.int64)),
-            "human_path": torch.from_numpy(human_path.astype(np.float32))}
+    human_path = np.stack(
+        [(human[..., 1] - w.y0) / w.resolution - 0.5, (human[..., 0] - w.x0) / w.resolution - 0.5], axis=-1
+    )
+    return {
+        "stop_cell": torch.from_numpy(stop_cell.astype(np.int64)),
+        "stop_step": torch.from_numpy(ticks[frames].astype(np.int64)),
+        "stop_duration": torch.from_numpy(duration[frames].astype(np.float32)),
+        "goal_cell": torch.from_numpy(goal_cell.astype(np.int64)),
+        "human_path": torch.from_numpy(human_path.astype(np.float32)),
+    }

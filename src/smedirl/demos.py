@@ -79,12 +79,22 @@ def demo_episodes(scene: Scene, suite: str, count: int, seed: int) -> list[Episo
 
 
 def _same_configuration(a: Episode, b: Episode, tol: float = 0.05) -> bool:
-    return all(np.linalg.norm(getattr(a, k) - getattr(b, k)) < tol
-               for k in ("robot_start", "robot_goal", "human_start", "human_goal"))
+    return all(
+        np.linalg.norm(getattr(a, k) - getattr(b, k)) < tol
+        for k in ("robot_start", "robot_goal", "human_start", "human_goal")
+    )
 
 
-def record_demos(scene: Scene, episodes: list[Episode], count: int, seed: int, out: Path,
-                 policy: str = "expert", config: SimConfig = SimConfig(), progress=None) -> list[Demo]:
+def record_demos(
+    scene: Scene,
+    episodes: list[Episode],
+    count: int,
+    seed: int,
+    out: Path,
+    policy: str = "expert",
+    config: SimConfig = SimConfig(),
+    progress=None,
+) -> list[Demo]:
     """Record `count` demos spread over `episodes` (demo i: episode i mod E, run i div E).
 
     Only successful runs are kept; a failed run is replaced by the next run of the same episode.
@@ -113,9 +123,12 @@ def record_demos(scene: Scene, episodes: list[Episode], count: int, seed: int, o
 
 def write_manifest(out: Path, scene: Scene, demos: list[Demo]) -> None:
     """Write the folder's manifest.json."""
-    doc = {"format": DEMOS_FORMAT, "version": 1,
-           "scene": {"name": scene.name, "source": scene.source},
-           "demos": [d.__dict__ for d in demos]}
+    doc = {
+        "format": DEMOS_FORMAT,
+        "version": 1,
+        "scene": {"name": scene.name, "source": scene.source},
+        "demos": [d.__dict__ for d in demos],
+    }
     atomic_write_text(out / MANIFEST, json.dumps(doc, indent=2) + "\n")
 
 
@@ -133,9 +146,16 @@ def read_demos(folder: Path) -> list[tuple[Demo, TrajectoryLog]]:
     out = []
     for k, entry in enumerate(f.items("demos")):
         e = Fields(entry, path, f"demos[{k}]")
-        demo = Demo(e.text("file"), e.text("episode"), e.integer("run"), e.integer("seed"),
-                    e.text("policy"), e.text("status"), e.number("label_from", 0.0, minimum=0.0),
-                    None if e.raw("label_until", None) is None else e.number("label_until"))
+        demo = Demo(
+            e.text("file"),
+            e.text("episode"),
+            e.integer("run"),
+            e.integer("seed"),
+            e.text("policy"),
+            e.text("status"),
+            e.number("label_from", 0.0, minimum=0.0),
+            None if e.raw("label_until", None) is None else e.number("label_until"),
+        )
         out.append((demo, load_log(Path(folder) / demo.file)))
     return out
 
@@ -149,8 +169,11 @@ def import_csv(path: Path, scene: Scene, episode: Episode, dt: float = 0.1) -> T
     for who, pos, radius in (("robot", robot, scene.robot_radius), ("human", human, scene.human_radius)):
         for k, p in enumerate(pos):
             if scene.point_clearance(*p) < radius - SimConfig.collision_tolerance:
-                raise InputError(path, f"{who}_x/{who}_y", f"position {p.round(2).tolist()} at "
-                                 f"t = {grid[k]:.1f} s lies inside an obstacle")
+                raise InputError(
+                    path,
+                    f"{who}_x/{who}_y",
+                    f"position {p.round(2).tolist()} at t = {grid[k]:.1f} s lies inside an obstacle",
+                )
     return _log_from_positions(path, scene, episode, grid, robot, human, dt)
 
 
@@ -188,17 +211,34 @@ def _log_from_positions(path, scene, episode, time, robot, human, dt) -> Traject
 
     rt, ht = arrival(robot, episode.robot_goal), arrival(human, episode.human_goal)
     gap = np.linalg.norm(robot - human, axis=1) - scene.robot_radius - scene.human_radius
-    status = "collision" if gap.min() < -config.collision_tolerance else (
-        "success" if rt is not None and ht is not None else "timeout")
-    meta = {"episode": episode.to_dict(), "seed": 0, "run": 0,
-            "scene": {"name": scene.name, "source": scene.source}, "policy": f"import:{Path(path).name}",
-            "human_model": "recorded", "config": dataclasses.asdict(config) | {"dt": dt},
-            "radii": {"robot": scene.robot_radius, "human": scene.human_radius},
-            "outcome": {"status": status, "steps": len(time) - 1, "duration": float(time[-1])},
-            "robot_goal_time": rt, "human_goal_time": ht,
-            "human_solo_time": finite_or_none(human_solo_time(scene, episode, config))}
+    status = (
+        "collision"
+        if gap.min() < -config.collision_tolerance
+        else ("success" if rt is not None and ht is not None else "timeout")
+    )
+    meta = {
+        "episode": episode.to_dict(),
+        "seed": 0,
+        "run": 0,
+        "scene": {"name": scene.name, "source": scene.source},
+        "policy": f"import:{Path(path).name}",
+        "human_model": "recorded",
+        "config": dataclasses.asdict(config) | {"dt": dt},
+        "radii": {"robot": scene.robot_radius, "human": scene.human_radius},
+        "outcome": {"status": status, "steps": len(time) - 1, "duration": float(time[-1])},
+        "robot_goal_time": rt,
+        "human_goal_time": ht,
+        "human_solo_time": finite_or_none(human_solo_time(scene, episode, config)),
+    }
     start_heading = lambda a, b: math.atan2(b[1] - a[1], b[0] - a[0])  # noqa: E731
-    return TrajectoryLog(time, robot, rv, headings(rv, start_heading(episode.robot_start, episode.robot_goal)),
-                         human, hv, headings(hv, start_heading(episode.human_start, episode.human_goal)),
-                         np.vstack([robot[1:], robot[-1:]]), meta)
-
+    return TrajectoryLog(
+        time,
+        robot,
+        rv,
+        headings(rv, start_heading(episode.robot_start, episode.robot_goal)),
+        human,
+        hv,
+        headings(hv, start_heading(episode.human_start, episode.human_goal)),
+        np.vstack([robot[1:], robot[-1:]]),
+        meta,
+    )

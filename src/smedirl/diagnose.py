@@ -66,23 +66,32 @@ class Diagnosis:
         return [m for m in self.moments if m.time <= t + 1e-9][-1]
 
 
-def replay(scene: Scene, episode: Episode, policy: Policy, seed: int, run: int,
-           config: SimConfig = SimConfig()) -> tuple[TrajectoryLog, list[Moment]]:
+def replay(
+    scene: Scene, episode: Episode, policy: Policy, seed: int, run: int, config: SimConfig = SimConfig()
+) -> tuple[TrajectoryLog, list[Moment]]:
     """Run `policy` again on (episode, seed, run), keeping every policy call as a `Moment`."""
     moments: list[Moment] = []
 
     def watch(obs: Observation, driver: Policy, waypoint: tuple[float, float]) -> None:
         reward, plan = getattr(driver, "reward", None), getattr(driver, "plan", None)
-        moments.append(Moment(obs.time, obs.robot_position.copy(), obs.human_position.copy(),
-                              np.asarray(waypoint, float), None if reward is None else reward.copy(),
-                              None if plan is None else plan.copy()))
+        moments.append(
+            Moment(
+                obs.time,
+                obs.robot_position.copy(),
+                obs.human_position.copy(),
+                np.asarray(waypoint, float),
+                None if reward is None else reward.copy(),
+                None if plan is None else plan.copy(),
+            )
+        )
 
     log = run_episode(scene, episode, policy, config, seed=seed, run=run, watch=watch)
     return log, moments
 
 
-def diagnose_run(scene: Scene, episode: Episode, spec: str, seed: int, run: int,
-                 config: SimConfig = SimConfig()) -> Diagnosis:
+def diagnose_run(
+    scene: Scene, episode: Episode, spec: str, seed: int, run: int, config: SimConfig = SimConfig()
+) -> Diagnosis:
     """Replay one run of policy `spec` and explain its closest approach."""
     log, moments = replay(scene, episode, make_policy(spec), seed, run, config)
     expert = run_episode(scene, episode, make_policy("expert"), config, seed=seed, run=run)
@@ -92,14 +101,28 @@ def diagnose_run(scene: Scene, episode: Episode, spec: str, seed: int, run: int,
     period = config.policy_period
     t = np.floor(closest / period + 1e-9) * period
     while t >= max(0.0, closest - SEARCH_SPAN) - 1e-9:
-        fixed = run_episode(scene, episode, make_policy(spec), config, seed=seed, run=run,
-                            takeover=Takeover(make_policy("expert"), float(t)))
+        fixed = run_episode(
+            scene,
+            episode,
+            make_policy(spec),
+            config,
+            seed=seed,
+            run=run,
+            takeover=Takeover(make_policy("expert"), float(t)),
+        )
         if surface_gap(fixed).min() >= KEEP:
             no_return, correction = float(t), fixed
             break
         t -= SEARCH_STEP
-    return Diagnosis(log, moments, expert, closest, no_return, correction,
-                     _cause(log, no_return if no_return is not None else 0.0, closest))
+    return Diagnosis(
+        log,
+        moments,
+        expert,
+        closest,
+        no_return,
+        correction,
+        _cause(log, no_return if no_return is not None else 0.0, closest),
+    )
 
 
 def _cause(log: TrajectoryLog, start: float, end: float) -> str:

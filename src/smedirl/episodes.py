@@ -23,8 +23,8 @@ import numpy as np
 import yaml
 
 from smedirl.errors import InputError
-from smedirl.io_utils import atomic_write_text
 from smedirl.fields import Fields, read_yaml
+from smedirl.io_utils import atomic_write_text
 from smedirl.scene import Scene, path_field
 
 EPISODES_FORMAT = "smedirl-episodes"
@@ -56,11 +56,16 @@ class Episode:
 
     def to_dict(self) -> dict:
         """The episode as plain YAML/JSON-ready data (the suite file's entry)."""
-        d = {"id": self.id,
-             "robot": {"start": _pt(self.robot_start), "goal": _pt(self.robot_goal)},
-             "human": {"start": _pt(self.human_start), "goal": _pt(self.human_goal),
-                       "delay": round(float(self.human_delay), 4),
-                       "speed": round(float(self.human_speed), 4)}}
+        d = {
+            "id": self.id,
+            "robot": {"start": _pt(self.robot_start), "goal": _pt(self.robot_goal)},
+            "human": {
+                "start": _pt(self.human_start),
+                "goal": _pt(self.human_goal),
+                "delay": round(float(self.human_delay), 4),
+                "speed": round(float(self.human_speed), 4),
+            },
+        }
         if self.conflict is not None:
             d["conflict"] = bool(self.conflict)
         return d
@@ -76,8 +81,10 @@ def episode_from_dict(data, source, prefix: str = "") -> Episode:
     robot, human = f.sub("robot"), f.sub("human")
     ep = Episode(
         id=str(f.raw("id")),
-        robot_start=robot.array("start", (2,)), robot_goal=robot.array("goal", (2,)),
-        human_start=human.array("start", (2,)), human_goal=human.array("goal", (2,)),
+        robot_start=robot.array("start", (2,)),
+        robot_goal=robot.array("goal", (2,)),
+        human_start=human.array("start", (2,)),
+        human_goal=human.array("goal", (2,)),
         human_delay=human.number("delay", 0.0, minimum=0.0),
         human_speed=human.number("speed", positive=True),
         conflict=f.boolean("conflict", None) if f.data.get("conflict") is not None else None,
@@ -118,10 +125,12 @@ def load_suite(name_or_path: str | Path, scene: Scene) -> list[Episode]:
 def validate_episode(ep: Episode, scene: Scene, source=None, prefix: str = "") -> None:
     """Reject starts/goals off the world or in obstacles, unreachable goals, overlapping starts."""
     pre = f"{prefix}." if prefix else ""
-    checks = [("robot.start", ep.robot_start, scene.robot_radius),
-              ("robot.goal", ep.robot_goal, scene.robot_radius),
-              ("human.start", ep.human_start, scene.human_radius),
-              ("human.goal", ep.human_goal, scene.human_radius)]
+    checks = [
+        ("robot.start", ep.robot_start, scene.robot_radius),
+        ("robot.goal", ep.robot_goal, scene.robot_radius),
+        ("human.start", ep.human_start, scene.human_radius),
+        ("human.goal", ep.human_goal, scene.human_radius),
+    ]
     xmin, xmax, ymin, ymax = scene.bounds
     for name, p, radius in checks:
         if not (xmin <= p[0] <= xmax and ymin <= p[1] <= ymax):
@@ -131,8 +140,10 @@ def validate_episode(ep: Episode, scene: Scene, source=None, prefix: str = "") -
     gap = float(np.linalg.norm(ep.robot_start - ep.human_start))
     if gap < scene.robot_radius + scene.human_radius:
         raise InputError(source, pre + "human.start", f"the agents overlap at start ({gap:.2f} m apart)")
-    for who, start, goal, radius in (("robot", ep.robot_start, ep.robot_goal, scene.robot_radius),
-                                     ("human", ep.human_start, ep.human_goal, scene.human_radius)):
+    for who, start, goal, radius in (
+        ("robot", ep.robot_start, ep.robot_goal, scene.robot_radius),
+        ("human", ep.human_start, ep.human_goal, scene.human_radius),
+    ):
         if not np.isfinite(path_field(scene, radius, goal).distance_at(start)):
             raise InputError(source, f"{pre}{who}.goal", f"unreachable from {who}.start")
 
@@ -191,16 +202,25 @@ class EpisodeDistribution:
     margin: float = 0.1  # m of clearance beyond the agent's radius at starts and goals
 
 
-def sample_episode(scene: Scene, rng: np.random.Generator, episode_id: str, conflict: bool,
-                   robot_speed: float = 1.3, dist: EpisodeDistribution = EpisodeDistribution()) -> Episode:
+def sample_episode(
+    scene: Scene,
+    rng: np.random.Generator,
+    episode_id: str,
+    conflict: bool,
+    robot_speed: float = 1.3,
+    dist: EpisodeDistribution = EpisodeDistribution(),
+) -> Episode:
     """Draw one valid crossing: robot and human on opposite sides, each going to the other side."""
     door = scene.door
     while True:
         side = 1 if rng.uniform() < 0.5 else -1
 
         def draw(sign: int, along: tuple[float, float], lateral: float) -> np.ndarray:
-            return (door.center + sign * rng.uniform(*along) * door.normal
-                    + rng.uniform(-lateral, lateral) * door.wall_direction)
+            return (
+                door.center
+                + sign * rng.uniform(*along) * door.normal
+                + rng.uniform(-lateral, lateral) * door.wall_direction
+            )
 
         rs, hs = draw(side, dist.start_along, dist.start_lateral), draw(-side, dist.start_along, dist.start_lateral)
         rg, hg = draw(-side, dist.goal_along, dist.goal_lateral), draw(side, dist.goal_along, dist.goal_lateral)
@@ -224,6 +244,5 @@ def sample_episode(scene: Scene, rng: np.random.Generator, episode_id: str, conf
 
 def write_suite(path: str | Path, scene: Scene, episodes: list[Episode]) -> None:
     """Write episodes as a suite file (atomically)."""
-    doc = {"format": EPISODES_FORMAT, "version": 1, "scene": scene.name,
-           "episodes": [e.to_dict() for e in episodes]}
+    doc = {"format": EPISODES_FORMAT, "version": 1, "scene": scene.name, "episodes": [e.to_dict() for e in episodes]}
     atomic_write_text(path, yaml.safe_dump(doc, sort_keys=False, default_flow_style=None))

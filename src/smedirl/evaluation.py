@@ -20,8 +20,8 @@ from smedirl.episodes import Episode, episode_from_dict
 from smedirl.errors import InputError
 from smedirl.io_utils import atomic_write_text, write_csv
 from smedirl.metrics import METRIC_NAMES, EpisodeMetrics, episode_metrics, summarize
-from smedirl.report import summary_table
 from smedirl.parallel import parallel_map
+from smedirl.report import summary_table
 from smedirl.scene import Scene, load_scene
 from smedirl.sim import SimConfig, run_episode, save_log
 
@@ -48,8 +48,7 @@ def run_job(job: Job) -> EpisodeMetrics:
         _SCENES[job.scene] = load_scene(job.scene)
     scene = _SCENES[job.scene]
     episode = episode_from_dict(job.episode, "<job>")
-    log = run_episode(scene, episode, make_policy(job.policy), SimConfig(**job.config),
-                      seed=job.seed, run=job.run)
+    log = run_episode(scene, episode, make_policy(job.policy), SimConfig(**job.config), seed=job.seed, run=job.run)
     if job.log_path:
         save_log(log, job.log_path)
     return episode_metrics(log)
@@ -71,9 +70,17 @@ def log_path(out: Path, policy: str, episode_id: str, run: int) -> Path:
     return Path(out) / "logs" / safe_name(policy_label(policy)) / f"{safe_name(episode_id)}_run{run}.npz"
 
 
-def evaluate(scene: Scene, episodes: list[Episode], policies: list[str], runs: int, seed: int,
-             out: Path, config: SimConfig = SimConfig(), workers: int | None = None,
-             progress: bool = True) -> list[EpisodeMetrics]:
+def evaluate(
+    scene: Scene,
+    episodes: list[Episode],
+    policies: list[str],
+    runs: int,
+    seed: int,
+    out: Path,
+    config: SimConfig = SimConfig(),
+    workers: int | None = None,
+    progress: bool = True,
+) -> list[EpisodeMetrics]:
     """Run every (policy, episode, run), write the tables and logs into `out`."""
     for spec in policies:  # fail fast on an unknown policy, before any worker starts
         make_policy(spec)
@@ -83,8 +90,19 @@ def evaluate(scene: Scene, episodes: list[Episode], policies: list[str], runs: i
     jobs = []
     for spec in policies:
         log_path(out, spec, "x", 0).parent.mkdir(parents=True, exist_ok=True)
-        jobs += [Job(scene.source, ep.to_dict(), spec, run, seed, dataclasses.asdict(config),
-                     str(log_path(out, spec, ep.id, run))) for ep in episodes for run in range(runs)]
+        jobs += [
+            Job(
+                scene.source,
+                ep.to_dict(),
+                spec,
+                run,
+                seed,
+                dataclasses.asdict(config),
+                str(log_path(out, spec, ep.id, run)),
+            )
+            for ep in episodes
+            for run in range(runs)
+        ]
     chunk = max(1, len(jobs) // (8 * (workers or os.cpu_count() or 1)))
     results = parallel_map(run_job, jobs, workers, "simulating" if progress else None, chunk)
     write_tables(results, out)

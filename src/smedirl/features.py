@@ -76,8 +76,18 @@ class FeatureSet(enum.Enum):
             return paper
         if self is FeatureSet.SOCIAL:
             return (*paper, C.HUMAN_FUTURE)
-        return (C.R, C.G, C.B, C.ROBOT_RECENT, C.HUMAN_RECENT, C.HUMAN_VX, C.HUMAN_VY,
-                C.HUMAN_FUTURE, C.GOAL_DISTANCE, C.FREE)
+        return (
+            C.R,
+            C.G,
+            C.B,
+            C.ROBOT_RECENT,
+            C.HUMAN_RECENT,
+            C.HUMAN_VX,
+            C.HUMAN_VY,
+            C.HUMAN_FUTURE,
+            C.GOAL_DISTANCE,
+            C.FREE,
+        )
 
 
 DISK_CELLS = 2  # radius of the human / goal disks, in cells
@@ -152,13 +162,19 @@ def _future(scene: Scene, position: np.ndarray, velocity: np.ndarray, dt: float)
     radius = scene.human_radius
     for t in np.arange(0.0, FUTURE_SECONDS + 1e-9, 0.25):
         p = position + velocity * t
-        inside = np.sum((c - p) ** 2, axis=-1) <= radius ** 2
+        inside = np.sum((c - p) ** 2, axis=-1) <= radius**2
         np.maximum(out, np.where(inside, math.exp(-t / FUTURE_TAU), 0.0).astype(np.float32), out=out)
     return out
 
 
-def rasterize(scene: Scene, robot_history: np.ndarray, human_history: np.ndarray,
-              robot_goal: np.ndarray, dt: float, feature_set: FeatureSet = FeatureSet.PAPER) -> np.ndarray:
+def rasterize(
+    scene: Scene,
+    robot_history: np.ndarray,
+    human_history: np.ndarray,
+    robot_goal: np.ndarray,
+    dt: float,
+    feature_set: FeatureSet = FeatureSet.PAPER,
+) -> np.ndarray:
     """The [C, H, W] float32 feature stack of one moment.
 
     `robot_history`, `human_history`: [S, 2] positions at every simulator step so far (the
@@ -169,8 +185,7 @@ def rasterize(scene: Scene, robot_history: np.ndarray, human_history: np.ndarray
     vel = (human_history[-1] - human_history[-2]) / dt if len(human_history) > 1 else np.zeros(2)
     speed = float(np.hypot(*vel))
     disk = _disk(scene, human)
-    maps: dict[Channel, np.ndarray] = {Channel.R: st["rgb"][0], Channel.G: st["rgb"][1],
-                                       Channel.B: st["rgb"][2]}
+    maps: dict[Channel, np.ndarray] = {Channel.R: st["rgb"][0], Channel.G: st["rgb"][1], Channel.B: st["rgb"][2]}
     for ch in feature_set.channels:
         if ch in maps:
             continue

@@ -58,12 +58,11 @@ class Fields:
             return default
         return self.data[key]
 
-    def sub(self, key: str) -> "Fields":
+    def sub(self, key: str) -> Fields:
         """The nested mapping at `key`."""
         return Fields(self.raw(key), self.source, self.name(key))
 
-    def number(self, key: str, default: Any = ..., minimum: float | None = None,
-               positive: bool = False) -> float:
+    def number(self, key: str, default: Any = ..., minimum: float | None = None, positive: bool = False) -> float:
         """A finite real number, optionally >= minimum or > 0."""
         value = self.raw(key, default)
         if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):

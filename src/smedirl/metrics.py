@@ -103,13 +103,22 @@ def episode_metrics(log: TrajectoryLog) -> EpisodeMetrics:
     robot_time = _nan(meta["robot_goal_time"])
     human_time = _nan(meta["human_goal_time"])
     return EpisodeMetrics(
-        policy=meta["policy"], episode=meta["episode"]["id"], run=int(meta["run"]), status=status,
-        success=status == "success", collision=status == "collision", timeout=status == "timeout",
-        deadlock_ever=bool(stuck.any()), deadlock_end=bool(stuck[-1]),
-        robot_time=robot_time, human_time=human_time,
+        policy=meta["policy"],
+        episode=meta["episode"]["id"],
+        run=int(meta["run"]),
+        status=status,
+        success=status == "success",
+        collision=status == "collision",
+        timeout=status == "timeout",
+        deadlock_ever=bool(stuck.any()),
+        deadlock_end=bool(stuck[-1]),
+        robot_time=robot_time,
+        human_time=human_time,
         human_delay=human_time - _nan(meta["human_solo_time"]),
-        robot_path=_path_length(log.robot_position), human_path=_path_length(log.human_position),
-        min_distance=float(gap.min()), contact=bool(gap.min() < CONTACT_DISTANCE),
+        robot_path=_path_length(log.robot_position),
+        human_path=_path_length(log.human_position),
+        min_distance=float(gap.min()),
+        contact=bool(gap.min() < CONTACT_DISTANCE),
         intrusion=float(np.mean(gap < INTIMATE_ZONE)),
         intimate_time=float(np.sum(gap < INTIMATE_ZONE) * log.dt),
         personal_time=float(np.sum(gap < PERSONAL_ZONE) * log.dt),
@@ -153,8 +162,17 @@ def _jerk(p: np.ndarray, dt: float) -> float:
     return float(np.linalg.norm(third, axis=1).mean())
 
 
-SUMMARY_MEDIANS = ("robot_time", "human_time", "human_delay", "min_distance", "intrusion", "intimate_time",
-                   "personal_time", "robot_jerk", "plan_deviation")
+SUMMARY_MEDIANS = (
+    "robot_time",
+    "human_time",
+    "human_delay",
+    "min_distance",
+    "intrusion",
+    "intimate_time",
+    "personal_time",
+    "robot_jerk",
+    "plan_deviation",
+)
 SUMMARY_RATES = ("success", "collision", "contact", "timeout", "deadlock_ever", "deadlock_end")
 
 
@@ -177,8 +195,7 @@ def summarize(metrics: list[EpisodeMetrics]) -> dict[str, dict]:
             values = values[np.isfinite(values)]
             if len(values):
                 q1, med, q3 = np.percentile(values, [25, 50, 75])
-                s[name] = {"median": float(med), "q1": float(q1), "q3": float(q3),
-                           "mean": float(values.mean())}
+                s[name] = {"median": float(med), "q1": float(q1), "q3": float(q3), "mean": float(values.mean())}
             else:
                 s[name] = {"median": None, "q1": None, "q3": None, "mean": None}
         out[policy] = s

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import multiprocessing
 import os
-from typing import Callable, TypeVar
+from collections.abc import Callable
+from typing import TypeVar
 
 from tqdm import tqdm
 
@@ -12,8 +13,9 @@ T = TypeVar("T")
 R = TypeVar("R")
 
 
-def parallel_map(func: Callable[[T], R], jobs: list[T], workers: int | None = None,
-                 desc: str | None = None, chunksize: int = 1) -> list[R]:
+def parallel_map(
+    func: Callable[[T], R], jobs: list[T], workers: int | None = None, desc: str | None = None, chunksize: int = 1
+) -> list[R]:
     """func over jobs, in order, in up to `workers` processes (default: one per core).
 
     One worker runs in this process. With `desc` a progress bar counts finished jobs.

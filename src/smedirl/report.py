@@ -9,9 +9,9 @@ fast by succeeding rarely.
 
 from __future__ import annotations
 
-import numpy as np
-
 from typing import TYPE_CHECKING
+
+import numpy as np
 
 from smedirl.metrics import SUMMARY_RATES, EpisodeMetrics
 from smedirl.sim import SimConfig
@@ -25,16 +25,17 @@ def _median(values) -> float:
     return float(np.median(v)) if len(v) else float("nan")
 
 
-def conflict_runs(metrics: list[EpisodeMetrics], policies: set[str], conflicts: set[str],
-                  timeout: float) -> tuple[list[float], list[float]]:
+def conflict_runs(
+    metrics: list[EpisodeMetrics], policies: set[str], conflicts: set[str], timeout: float
+) -> tuple[list[float], list[float]]:
     """Robot and human time (s) of every run of `policies` on a conflict episode, failures = timeout."""
     ms = [m for m in metrics if m.policy in policies and m.episode in conflicts]
-    return ([m.robot_time if m.success else timeout for m in ms],
-            [m.human_time if m.success else timeout for m in ms])
+    return ([m.robot_time if m.success else timeout for m in ms], [m.human_time if m.success else timeout for m in ms])
 
 
-def conflict_times(metrics: list[EpisodeMetrics], policies: set[str], conflicts: set[str],
-                   timeout: float) -> tuple[float, float]:
+def conflict_times(
+    metrics: list[EpisodeMetrics], policies: set[str], conflicts: set[str], timeout: float
+) -> tuple[float, float]:
     """Median robot and human time (s) of `policies`' runs on conflict episodes, failures = timeout."""
     robot, human = conflict_runs(metrics, policies, conflicts, timeout)
     return _median(robot), _median(human)
@@ -43,12 +44,24 @@ def conflict_times(metrics: list[EpisodeMetrics], policies: set[str], conflicts:
 def expert_ratios(metrics: list[EpisodeMetrics], policy: str, expert: str = "expert") -> list[float]:
     """The robot's time over the expert's on each (episode, run) where both succeeded."""
     ref = {(m.episode, m.run): m.robot_time for m in metrics if m.policy == expert and m.success}
-    return [m.robot_time / ref[(m.episode, m.run)] for m in metrics
-            if m.policy == policy and m.success and (m.episode, m.run) in ref]
+    return [
+        m.robot_time / ref[(m.episode, m.run)]
+        for m in metrics
+        if m.policy == policy and m.success and (m.episode, m.run) in ref
+    ]
 
 
-MANNERS_HEAD = ["success", "collisions", "contact", "min distance (m)", "intrusion", "intimate time (s)",
-                "personal time (s)", "human delay (s)", "time vs expert"]
+MANNERS_HEAD = [
+    "success",
+    "collisions",
+    "contact",
+    "min distance (m)",
+    "intrusion",
+    "intimate time (s)",
+    "personal time (s)",
+    "human delay (s)",
+    "time vs expert",
+]
 
 
 def manners_cells(metrics: list[EpisodeMetrics], policies: set[str]) -> list[str]:
@@ -58,11 +71,17 @@ def manners_cells(metrics: list[EpisodeMetrics], policies: set[str]) -> list[str
     Intrusion and zone times are means over runs (a median would hide rare close passes)."""
     ms = [m for m in metrics if m.policy in policies]
     ratio = _median(r for p in policies for r in expert_ratios(metrics, p))
-    return [f"{100 * np.mean([m.success for m in ms]):.0f} %", str(sum(m.collision for m in ms)),
-            f"{100 * np.mean([m.contact for m in ms]):.0f} %", f"{_median(m.min_distance for m in ms):.2f}",
-            f"{100 * np.mean([m.intrusion for m in ms]):.1f} %",
-            f"{np.mean([m.intimate_time for m in ms]):.2f}", f"{np.mean([m.personal_time for m in ms]):.2f}",
-            f"{_median(m.human_delay for m in ms if m.success):.2f}", f"{ratio:.2f}"]
+    return [
+        f"{100 * np.mean([m.success for m in ms]):.0f} %",
+        str(sum(m.collision for m in ms)),
+        f"{100 * np.mean([m.contact for m in ms]):.0f} %",
+        f"{_median(m.min_distance for m in ms):.2f}",
+        f"{100 * np.mean([m.intrusion for m in ms]):.1f} %",
+        f"{np.mean([m.intimate_time for m in ms]):.2f}",
+        f"{np.mean([m.personal_time for m in ms]):.2f}",
+        f"{_median(m.human_delay for m in ms if m.success):.2f}",
+        f"{ratio:.2f}",
+    ]
 
 
 def markdown_table(head: list[str], rows: list[list[str]]) -> str:
@@ -74,15 +93,28 @@ def markdown_table(head: list[str], rows: list[list[str]]) -> str:
 
 def policy_table(metrics: list[EpisodeMetrics], conflicts: set[str], timeout: float) -> str:
     """Markdown: per policy its manners (`manners_cells`), deadlocks, conflict times, plan deviation."""
-    head = ["policy", *MANNERS_HEAD, "deadlock ever", "conflict robot time (s)", "conflict human time (s)",
-            "plan deviation (m)"]
+    head = [
+        "policy",
+        *MANNERS_HEAD,
+        "deadlock ever",
+        "conflict robot time (s)",
+        "conflict human time (s)",
+        "plan deviation (m)",
+    ]
     rows = []
     for policy in dict.fromkeys(m.policy for m in metrics):
         ms = [m for m in metrics if m.policy == policy]
         rt, ht = conflict_times(metrics, {policy}, conflicts, timeout)
-        rows.append([policy, *manners_cells(metrics, {policy}),
-                     f"{100 * np.mean([m.deadlock_ever for m in ms]):.0f} %", f"{rt:.1f}", f"{ht:.1f}",
-                     f"{_median(m.plan_deviation for m in ms):.3f}"])
+        rows.append(
+            [
+                policy,
+                *manners_cells(metrics, {policy}),
+                f"{100 * np.mean([m.deadlock_ever for m in ms]):.0f} %",
+                f"{rt:.1f}",
+                f"{ht:.1f}",
+                f"{_median(m.plan_deviation for m in ms):.3f}",
+            ]
+        )
     return markdown_table(head, rows)
 
 
@@ -100,9 +132,23 @@ def summary_table(summary: dict[str, dict]) -> str:
 
     Intrusion and the zone times are means over runs, so that rare close passes show.
     """
-    head = ["policy", "runs", "success", "collision", "contact", "timeout", "deadlock ever", "stuck at end",
-            "robot time (s)", "human time (s)", "human delay (s)", "min distance (m)", "intrusion",
-            "intimate time (s)", "personal time (s)"]
+    head = [
+        "policy",
+        "runs",
+        "success",
+        "collision",
+        "contact",
+        "timeout",
+        "deadlock ever",
+        "stuck at end",
+        "robot time (s)",
+        "human time (s)",
+        "human delay (s)",
+        "min distance (m)",
+        "intrusion",
+        "intimate time (s)",
+        "personal time (s)",
+    ]
     rows = []
     for policy, s in summary.items():
         cells = [policy, str(s["runs"])] + [f"{100 * s[f'{k}_rate']:.0f} %" for k in SUMMARY_RATES]
@@ -115,43 +161,89 @@ def summary_table(summary: dict[str, dict]) -> str:
 def selection_table(selection: list[dict]) -> str:
     """The study's checkpoint candidates on val and which was selected."""
     head = ["model", "checkpoint", "val polite", "val success", "val contact", "held-out stay accuracy", "selected"]
-    rows = [[r["model"], r["checkpoint"], f"{100 * r['val_polite']:.0f} %", f"{100 * r['val_success']:.0f} %",
-             f"{100 * r['val_contact']:.0f} %", f"{r['val_stay_accuracy']:.2f}", "yes" if r.get("selected") else ""]
-            for r in selection]
+    rows = [
+        [
+            r["model"],
+            r["checkpoint"],
+            f"{100 * r['val_polite']:.0f} %",
+            f"{100 * r['val_success']:.0f} %",
+            f"{100 * r['val_contact']:.0f} %",
+            f"{r['val_stay_accuracy']:.2f}",
+            "yes" if r.get("selected") else "",
+        ]
+        for r in selection
+    ]
     return markdown_table(head, rows)
 
 
 def scaling_table(rows: list[dict]) -> str:
     """The data-scaling study (`smedirl.study.run_scaling`): one row per (size, model)."""
-    head = ["demos", "model", "val success", "test success", "test collisions", "test contact",
-            "test min distance (m)", "test intrusion"]
-    return markdown_table(head, [[r["demos"], r["model"], f"{100 * r['val_success']:.0f} %",
-                                  f"{100 * r['test_success']:.0f} %", r["test_collisions"],
-                                  f"{100 * r['test_contact']:.0f} %", f"{r['test_min_distance']:.2f}",
-                                  f"{100 * r['test_intrusion']:.1f} %"] for r in rows])
+    head = [
+        "demos",
+        "model",
+        "val success",
+        "test success",
+        "test collisions",
+        "test contact",
+        "test min distance (m)",
+        "test intrusion",
+    ]
+    return markdown_table(
+        head,
+        [
+            [
+                r["demos"],
+                r["model"],
+                f"{100 * r['val_success']:.0f} %",
+                f"{100 * r['test_success']:.0f} %",
+                r["test_collisions"],
+                f"{100 * r['test_contact']:.0f} %",
+                f"{r['test_min_distance']:.2f}",
+                f"{100 * r['test_intrusion']:.1f} %",
+            ]
+            for r in rows
+        ],
+    )
 
 
 def diagnosis_table(rows: list[dict]) -> str:
     """`smedirl diagnose`'s closest approaches, one row per diagnosed run."""
     head = ["episode", "run", "min distance (m)", "closest at (s)", "point of no return (s)", "lead (s)", "cause"]
-    return markdown_table(head, [[r["episode"], r["run"], f"{r['min_distance']:.2f}", f"{r['closest_time']:.1f}",
-                                  _seconds(r["no_return_time"]), _seconds(r["lead_time"]), r["cause"]]
-                                 for r in rows])
+    return markdown_table(
+        head,
+        [
+            [
+                r["episode"],
+                r["run"],
+                f"{r['min_distance']:.2f}",
+                f"{r['closest_time']:.1f}",
+                _seconds(r["no_return_time"]),
+                _seconds(r["lead_time"]),
+                r["cause"],
+            ]
+            for r in rows
+        ],
+    )
 
 
 def study_recipe(cfg: StudyConfig, resolution: float) -> str:
     """One paragraph: how the study's models were made, selected and reported."""
     t = cfg.train
-    aware = (f"human-aware: kept {t.extrapolate_clearance * resolution:g} m from the human's path"
-             if t.extrapolate_clearance > 0 else "human-blind as the paper's")
+    aware = (
+        f"human-aware: kept {t.extrapolate_clearance * resolution:g} m from the human's path"
+        if t.extrapolate_clearance > 0
+        else "human-blind as the paper's"
+    )
     fixes = f"{cfg.corrections} round(s) of expert corrections; " if cfg.corrections else ""
-    return (f"Seed {cfg.seed}; {cfg.demos} expert demonstrations on `{cfg.demo_episodes}`; features "
-            f"`{cfg.dataset.features}`; {cfg.train_seeds} training seeds per method, {t.epochs} epochs, "
-            f"counter-stop threshold {t.stop_threshold} s, extrapolated demonstrations within "
-            f"{t.extrapolate_radius * resolution:g} m (S-MEDIRL), {aware}; {fixes}"
-            f"{'sampled' if cfg.sample_plan else 'most likely'} plans of {cfg.plan_horizon} steps at "
-            f"deployment; checkpoints selected on `{cfg.val_episodes}` ({cfg.val_runs} run per episode); "
-            f"reported on `{cfg.episodes}` x {cfg.runs} runs.")
+    return (
+        f"Seed {cfg.seed}; {cfg.demos} expert demonstrations on `{cfg.demo_episodes}`; features "
+        f"`{cfg.dataset.features}`; {cfg.train_seeds} training seeds per method, {t.epochs} epochs, "
+        f"counter-stop threshold {t.stop_threshold} s, extrapolated demonstrations within "
+        f"{t.extrapolate_radius * resolution:g} m (S-MEDIRL), {aware}; {fixes}"
+        f"{'sampled' if cfg.sample_plan else 'most likely'} plans of {cfg.plan_horizon} steps at "
+        f"deployment; checkpoints selected on `{cfg.val_episodes}` ({cfg.val_runs} run per episode); "
+        f"reported on `{cfg.episodes}` x {cfg.runs} runs."
+    )
 
 
 def study_report(result: dict, cfg: StudyConfig, figures: list[str], total: float) -> str:
@@ -159,26 +251,38 @@ def study_report(result: dict, cfg: StudyConfig, figures: list[str], total: floa
     metrics = result["metrics"]
     conflicts = {e.id for e in result["episodes"] if e.conflict}
     lines = [
-        "# smedirl reproduce", "",
-        study_recipe(cfg, result["scene"].window.resolution), "",
-        "## Learned methods (every seed counts)", "",
+        "# smedirl reproduce",
+        "",
+        study_recipe(cfg, result["scene"].window.resolution),
+        "",
+        "## Learned methods (every seed counts)",
+        "",
         "Contact: runs whose min surface distance to the human fell below 0.10 m; intrusion: mean",
         "share of the run inside 0.45 m (Hall's intimate zone); intimate / personal time: mean",
         "seconds inside 0.45 m / 1.2 m; time vs expert: the median of the robot's time over the",
-        "expert's on the same runs.", "",
+        "expert's on the same runs.",
+        "",
         method_table(metrics, result["method_policies"]),
-        "## Every policy", "",
+        "## Every policy",
+        "",
         "Conflict times count a failed run as 120 s, as the paper's figure does; human delay is the",
-        "median over successful runs; plan deviation is how far ORCA had to depart from the plan.", "",
+        "median over successful runs; plan deviation is how far ORCA had to depart from the plan.",
+        "",
         policy_table(metrics, conflicts, SimConfig().timeout),
-        "## Checkpoint selection on val", "",
-        "Polite: runs that succeed without contact; the most polite candidate is selected.", "",
+        "## Checkpoint selection on val",
+        "",
+        "Polite: runs that succeed without contact; the most polite candidate is selected.",
+        "",
         selection_table(result["selection"]),
-        "## Figures", "",
+        "## Figures",
+        "",
         *[f"- {p}" for p in figures],
-        "", "## Stage timings", "",
+        "",
+        "## Stage timings",
+        "",
         *[f"- {stage}: {seconds:.1f} s" for stage, seconds in result["timings"].items()],
-        f"- total: {total:.1f} s", "",
+        f"- total: {total:.1f} s",
+        "",
     ]
     return "\n".join(lines)
 

@@ -16,9 +16,9 @@ from __future__ import annotations
 import csv
 import shutil
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import Callable
 
 import numpy as np
 
@@ -54,25 +54,25 @@ STUDY_FLAGS_SKIP = ("train.method", "train.seed", "train.net.in_channels")
 class StudyConfig:
     """Every choice of the study; the defaults are `smedirl reproduce`'s."""
 
-    seed: int = setting(0, "seed of the demos, the evaluation jitter and the sampled plans",
-                        within="[0, 4294967295]")
+    seed: int = setting(0, "seed of the demos, the evaluation jitter and the sampled plans", within="[0, 4294967295]")
     demos: int = setting(15, "expert demonstrations (the paper's 15)", within="[1, 100000]")
     demo_episodes: str = setting("train", "suite the demos come from, or 'random' configurations")
     methods: tuple[str, ...] = setting(("medirl", "s-medirl"), "learned methods", choices=tuple(METHODS))
-    train_seeds: int = setting(3, "training seeds per method (0 .. n-1; every seed is reported)",
-                               within="[1, 100]")
+    train_seeds: int = setting(3, "training seeds per method (0 .. n-1; every seed is reported)", within="[1, 100]")
     dataset: DatasetOptions = setting(help="samples", default_factory=lambda: DatasetOptions(features="social"))
     train: TrainConfig = setting(help="training", default_factory=lambda: STUDY_TRAINING)
-    corrections: int = setting(1, "DAgger-style expert correction rounds after the first training "
-                               "(smedirl.corrections)", within="[0, 10]")
+    corrections: int = setting(
+        1, "DAgger-style expert correction rounds after the first training (smedirl.corrections)", within="[0, 10]"
+    )
     val_episodes: str = setting("val", "the suite checkpoints are selected on")
     val_runs: int = setting(1, "selection runs per val episode", within="[1, 100]")
     episodes: str = setting("test", "the suite reported on")
     runs: int = setting(5, "reported runs per episode (jitter seeds)", within="[1, 1000]")
-    plan_horizon: int = setting(20, "planning steps at deployment (training windows are 10)",
-                                within="[1, 200]")
-    sample_plan: bool = setting(True, "deploy with a seeded sampled plan (irl-sample), not the most likely "
-                                "one (irl), which freezes at reward maxima")
+    plan_horizon: int = setting(20, "planning steps at deployment (training windows are 10)", within="[1, 200]")
+    sample_plan: bool = setting(
+        True,
+        "deploy with a seeded sampled plan (irl-sample), not the most likely one (irl), which freezes at reward maxima",
+    )
     baselines: tuple[str, ...] = setting(BASELINES, "baseline policies evaluated beside the learned ones")
     workers: int | None = setting(None, "worker processes (default: the cores)", within="[1, 256]")
 
@@ -92,7 +92,9 @@ def model_name(method: str, seed: int) -> str:
 
 def irl_spec(model: Path, cfg: StudyConfig) -> str:
     """The policy spec of a selected model, deployed with the study's planner and horizon."""
-    return str(PolicySpec("irl-sample" if cfg.sample_plan else "irl", str(model), (("horizon", str(cfg.plan_horizon)),)))
+    return str(
+        PolicySpec("irl-sample" if cfg.sample_plan else "irl", str(model), (("horizon", str(cfg.plan_horizon)),))
+    )
 
 
 def _train_job(job: tuple[str, str, dict]) -> str:
@@ -118,14 +120,17 @@ def model_runs(cfg: StudyConfig) -> dict[str, tuple[str, int]]:
 def train_models(data: dict[str, Path], runs_dir: Path, cfg: StudyConfig) -> dict[str, Path]:
     """Train every model on its dataset (name -> dataset folder) in parallel worker processes;
     returns name -> run folder."""
-    jobs = [(str(data[name]), str(runs_dir / name), replace(cfg.train, method=method, seed=seed).to_dict())
-            for name, (method, seed) in model_runs(cfg).items()]
+    jobs = [
+        (str(data[name]), str(runs_dir / name), replace(cfg.train, method=method, seed=seed).to_dict())
+        for name, (method, seed) in model_runs(cfg).items()
+    ]
     done = parallel_map(_train_job, jobs, cfg.workers)
     return dict(zip(model_runs(cfg), map(Path, done)))
 
 
-def correction_round(scene: Scene, episodes: list[Episode], runs: dict[str, Path],
-                     demos: dict[str, Path], out: Path, cfg: StudyConfig) -> tuple[dict[str, Path], dict]:
+def correction_round(
+    scene: Scene, episodes: list[Episode], runs: dict[str, Path], demos: dict[str, Path], out: Path, cfg: StudyConfig
+) -> tuple[dict[str, Path], dict]:
     """One DAgger round (`smedirl.corrections`): the expert corrects each model's final epoch,
     deployed as the study deploys it, on `episodes`; the model's demonstrations plus these
     corrections form its new demo folder and dataset, and it is trained again from scratch.
@@ -135,8 +140,7 @@ def correction_round(scene: Scene, episodes: list[Episode], runs: dict[str, Path
     for name, run in runs.items():
         folder = out / "demos" / name
         shutil.copytree(demos[name], folder)
-        fixes = record_corrections(scene, episodes, irl_spec(run, cfg), cfg.seed, folder,
-                                   workers=cfg.workers)
+        fixes = record_corrections(scene, episodes, irl_spec(run, cfg), cfg.seed, folder, workers=cfg.workers)
         write_manifest(folder, scene, [d for d, _ in read_demos(demos[name])] + fixes)
         build_dataset(folder, out / "data" / name, cfg.dataset)
         new_demos[name], data[name] = folder, out / "data" / name
@@ -150,8 +154,9 @@ def _candidates(run: Path) -> list[tuple[Path, float]]:
     return [(run / "epochs" / f"epoch_{e:03d}", rows[e]) for e in dict.fromkeys([max(rows), best])]
 
 
-def select_models(scene: Scene, runs: dict[str, Path], models_dir: Path, out: Path,
-                  cfg: StudyConfig) -> tuple[dict[str, Path], list[dict]]:
+def select_models(
+    scene: Scene, runs: dict[str, Path], models_dir: Path, out: Path, cfg: StudyConfig
+) -> tuple[dict[str, Path], list[dict]]:
     """Pick each run's checkpoint on `val` (see the module docstring); copy it to models_dir."""
     val = load_suite(cfg.val_episodes, scene)
     candidates = []  # (model name, epoch checkpoint, stay accuracy, its staged copy, policy spec)
@@ -160,8 +165,9 @@ def select_models(scene: Scene, runs: dict[str, Path], models_dir: Path, out: Pa
             tmp = models_dir / ".candidates" / f"{name}@{ckpt.name}"
             shutil.copytree(ckpt, tmp)
             candidates.append((name, ckpt, stay, tmp, irl_spec(tmp, cfg)))
-    metrics = evaluate(scene, val, [c[4] for c in candidates], cfg.val_runs, cfg.seed, out,
-                       SimConfig(), cfg.workers, progress=True)
+    metrics = evaluate(
+        scene, val, [c[4] for c in candidates], cfg.val_runs, cfg.seed, out, SimConfig(), cfg.workers, progress=True
+    )
     table, chosen = [], {}
     for name in runs:
         rows = []
@@ -169,11 +175,17 @@ def select_models(scene: Scene, runs: dict[str, Path], models_dir: Path, out: Pa
             if model != name:
                 continue
             ms = [m for m in metrics if m.policy == policy_label(spec)]
-            rows.append({"model": name, "checkpoint": ckpt.name,
-                         "val_polite": sum(m.success and not m.contact for m in ms) / max(1, len(ms)),
-                         "val_success": sum(m.success for m in ms) / max(1, len(ms)),
-                         "val_contact": sum(m.contact for m in ms) / max(1, len(ms)),
-                         "val_stay_accuracy": stay, "staged": tmp})
+            rows.append(
+                {
+                    "model": name,
+                    "checkpoint": ckpt.name,
+                    "val_polite": sum(m.success and not m.contact for m in ms) / max(1, len(ms)),
+                    "val_success": sum(m.success for m in ms) / max(1, len(ms)),
+                    "val_contact": sum(m.contact for m in ms) / max(1, len(ms)),
+                    "val_stay_accuracy": stay,
+                    "staged": tmp,
+                }
+            )
         best = max(rows, key=lambda r: (r["val_polite"], r["val_success"], r["val_stay_accuracy"]))
         best["selected"] = True
         shutil.move(best["staged"], models_dir / name)
@@ -183,8 +195,7 @@ def select_models(scene: Scene, runs: dict[str, Path], models_dir: Path, out: Pa
     return chosen, table
 
 
-def run_study(out: Path, cfg: StudyConfig = StudyConfig(),
-              say: Callable[[str], None] = print) -> dict:
+def run_study(out: Path, cfg: StudyConfig = StudyConfig(), say: Callable[[str], None] = print) -> dict:
     """Run every stage into `out`.
 
     Returns {"timings", "selection", "metrics", "models" (name -> folder), "method_policies"
@@ -213,8 +224,9 @@ def run_study(out: Path, cfg: StudyConfig = StudyConfig(),
     shown = {d.episode for d, _ in read_demos(out / "demos")}
     for k in range(cfg.corrections):
         t0 = time.perf_counter()
-        runs, demos = correction_round(scene, [e for e in demo_eps if e.id in shown], runs, demos,
-                                       out / f"corrections_{k + 1}", cfg)
+        runs, demos = correction_round(
+            scene, [e for e in demo_eps if e.id in shown], runs, demos, out / f"corrections_{k + 1}", cfg
+        )
         stage(f"correction round {k + 1}", t0)
     t0 = time.perf_counter()
     models, selection = select_models(scene, runs, out / "models", out / "selection", cfg)
@@ -222,16 +234,24 @@ def run_study(out: Path, cfg: StudyConfig = StudyConfig(),
     t0 = time.perf_counter()
     policies = list(cfg.baselines) + [irl_spec(p, cfg) for p in models.values()]
     episodes = load_suite(cfg.episodes, scene)
-    metrics: list[EpisodeMetrics] = evaluate(scene, episodes, policies, cfg.runs, cfg.seed,
-                                             out / "evaluation", SimConfig(), cfg.workers)
+    metrics: list[EpisodeMetrics] = evaluate(
+        scene, episodes, policies, cfg.runs, cfg.seed, out / "evaluation", SimConfig(), cfg.workers
+    )
     stage(f"evaluation on {cfg.episodes}", t0)
     by_method = {m: [policy_label(irl_spec(models[model_name(m, k)], cfg)) for k in cfg.seeds] for m in cfg.methods}
-    return {"timings": timings, "selection": selection, "metrics": metrics, "models": models,
-            "method_policies": by_method, "policies": policies, "scene": scene, "episodes": episodes}
+    return {
+        "timings": timings,
+        "selection": selection,
+        "metrics": metrics,
+        "models": models,
+        "method_policies": by_method,
+        "policies": policies,
+        "scene": scene,
+        "episodes": episodes,
+    }
 
 
-def run_scaling(out: Path, sizes: tuple[int, ...], cfg: StudyConfig,
-                say: Callable[[str], None] = print) -> list[dict]:
+def run_scaling(out: Path, sizes: tuple[int, ...], cfg: StudyConfig, say: Callable[[str], None] = print) -> list[dict]:
     """The data-scaling study: the whole study once per demo count, into out/n<count>.
 
     Returns one row per (size, model): its selected checkpoint's closed-loop success on the
@@ -246,10 +266,16 @@ def run_scaling(out: Path, sizes: tuple[int, ...], cfg: StudyConfig,
                 continue
             label = policy_label(irl_spec(result["models"][r["model"]], cfg))
             ms = [m for m in result["metrics"] if m.policy == label]
-            rows.append({"demos": n, "model": r["model"], "val_success": r["val_success"],
-                         "test_success": sum(m.success for m in ms) / len(ms),
-                         "test_collisions": sum(m.collision for m in ms),
-                         "test_contact": sum(m.contact for m in ms) / len(ms),
-                         "test_min_distance": float(np.median([m.min_distance for m in ms])),
-                         "test_intrusion": float(np.mean([m.intrusion for m in ms]))})
+            rows.append(
+                {
+                    "demos": n,
+                    "model": r["model"],
+                    "val_success": r["val_success"],
+                    "test_success": sum(m.success for m in ms) / len(ms),
+                    "test_collisions": sum(m.collision for m in ms),
+                    "test_contact": sum(m.contact for m in ms) / len(ms),
+                    "test_min_distance": float(np.median([m.min_distance for m in ms])),
+                    "test_intrusion": float(np.mean([m.intrusion for m in ms])),
+                }
+            )
     return rows

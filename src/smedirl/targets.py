@@ -44,8 +44,9 @@ def cell_steps(a: tuple[int, int], b: tuple[int, int], free: np.ndarray) -> list
     return out
 
 
-def action_path(cells: np.ndarray, inside: np.ndarray, free: np.ndarray, horizon: int,
-                mode: str = "actions") -> np.ndarray | None:
+def action_path(
+    cells: np.ndarray, inside: np.ndarray, free: np.ndarray, horizon: int, mode: str = "actions"
+) -> np.ndarray | None:
     """The target from `cells[0]`: [horizon + 1, 2] cells, or None if it would leave free space.
 
     `cells` [S, 2] are the robot's cells at every later tick (row 0 = now), `inside` [S] whether
@@ -69,8 +70,9 @@ def action_path(cells: np.ndarray, inside: np.ndarray, free: np.ndarray, horizon
     return np.asarray(path, dtype=np.int64)
 
 
-def demo_targets(positions: np.ndarray, window: Grid, free: np.ndarray, horizon: int,
-                 mode: str) -> tuple[np.ndarray, np.ndarray]:
+def demo_targets(
+    positions: np.ndarray, window: Grid, free: np.ndarray, horizon: int, mode: str
+) -> tuple[np.ndarray, np.ndarray]:
     """Targets for every frame of a demo whose robot is in a free window cell.
 
     Returns (frames [N] int64 indices into `positions`, paths [N, horizon + 1, 2] int64).

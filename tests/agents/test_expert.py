@@ -5,8 +5,16 @@ import numpy as np
 import pytest
 
 from smedirl.agents import ExpertPolicy, make_policy
-from smedirl.agents.spacetime import (BLOCKED, PersonalSpace, SpaceTimeGrid, backward_values,
-                                      best_move, cost_to_go, interpolate, make_moves)
+from smedirl.agents.spacetime import (
+    BLOCKED,
+    PersonalSpace,
+    SpaceTimeGrid,
+    backward_values,
+    best_move,
+    cost_to_go,
+    interpolate,
+    make_moves,
+)
 from smedirl.episodes import load_suite
 from smedirl.metrics import episode_metrics
 from smedirl.scene import Grid, load_scene
@@ -29,8 +37,7 @@ def episodes(scene):
 @pytest.fixture(scope="module")
 def logs(scene, episodes):
     """One run of the expert on three conflicts and one free crossing of the test suite."""
-    return {i: run_episode(scene, episodes[i], make_policy("expert"), seed=0, run=0)
-            for i in CONFLICTS + (FREE,)}
+    return {i: run_episode(scene, episodes[i], make_policy("expert"), seed=0, run=0) for i in CONFLICTS + (FREE,)}
 
 
 def still_stretches(positions: np.ndarray, dt: float, tol: float = 0.05, seconds: float = 1.0):
@@ -74,7 +81,7 @@ def test_expert_never_waits_in_the_door(scene, logs, episode):
     goal = np.asarray(log.meta["episode"]["robot"]["goal"])
     for i, j in still_stretches(log.robot_position, log.dt):
         if np.linalg.norm(log.robot_position[i] - goal) > 0.3:
-            assert np.linalg.norm(log.robot_position[i:j + 1] - scene.door.center, axis=1).min() > 0.8
+            assert np.linalg.norm(log.robot_position[i : j + 1] - scene.door.center, axis=1).min() > 0.8
 
 
 def test_expert_goes_first_when_there_is_time(scene, logs):
@@ -106,6 +113,7 @@ def test_expert_needs_the_privileged_observation(scene, episodes):
 
 
 # --- the dynamic program on tiny synthetic grids (0.1 m cells, 0.2 s layers, moves <= 2 cells)
+
 
 def tiny(free: np.ndarray, goal: tuple[int, int]) -> SpaceTimeGrid:
     offsets, move_cost = make_moves(0.1, 0.26, distance_weight=0.1, motion_weight=0.05)

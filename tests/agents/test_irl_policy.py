@@ -5,9 +5,9 @@ import pytest
 import torch
 
 from smedirl.agents.irl import IRLPolicy
-from smedirl.irl.inference import RewardModel
 from smedirl.episodes import Episode
 from smedirl.features import FeatureSet, irl_free
+from smedirl.irl.inference import RewardModel
 from smedirl.scene import load_scene
 from smedirl.sim import SimConfig, Simulation
 

@@ -15,7 +15,8 @@ def test_parse_format_round_trip_and_label():
     assert PolicySpec.parse("orca") == PolicySpec("orca") and str(PolicySpec("orca")) == "orca"
     assert PolicySpec.parse(spec) is spec
     assert str(spec.with_options(horizon=30, goal_radius=0.3)) == (
-        "irl-sample:out/models/s-medirl_s0?step=2&horizon=30&goal_radius=0.3")
+        "irl-sample:out/models/s-medirl_s0?step=2&horizon=30&goal_radius=0.3"
+    )
 
 
 def test_deploy_config_from_options():
@@ -23,20 +24,23 @@ def test_deploy_config_from_options():
     assert DeployConfig.from_options((), "w") == DeployConfig()
 
 
-@pytest.mark.parametrize("spec, message", [
-    ("nope", "unknown policy"),
-    ("", "empty policy name"),
-    ("orca:runs/x", "takes no target or options"),
-    ("expert?horizon=3", "takes no target or options"),
-    ("irl", "needs a run folder"),
-    ("irl:run?horizon=0", r"option horizon: must be in \[1, 200\], got 0 in irl:run\?horizon=0"),
-    ("irl:run?horizon=１２", "expected an int"),
-    ("irl:run?horizon=x", "expected an int"),
-    ("irl:run?step=2&step=3", "unknown or repeated option 'step'"),
-    ("irl:run?speed=2", "unknown or repeated option 'speed'"),
-    ("irl:run?horizon", "bad options"),
-    ("irl:run?goal_radius=nan", r"goal_radius: must be in \[0, 10\], got nan"),
-])
+@pytest.mark.parametrize(
+    "spec, message",
+    [
+        ("nope", "unknown policy"),
+        ("", "empty policy name"),
+        ("orca:runs/x", "takes no target or options"),
+        ("expert?horizon=3", "takes no target or options"),
+        ("irl", "needs a run folder"),
+        ("irl:run?horizon=0", r"option horizon: must be in \[1, 200\], got 0 in irl:run\?horizon=0"),
+        ("irl:run?horizon=１２", "expected an int"),
+        ("irl:run?horizon=x", "expected an int"),
+        ("irl:run?step=2&step=3", "unknown or repeated option 'step'"),
+        ("irl:run?speed=2", "unknown or repeated option 'speed'"),
+        ("irl:run?horizon", "bad options"),
+        ("irl:run?goal_radius=nan", r"goal_radius: must be in \[0, 10\], got nan"),
+    ],
+)
 def test_bad_specs_fail_with_one_clear_error(spec, message):
     with pytest.raises(InputError, match=message):
         make_policy(spec)

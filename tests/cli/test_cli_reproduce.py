@@ -7,8 +7,8 @@ import pytest
 
 from smedirl.cli import main
 from smedirl.episodes import load_suite, write_suite
-from smedirl.irl.data import read_dataset
 from smedirl.irl.checkpoint import load_checkpoint
+from smedirl.irl.data import read_dataset
 from smedirl.scene import load_scene
 from smedirl.sim import load_log
 from smedirl.study import StudyConfig
@@ -21,12 +21,43 @@ def test_reproduce_tiny(tmp_path):
     suite = tmp_path / "two.yaml"
     write_suite(suite, scene, [next(e for e in val if e.conflict), next(e for e in val if not e.conflict)])
     out = tmp_path / "rep"
-    assert main(["reproduce", "--out", str(out), "--demos", "2", "--epochs", "1", "--train-seeds", "1",
-                 "--runs", "1", "--episodes", str(suite), "--val-episodes", str(suite),
-                 "--corrections", "0"]) == 0
+    assert (
+        main(
+            [
+                "reproduce",
+                "--out",
+                str(out),
+                "--demos",
+                "2",
+                "--epochs",
+                "1",
+                "--train-seeds",
+                "1",
+                "--runs",
+                "1",
+                "--episodes",
+                str(suite),
+                "--val-episodes",
+                str(suite),
+                "--corrections",
+                "0",
+            ]
+        )
+        == 0
+    )
     report = (out / "report.md").read_text()
-    for needle in ("human-aware", "val polite", "Learned methods", "| s-medirl | 0 |", "| s-medirl | pooled |", "contact", "| irl-sample:medirl_s0?horizon=20 |", "| orca-backoff |",
-                   "Checkpoint selection on val", "Stage timings"):
+    for needle in (
+        "human-aware",
+        "val polite",
+        "Learned methods",
+        "| s-medirl | 0 |",
+        "| s-medirl | pooled |",
+        "contact",
+        "| irl-sample:medirl_s0?horizon=20 |",
+        "| orca-backoff |",
+        "Checkpoint selection on val",
+        "Stage timings",
+    ):
         assert needle in report
     study = json.loads((out / "study.json").read_text())
     assert set(study["timings"]) >= {"expert demonstrations", "dataset", "figures"}
@@ -55,9 +86,32 @@ def test_scaling_tiny(tmp_path):
     suite = tmp_path / "one.yaml"
     write_suite(suite, scene, [next(e for e in val if not e.conflict)])
     out = tmp_path / "scaling"
-    assert main(["scaling", "--out", str(out), "--sizes", "2,3", "--epochs", "1", "--train-seeds", "1",
-                 "--features", "improved", "--corrections", "0", "--runs", "1", "--episodes", str(suite),
-                 "--val-episodes", str(suite)]) == 0
+    assert (
+        main(
+            [
+                "scaling",
+                "--out",
+                str(out),
+                "--sizes",
+                "2,3",
+                "--epochs",
+                "1",
+                "--train-seeds",
+                "1",
+                "--features",
+                "improved",
+                "--corrections",
+                "0",
+                "--runs",
+                "1",
+                "--episodes",
+                str(suite),
+                "--val-episodes",
+                str(suite),
+            ]
+        )
+        == 0
+    )
     rows = list(csv.DictReader(open(out / "scaling.csv")))
     assert [int(r["demos"]) for r in rows] == [2, 3]
     assert all(0 <= float(r["test_success"]) <= 1 for r in rows)

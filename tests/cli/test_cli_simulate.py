@@ -21,8 +21,25 @@ def small_suite(tmp_path_factory):
 
 def test_simulate_writes_metrics_summary_and_logs(tmp_path, small_suite, capsys):
     out = tmp_path / "out"
-    rc = main(["simulate", "--episodes", str(small_suite), "--policy", "orca", "--policy",
-               "orca-backoff", "--runs", "2", "--seed", "0", "--workers", "1", "--out", str(out)])
+    rc = main(
+        [
+            "simulate",
+            "--episodes",
+            str(small_suite),
+            "--policy",
+            "orca",
+            "--policy",
+            "orca-backoff",
+            "--runs",
+            "2",
+            "--seed",
+            "0",
+            "--workers",
+            "1",
+            "--out",
+            str(out),
+        ]
+    )
     assert rc == 0
     rows = list(csv.DictReader(open(out / "metrics.csv")))
     assert len(rows) == 2 * 2 * 2
@@ -41,12 +58,15 @@ def test_parallel_workers_give_the_same_metrics(tmp_path, small_suite):
     assert (tmp_path / "a" / "metrics.csv").read_text() == (tmp_path / "b" / "metrics.csv").read_text()
 
 
-@pytest.mark.parametrize("extra, needle", [
-    (["--policy", "teleport"], "unknown policy"),
-    (["--policy", "orca", "--episodes", "nonexistent"], "nonexistent"),
-    (["--policy", "orca", "--scene", "nowhere.yaml"], "nowhere.yaml"),
-    (["--policy", "orca", "--runs", "0"], "--runs"),
-])
+@pytest.mark.parametrize(
+    "extra, needle",
+    [
+        (["--policy", "teleport"], "unknown policy"),
+        (["--policy", "orca", "--episodes", "nonexistent"], "nonexistent"),
+        (["--policy", "orca", "--scene", "nowhere.yaml"], "nowhere.yaml"),
+        (["--policy", "orca", "--runs", "0"], "--runs"),
+    ],
+)
 def test_bad_input_fails_cleanly_and_writes_nothing(tmp_path, capsys, extra, needle):
     out = tmp_path / "out"
     rc = main(["simulate", *extra, "--out", str(out)])
@@ -73,8 +93,26 @@ def test_episodes_command_draws_a_valid_suite(tmp_path):
 
 def test_evaluate_draws_the_figures(tmp_path, small_suite):
     out = tmp_path / "ev"
-    assert main(["evaluate", "--episodes", str(small_suite), "--policy", "orca", "--policy",
-                 "orca-backoff", "--runs", "1", "--workers", "1", "--out", str(out)]) == 0
+    assert (
+        main(
+            [
+                "evaluate",
+                "--episodes",
+                str(small_suite),
+                "--policy",
+                "orca",
+                "--policy",
+                "orca-backoff",
+                "--runs",
+                "1",
+                "--workers",
+                "1",
+                "--out",
+                str(out),
+            ]
+        )
+        == 0
+    )
     names = {p.name for p in (out / "figures").iterdir()}
     assert {"success_per_episode.png", "conflict_times.png", "timelapse.png"} <= names
     assert sum(n.endswith(".gif") for n in names) == 2

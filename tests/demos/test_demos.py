@@ -5,13 +5,13 @@ import json
 import numpy as np
 import pytest
 
-from smedirl.cli import main
 from smedirl.agents import OrcaPolicy
+from smedirl.cli import main
 from smedirl.dataset import DatasetOptions, build_dataset, demo_samples
 from smedirl.demos import import_csv, random_episodes, read_demos, record_demos, write_manifest
 from smedirl.episodes import Episode, jittered, load_suite, run_rng, write_suite
-from smedirl.features import FeatureSet, rasterize
 from smedirl.errors import InputError
+from smedirl.features import FeatureSet, rasterize
 from smedirl.irl.data import read_dataset
 from smedirl.scene import load_scene
 from smedirl.sim import SimConfig, Simulation
@@ -60,11 +60,14 @@ def test_import_csv_resamples_to_the_sim_step(scene, tmp_path):
     assert log.meta["policy"] == "import:ok.csv" and log.meta["human_solo_time"] > 0
 
 
-@pytest.mark.parametrize("rows, header, field", [
-    ([[0, -2, 1, 2, -0.6], [1, -1, 1, 1, -0.6]], "time,robot_x,robot_y,human_x", "human_y"),
-    ([[0, -2, 1, 2, -0.6], [0, -1, 1, 1, -0.6]], None, "time"),
-    ([[0, -2, 1, 2, -0.6], [1, 0.0, 2.0, 1, -0.6]], None, "robot_x/robot_y"),
-])
+@pytest.mark.parametrize(
+    "rows, header, field",
+    [
+        ([[0, -2, 1, 2, -0.6], [1, -1, 1, 1, -0.6]], "time,robot_x,robot_y,human_x", "human_y"),
+        ([[0, -2, 1, 2, -0.6], [0, -1, 1, 1, -0.6]], None, "time"),
+        ([[0, -2, 1, 2, -0.6], [1, 0.0, 2.0, 1, -0.6]], None, "robot_x/robot_y"),
+    ],
+)
 def test_import_rejects_bad_csv(scene, tmp_path, rows, header, field):
     path = _csv(tmp_path / "bad.csv", rows, header or "time,robot_x,robot_y,human_x,human_y")
     with pytest.raises(InputError) as err:
@@ -86,8 +89,10 @@ def test_cli_import_appends_to_a_demo_folder(scene, tmp_path, capsys):
     csv_path = _csv(tmp_path / "rec.csv", np.stack([t, -2.5 + t, 0 * t, 2.5 + 0 * t, -0.6 + 0 * t], 1))
     out = tmp_path / "demos"
     for _ in range(2):
-        assert main(["demos", "import", str(csv_path), "--episodes", str(suite), "--episode", "free",
-                     "--out", str(out)]) == 0
+        assert (
+            main(["demos", "import", str(csv_path), "--episodes", str(suite), "--episode", "free", "--out", str(out)])
+            == 0
+        )
     assert [d.file for d, _ in read_demos(out)] == ["demo_000.npz", "demo_001.npz"]
 
 
@@ -119,8 +124,13 @@ def test_labelled_span_keeps_only_its_frames_and_human_path_follows_the_log(demo
     log = read_demos(folder)[1][1]
     k = int(s.frame[s.demo == 1][0])
     w = scene.window
-    expected = np.stack([(log.human_position[k:k + 11, 1] - w.y0) / w.resolution - 0.5,
-                         (log.human_position[k:k + 11, 0] - w.x0) / w.resolution - 0.5], -1)
+    expected = np.stack(
+        [
+            (log.human_position[k : k + 11, 1] - w.y0) / w.resolution - 0.5,
+            (log.human_position[k : k + 11, 0] - w.x0) / w.resolution - 0.5,
+        ],
+        -1,
+    )
     assert np.allclose(s.human_path[s.demo == 1][0].numpy(), expected, atol=1e-4)
     bad = json.loads((folder / "manifest.json").read_text())
     bad["demos"][0]["label_from"] = "soon"

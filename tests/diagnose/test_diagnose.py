@@ -4,10 +4,10 @@ import numpy as np
 import pytest
 from PIL import Image
 
+from smedirl.agents import OrcaPolicy
 from smedirl.corrections import CorrectionConfig, record_corrections, takeover_times
 from smedirl.demos import Demo
 from smedirl.diagnose import KEEP, diagnose_run, replay
-from smedirl.agents import OrcaPolicy
 from smedirl.episodes import load_suite
 from smedirl.metrics import surface_gap
 from smedirl.scene import load_scene
@@ -66,8 +66,7 @@ def test_takeover_times_span_the_approach():
 
 
 def test_corrections_are_expert_runs_labelled_after_their_takeover(scene, close_call, tmp_path):
-    fixes = record_corrections(scene, [close_call], "orca", 0, tmp_path,
-                               CorrectionConfig(runs=1, every=1.0), workers=1)
+    fixes = record_corrections(scene, [close_call], "orca", 0, tmp_path, CorrectionConfig(runs=1, every=1.0), workers=1)
     assert fixes and all(isinstance(f, Demo) for f in fixes)
     for f in fixes:
         assert f.label_until == pytest.approx(f.label_from + 2.0)
@@ -84,8 +83,28 @@ def test_diagnose_command_writes_table_and_figure(scene, close_call, tmp_path, c
     suite = tmp_path / "one.yaml"
     write_suite(suite, scene, [close_call])
     out = tmp_path / "diag"
-    assert main(["diagnose", "--policy", "orca", "--episodes", str(suite), "--runs", "1",
-                 "--worst", "1", "--figure", "1", "--workers", "1", "--out", str(out)]) == 0
+    assert (
+        main(
+            [
+                "diagnose",
+                "--policy",
+                "orca",
+                "--episodes",
+                str(suite),
+                "--runs",
+                "1",
+                "--worst",
+                "1",
+                "--figure",
+                "1",
+                "--workers",
+                "1",
+                "--out",
+                str(out),
+            ]
+        )
+        == 0
+    )
     table = (out / "diagnosis.md").read_text()
     assert f"| {close_call.id} | 0 |" in table and "Causes:" in table
     assert (out / "closest_approaches.png").stat().st_size > 10_000 and (out / "metrics.csv").exists()

@@ -3,8 +3,7 @@
 import numpy as np
 import pytest
 
-from smedirl.episodes import (Episode, jittered, load_suite, run_rng, sample_episode,
-                              validate_episode, write_suite)
+from smedirl.episodes import Episode, jittered, load_suite, run_rng, sample_episode, validate_episode, write_suite
 from smedirl.errors import InputError
 from smedirl.scene import load_scene, path_field
 
@@ -49,18 +48,28 @@ def test_run_jitter_is_seeded_and_small(scene):
 
 
 def _episode(**kw):
-    base = dict(id="x", robot_start=[-2.5, 0.0], robot_goal=[2.5, 0.0], human_start=[2.5, 0.8],
-                human_goal=[-2.5, 0.8], human_delay=0.0, human_speed=1.0)
+    base = dict(
+        id="x",
+        robot_start=[-2.5, 0.0],
+        robot_goal=[2.5, 0.0],
+        human_start=[2.5, 0.8],
+        human_goal=[-2.5, 0.8],
+        human_delay=0.0,
+        human_speed=1.0,
+    )
     base.update(kw)
     return Episode(**base)
 
 
-@pytest.mark.parametrize("kw, field", [
-    (dict(robot_start=[-9.0, 0.0]), "robot.start"),          # outside the world
-    (dict(robot_goal=[0.0, 2.0]), "robot.goal"),              # inside the wall
-    (dict(human_start=[-0.35, 1.5]), "human.start"),          # inside the bookshelf
-    (dict(human_start=[-2.2, 0.2]), "human.start"),           # overlapping the robot
-])
+@pytest.mark.parametrize(
+    "kw, field",
+    [
+        (dict(robot_start=[-9.0, 0.0]), "robot.start"),  # outside the world
+        (dict(robot_goal=[0.0, 2.0]), "robot.goal"),  # inside the wall
+        (dict(human_start=[-0.35, 1.5]), "human.start"),  # inside the bookshelf
+        (dict(human_start=[-2.2, 0.2]), "human.start"),  # overlapping the robot
+    ],
+)
 def test_impossible_episodes_are_rejected(scene, kw, field):
     with pytest.raises(InputError) as err:
         validate_episode(_episode(**kw), scene, "suite.yaml", "episodes[0]")
@@ -72,7 +81,8 @@ def test_unreachable_goal_is_rejected(tmp_path):
         "format: smedirl-scene\nversion: 1\nname: closed\nresolution: 0.1\n"
         "bounds: [-3, 3, -3, 3]\nrobot_radius: 0.3\nhuman_radius: 0.3\n"
         "door: {center: [-2, 0], width: 1.0, wall_direction: [0, 1]}\nobstacles:\n"
-        "  - {name: wall, polygon: [[-0.1, -3], [0.1, -3], [0.1, 3], [-0.1, 3]]}\n")
+        "  - {name: wall, polygon: [[-0.1, -3], [0.1, -3], [0.1, 3], [-0.1, 3]]}\n"
+    )
     closed = load_scene(tmp_path / "closed.yaml")
     ep = _episode(robot_start=[-2, 0], robot_goal=[2, 0], human_start=[2, 1], human_goal=[-2, 1])
     with pytest.raises(InputError, match="unreachable") as err:
@@ -86,10 +96,12 @@ def test_suite_file_errors(scene, tmp_path):
     write_suite(path, scene, good)
     assert [e.id for e in load_suite(path, scene)] == ["a", "b"]
     text = path.read_text()
-    for change, field in [(("speed: 1.0", "speed: -1.0"), "episodes[0].human.speed"),
-                          (("delay: 0.0", "delay: soon"), "episodes[0].human.delay"),
-                          (("id: b", "id: a"), "episodes.id"),
-                          (("goal: [2.5, 0.0]", "gaol: [2.5, 0.0]"), "episodes[0].robot.goal")]:
+    for change, field in [
+        (("speed: 1.0", "speed: -1.0"), "episodes[0].human.speed"),
+        (("delay: 0.0", "delay: soon"), "episodes[0].human.delay"),
+        (("id: b", "id: a"), "episodes.id"),
+        (("goal: [2.5, 0.0]", "gaol: [2.5, 0.0]"), "episodes[0].robot.goal"),
+    ]:
         path.write_text(text.replace(*change, 1))
         with pytest.raises(InputError) as err:
             load_suite(path, scene)

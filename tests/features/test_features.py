@@ -19,8 +19,16 @@ def _cell(scene, p):
 
 def test_paper_channels_in_documented_order():
     names = [c.value for c in FeatureSet.PAPER.channels]
-    assert names == ["rgb_r", "rgb_g", "rgb_b", "robot_past", "human_past", "human_heading",
-                     "human_speed", "robot_goal"]
+    assert names == [
+        "rgb_r",
+        "rgb_g",
+        "rgb_b",
+        "robot_past",
+        "human_past",
+        "human_heading",
+        "human_speed",
+        "robot_goal",
+    ]
     assert len(FeatureSet.IMPROVED.channels) == 10
 
 

@@ -19,8 +19,11 @@ def _walk(start, goal, free, steps, rng, wait_first=False):
     cells = [tuple(start)]
     for step in range(steps):
         r, c = cells[-1]
-        options = [(r + dr, c + dc) for dr, dc in MOVES[1:]
-                   if 0 <= r + dr < free.shape[0] and 0 <= c + dc < free.shape[1] and free[r + dr, c + dc]]
+        options = [
+            (r + dr, c + dc)
+            for dr, dc in MOVES[1:]
+            if 0 <= r + dr < free.shape[0] and 0 <= c + dc < free.shape[1] and free[r + dr, c + dc]
+        ]
         closer = [o for o in options if abs(o[0] - goal[0]) + abs(o[1] - goal[1]) < abs(r - goal[0]) + abs(c - goal[1])]
         if not closer or rng.random() < 0.15 or (wait_first and step == 0):
             cells.append((r, c))
@@ -29,8 +32,9 @@ def _walk(start, goal, free, steps, rng, wait_first=False):
     return cells
 
 
-def synthetic_samples(rng: np.random.Generator, demos: int = 4, frames: int = 6, grid=(10, 12),
-                      horizon: int = 4, targets: int = 2) -> Samples:
+def synthetic_samples(
+    rng: np.random.Generator, demos: int = 4, frames: int = 6, grid=(10, 12), horizon: int = 4, targets: int = 2
+) -> Samples:
     """`demos` demonstrations of `frames` frames: channel 0 marks the goal, channel 1 the robot,
     a wall column with a gap splits the grid; target 0 walks to the goal (every third frame
     waits first), target 1 (weight 0.5)
@@ -55,10 +59,12 @@ def synthetic_samples(rng: np.random.Generator, demos: int = 4, frames: int = 6,
         if targets > 1:
             weight[i, 1] = 0.0 if i % 3 == 0 else 0.5
     return Samples(
-        features=torch.from_numpy(feats), paths=torch.from_numpy(paths),
+        features=torch.from_numpy(feats),
+        paths=torch.from_numpy(paths),
         path_weight=torch.from_numpy(weight),
         free=torch.from_numpy(np.broadcast_to(free, (n, h, w)).copy()),
-        demo=torch.from_numpy(demo_ids), frame=torch.from_numpy(frame_ids),
+        demo=torch.from_numpy(demo_ids),
+        frame=torch.from_numpy(frame_ids),
     )
 
 
@@ -76,8 +82,13 @@ def with_stops(samples: Samples) -> Samples:
     stop_cell[kind == 3] = samples.paths[kind == 3, 0, 1]
     stop_step = torch.tensor([-1, 2, horizon + 3, 1])[kind]
     stop_duration = torch.tensor([0.0, 3.5, 4.0, 2.0])[kind]
-    return Samples(**samples.tensors(), stop_cell=stop_cell, stop_step=stop_step,
-                   stop_duration=stop_duration, goal_cell=last.clone())
+    return Samples(
+        **samples.tensors(),
+        stop_cell=stop_cell,
+        stop_step=stop_step,
+        stop_duration=stop_duration,
+        goal_cell=last.clone(),
+    )
 
 
 @pytest.fixture
@@ -89,8 +100,12 @@ def samples(rng) -> Samples:
 @pytest.fixture
 def dataset_dir(tmp_path: Path, samples: Samples) -> Path:
     """The synthetic samples written to disk."""
-    meta = DatasetMeta(channels=CHANNELS, horizon=samples.horizon, input_hash="test-hash",
-                       provenance={"made_by": "tests/irl/conftest.py"})
+    meta = DatasetMeta(
+        channels=CHANNELS,
+        horizon=samples.horizon,
+        input_hash="test-hash",
+        provenance={"made_by": "tests/irl/conftest.py"},
+    )
     return write_dataset(tmp_path / "data", samples, meta)
 
 

@@ -17,7 +17,6 @@ from smedirl.irl.augment import (
     near_human,
     next_stops,
 )
-
 from smedirl.irl.data import Samples
 
 from .conftest import with_stops
@@ -121,8 +120,9 @@ def extrapolated_paths(free, start_cell, goal_cell, **options):
 def test_extrapolated_paths_are_connected_free_shortest_and_seeded():
     free = _door_map()
     start, goal = (6, 3), (9, 16)
-    paths = extrapolated_paths(free, start, goal, generator=torch.Generator().manual_seed(4),
-                               n=6, radius_cells=3.0, horizon=12)
+    paths = extrapolated_paths(
+        free, start, goal, generator=torch.Generator().manual_seed(4), n=6, radius_cells=3.0, horizon=12
+    )
     assert paths.shape == (6, 13, 2)
     assert len({tuple(p[0].tolist()) for p in paths}) == 6  # distinct starts
     assert not any(p[0].tolist() == list(start) for p in paths)
@@ -133,26 +133,31 @@ def test_extrapolated_paths_are_connected_free_shortest_and_seeded():
     dist = torch.from_numpy(_bfs(free.numpy(), goal))
     along = dist[paths[..., 0], paths[..., 1]]  # [6, 13]
     assert ((along[:, 1:] == along[:, :-1] - 1) | ((along[:, 1:] == 0) & (along[:, :-1] == 0))).all()
-    again = extrapolated_paths(free, start, goal, generator=torch.Generator().manual_seed(4),
-                               n=6, radius_cells=3.0, horizon=12)
-    other = extrapolated_paths(free, start, goal, generator=torch.Generator().manual_seed(5),
-                               n=6, radius_cells=3.0, horizon=12)
+    again = extrapolated_paths(
+        free, start, goal, generator=torch.Generator().manual_seed(4), n=6, radius_cells=3.0, horizon=12
+    )
+    other = extrapolated_paths(
+        free, start, goal, generator=torch.Generator().manual_seed(5), n=6, radius_cells=3.0, horizon=12
+    )
     assert torch.equal(paths, again) and not torch.equal(paths, other)
 
 
 def test_extrapolation_reaches_the_goal_then_stays_and_handles_odd_goals():
     free = _door_map()
-    paths = extrapolated_paths(free, (8, 12), (8, 13), generator=torch.Generator().manual_seed(0),
-                               n=4, radius_cells=1.5, horizon=10)
+    paths = extrapolated_paths(
+        free, (8, 12), (8, 13), generator=torch.Generator().manual_seed(0), n=4, radius_cells=1.5, horizon=10
+    )
     assert (paths[:, -1] == torch.tensor([8, 13])).all()  # 1-3 moves, then stays
-    walled = extrapolated_paths(free, (8, 12), (0, 10), generator=torch.Generator().manual_seed(0),
-                                n=3, radius_cells=2.0, horizon=40)  # (0, 10) is in the wall
+    walled = extrapolated_paths(
+        free, (8, 12), (0, 10), generator=torch.Generator().manual_seed(0), n=3, radius_cells=2.0, horizon=40
+    )  # (0, 10) is in the wall
     assert free[walled[:, -1, 0], walled[:, -1, 1]].all()
     assert (walled[:, -1] != torch.tensor([0, 10])).any(-1).all()
     cramped = torch.zeros((6, 6), dtype=torch.bool)
     cramped[2, 1:4] = True  # 3 free cells: only 2 starts besides the robot's own
-    few = extrapolated_paths(cramped, (2, 2), (2, 3), generator=torch.Generator().manual_seed(0),
-                             n=6, radius_cells=5.0, horizon=10)
+    few = extrapolated_paths(
+        cramped, (2, 2), (2, 3), generator=torch.Generator().manual_seed(0), n=6, radius_cells=5.0, horizon=10
+    )
     assert len(few) == 2 and cramped[few[..., 0], few[..., 1]].all()
 
 
@@ -160,8 +165,9 @@ def test_extrapolate_runs_batched_over_frames():
     free = _door_map().expand(3, 16, 20)
     start = torch.tensor([[6, 3], [8, 12], [0, 0]])
     goal = torch.tensor([[9, 16], [8, 13], [15, 19]])
-    paths, valid = extrapolate(free, start, goal, generator=torch.Generator().manual_seed(2), n=5,
-                               radius_cells=5.0, horizon=10)
+    paths, valid = extrapolate(
+        free, start, goal, generator=torch.Generator().manual_seed(2), n=5, radius_cells=5.0, horizon=10
+    )
     assert paths.shape == (3, 5, 11, 2) and valid.all()
     assert free[0][paths[valid][..., 0], paths[valid][..., 1]].all()
     with pytest.raises(ValueError, match="inside"):
@@ -171,8 +177,7 @@ def test_extrapolate_runs_batched_over_frames():
 def test_augment_samples_cuts_only_counted_stops_and_appends_targets(samples):
     s = with_stops(samples)
     gen = torch.Generator().manual_seed(0)
-    cut = augment_samples(s, counter_stops=True, extrapolate_n=0, radius_cells=3.0,
-                          stop_threshold=3.0, generator=gen)
+    cut = augment_samples(s, counter_stops=True, extrapolate_n=0, radius_cells=3.0, stop_threshold=3.0, generator=gen)
     horizon = samples.horizon
     for i in range(len(s)):
         path = s.paths[i, 0].tolist()
@@ -182,8 +187,9 @@ def test_augment_samples_cuts_only_counted_stops_and_appends_targets(samples):
             expected = path[: c + 1] + [path[c]] * (horizon - c)
         assert cut.paths[i, 0].tolist() == expected, i
     assert torch.equal(cut.paths[:, 1:], s.paths[:, 1:]) and torch.equal(cut.path_weight, s.path_weight)
-    grown = augment_samples(s, counter_stops=False, extrapolate_n=3, radius_cells=3.0,
-                            stop_threshold=3.0, generator=gen)
+    grown = augment_samples(
+        s, counter_stops=False, extrapolate_n=3, radius_cells=3.0, stop_threshold=3.0, generator=gen
+    )
     assert grown.paths.shape[1] == s.paths.shape[1] + 3 and torch.equal(grown.paths[:, :2], s.paths)
     extra_weight = grown.path_weight[:, 2:]
     assert extra_weight.sum() > 0 and set(extra_weight.unique().tolist()) <= {0.0, 1.0}

@@ -105,9 +105,12 @@ def test_corrupt_files(run_dir):
 def test_config_fields(run_dir):
     path = run_dir[0]
     original = json.loads((path / CONFIG_FILE).read_text())
-    for field, value, match in [("version", 7, "not supported"), ("epoch", "3", "must be int"),
-                                ("net", {"channels": [4], "depth": 3}, "not a valid net config"),
-                                ("model_sha256", None, "missing")]:
+    for field, value, match in [
+        ("version", 7, "not supported"),
+        ("epoch", "3", "must be int"),
+        ("net", {"channels": [4], "depth": 3}, "not a valid net config"),
+        ("model_sha256", None, "missing"),
+    ]:
         config = dict(original)
         if value is None:
             config.pop(field)

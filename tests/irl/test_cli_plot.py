@@ -13,12 +13,12 @@ import torch
 
 from smedirl.cli import COMMAND_MODULES
 from smedirl.cli import plot as plot_cli
-from smedirl.viz.rewards import reward_figure
 from smedirl.errors import InputError
 from smedirl.irl.data import read_dataset
 from smedirl.irl.inference import load_reward_model, predict_reward
 from smedirl.irl.net import RewardNetConfig
 from smedirl.irl.trainer import TrainConfig, Trainer
+from smedirl.viz.rewards import reward_figure
 
 TINY = TrainConfig(epochs=1, batch_size=8, lr=1e-2, net=RewardNetConfig(channels=(4, 8)))
 
@@ -49,8 +49,7 @@ def test_plot_one_and_two_checkpoints_through_the_cli(runs, stop_dataset_dir, tm
     one, two = tmp_path / "one.png", tmp_path / "figs" / "two.png"
     args = _parse([*common, "--checkpoint", str(smooth), "--out", str(one)])
     assert args.func(args) == 0
-    args = _parse([*common, "--checkpoint", str(smooth), "--checkpoint", str(plain),
-                                      "--out", str(two)])
+    args = _parse([*common, "--checkpoint", str(smooth), "--checkpoint", str(plain), "--out", str(two)])
     assert args.func(args) == 0
     (w1, h1), (w2, h2) = _png_size(one), _png_size(two)
     assert w2 > 1.3 * w1 and h2 == h1  # one more panel, side by side
@@ -80,7 +79,9 @@ def test_reward_panels_show_each_models_reward_on_free_cells(runs, stop_dataset_
 
 
 def test_the_library_never_imports_matplotlib():
-    code = ("import sys, smedirl.irl, smedirl.scene, smedirl.sim, smedirl.agents, smedirl.features, "
-            "smedirl.dataset, smedirl.evaluation, smedirl.agents.irl; "
-            "assert 'matplotlib' not in sys.modules, 'matplotlib imported'")
+    code = (
+        "import sys, smedirl.irl, smedirl.scene, smedirl.sim, smedirl.agents, smedirl.features, "
+        "smedirl.dataset, smedirl.evaluation, smedirl.agents.irl; "
+        "assert 'matplotlib' not in sys.modules, 'matplotlib imported'"
+    )
     subprocess.run([sys.executable, "-c", code], check=True)

@@ -7,8 +7,8 @@ import csv
 
 import pytest
 
-from smedirl.cli import train as train_cli
 from smedirl.bench import BENCHMARKS, format_figures
+from smedirl.cli import train as train_cli
 from smedirl.errors import InputError
 from smedirl.irl.checkpoint import load_checkpoint
 
@@ -22,11 +22,33 @@ def _parse(argv):
 def test_train_end_to_end_then_resume(dataset_dir, tmp_path, capsys):
     run = tmp_path / "run"
     common = ["--data", str(dataset_dir), "--out", str(run), "--no-progress"]
-    args = _parse([*common, "--method", "medirl", "--epochs", "1", "--batch-size", "4",
-                   "--lr", "0.01", "--seed", "3", "--channels", "4,8", "--convs-per-block", "1"])
+    args = _parse(
+        [
+            *common,
+            "--method",
+            "medirl",
+            "--epochs",
+            "1",
+            "--batch-size",
+            "4",
+            "--lr",
+            "0.01",
+            "--seed",
+            "3",
+            "--channels",
+            "4,8",
+            "--convs-per-block",
+            "1",
+        ]
+    )
     assert args.func(args) == 0
-    assert {p.name for p in run.iterdir()} == {"model.safetensors", "config.json", "metrics.csv",
-                                               "curves.png", "epochs"}
+    assert {p.name for p in run.iterdir()} == {
+        "model.safetensors",
+        "config.json",
+        "metrics.csv",
+        "curves.png",
+        "epochs",
+    }
     assert (run / "curves.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     ckpt = load_checkpoint(run)
     assert ckpt.epoch == 1 and ckpt.net.config.channels == (4, 8)
@@ -49,7 +71,10 @@ def test_bad_arguments_and_bench_target():
         _parse(["--data", "d", "--out", "o", "--channels", "4,x"])
     assert set(BENCHMARKS) == {"sim", "replan", "irl"}
     assert format_figures({"steps/s": 41523.4, "ms": 0.66321, "n": 7}).splitlines() == [
-        "steps/s  41,523", "ms       0.6632", "n        7"]
+        "steps/s  41,523",
+        "ms       0.6632",
+        "n        7",
+    ]
 
 
 def test_cuda_refused_clearly_when_absent(dataset_dir, tmp_path):
@@ -65,11 +90,37 @@ def test_cuda_refused_clearly_when_absent(dataset_dir, tmp_path):
 
 def test_s_medirl_through_the_cli_with_its_flags(stop_dataset_dir, tmp_path, capsys):
     run = tmp_path / "run"
-    args = _parse(["--data", str(stop_dataset_dir), "--out", str(run), "--no-progress",
-                   "--method", "s-medirl", "--epochs", "1", "--batch-size", "4", "--channels", "4,8",
-                   "--extrapolate-n", "3", "--extrapolate-radius", "2.5", "--stop-threshold", "1.5",
-                   "--smoothing-weight", "0.5", "--sigma-s", "0.8", "--sigma-c", "0.4",
-                   "--smoothing-radius", "1"])
+    args = _parse(
+        [
+            "--data",
+            str(stop_dataset_dir),
+            "--out",
+            str(run),
+            "--no-progress",
+            "--method",
+            "s-medirl",
+            "--epochs",
+            "1",
+            "--batch-size",
+            "4",
+            "--channels",
+            "4,8",
+            "--extrapolate-n",
+            "3",
+            "--extrapolate-radius",
+            "2.5",
+            "--stop-threshold",
+            "1.5",
+            "--smoothing-weight",
+            "0.5",
+            "--sigma-s",
+            "0.8",
+            "--sigma-c",
+            "0.4",
+            "--smoothing-radius",
+            "1",
+        ]
+    )
     assert args.func(args) == 0
     config = load_checkpoint(run).config
     assert config["pieces"] == {"extrapolate": True, "counter_stops": True, "smoothing": True}
@@ -81,9 +132,23 @@ def test_s_medirl_through_the_cli_with_its_flags(stop_dataset_dir, tmp_path, cap
     out = capsys.readouterr().out
     assert "train_bilateral=" in out and "val_local_maxima=" in out and "val_total_variation=" in out
     run2 = tmp_path / "ablation"
-    args = _parse(["--data", str(stop_dataset_dir), "--out", str(run2), "--no-progress",
-                   "--method", "s-medirl", "--no-smoothing", "--no-extrapolate", "--epochs", "1",
-                   "--channels", "4,8"])
+    args = _parse(
+        [
+            "--data",
+            str(stop_dataset_dir),
+            "--out",
+            str(run2),
+            "--no-progress",
+            "--method",
+            "s-medirl",
+            "--no-smoothing",
+            "--no-extrapolate",
+            "--epochs",
+            "1",
+            "--channels",
+            "4,8",
+        ]
+    )
     assert args.func(args) == 0
     config = load_checkpoint(run2).config
     assert config["pieces"] == {"extrapolate": False, "counter_stops": True, "smoothing": False}

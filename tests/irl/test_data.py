@@ -95,9 +95,13 @@ def test_padding_targets_are_not_checked_for_walls(dataset_dir, samples):
 def test_meta_errors(dataset_dir):
     meta_path = dataset_dir / META_FILE
     original = json.loads(meta_path.read_text())
-    for field, value, match in [("version", 2, "not supported"), ("format", "other", "expected"),
-                                ("horizon", 5, "says 5"), ("channels", ["a"], "says 1"),
-                                ("input_hash", None, "missing")]:
+    for field, value, match in [
+        ("version", 2, "not supported"),
+        ("format", "other", "expected"),
+        ("horizon", 5, "says 5"),
+        ("channels", ["a"], "says 1"),
+        ("input_hash", None, "missing"),
+    ]:
         meta = dict(original)
         if value is None:
             meta.pop(field)
@@ -144,15 +148,18 @@ def test_optional_stop_and_goal_tensors_round_trip(stop_dataset_dir, samples):
     assert samples.stop_cell is None and "stop_cell" not in samples.tensors()  # older datasets
 
 
-@pytest.mark.parametrize("change, field, match", [
-    ({"stop_duration": None}, "stop_duration", "come together"),
-    ({"stop_step": torch.zeros(24, dtype=torch.int32)}, "stop_step", "torch.int64"),
-    ({"goal_cell": torch.zeros((23, 2), dtype=torch.int64)}, "goal_cell", "does not fit"),
-    ({"goal_cell": torch.full((24, 2), 12, dtype=torch.int64)}, "goal_cell", "inside the 10x12"),
-    ({"stop_step": torch.full((24,), -2, dtype=torch.int64)}, "stop_step", ">= 0, or -1"),
-    ({"stop_cell": torch.full((24, 2), -1, dtype=torch.int64)}, "stop_cell", "exactly where"),
-    ({"stop_duration": torch.zeros(24)}, "stop_duration", "> 0 where a stop follows"),
-])
+@pytest.mark.parametrize(
+    "change, field, match",
+    [
+        ({"stop_duration": None}, "stop_duration", "come together"),
+        ({"stop_step": torch.zeros(24, dtype=torch.int32)}, "stop_step", "torch.int64"),
+        ({"goal_cell": torch.zeros((23, 2), dtype=torch.int64)}, "goal_cell", "does not fit"),
+        ({"goal_cell": torch.full((24, 2), 12, dtype=torch.int64)}, "goal_cell", "inside the 10x12"),
+        ({"stop_step": torch.full((24,), -2, dtype=torch.int64)}, "stop_step", ">= 0, or -1"),
+        ({"stop_cell": torch.full((24, 2), -1, dtype=torch.int64)}, "stop_cell", "exactly where"),
+        ({"stop_duration": torch.zeros(24)}, "stop_duration", "> 0 where a stop follows"),
+    ],
+)
 def test_optional_tensor_errors_name_the_field(stop_dataset_dir, change, field, match):
     _rewrite(stop_dataset_dir, **change)
     _expect(stop_dataset_dir, SAMPLES_FILE, field, match)

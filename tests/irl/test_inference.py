@@ -29,8 +29,10 @@ def test_load_predict_and_plan(dataset_dir, tmp_path):
     assert reward.shape == (3, 10, 12)
     policy = soft_policy(reward, free, 4)
     start = ds.samples.paths[:3, 0, 0]
-    for path in (most_likely_path(reward, free, start, 4),
-                 sample_path(policy, start, torch.Generator().manual_seed(0))):
+    for path in (
+        most_likely_path(reward, free, start, 4),
+        sample_path(policy, start, torch.Generator().manual_seed(0)),
+    ):
         assert path.shape == (3, 5, 2) and torch.equal(path[:, 0], start)
         path_actions(path)
         assert free[torch.arange(3)[:, None], path[..., 0], path[..., 1]].all()

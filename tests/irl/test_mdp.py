@@ -66,8 +66,7 @@ def random_problem(gen: torch.Generator, b=3, h=4, w=5, wall=0.25, scale=3.0, dt
     """Random bounded rewards, random walls, start cells on free cells."""
     reward = scale * torch.tanh(torch.randn((b, h, w), generator=gen, dtype=dtype))
     free = torch.rand((b, h, w), generator=gen) > wall
-    start = torch.stack([torch.randint(0, h, (b,), generator=gen),
-                         torch.randint(0, w, (b,), generator=gen)], dim=1)
+    start = torch.stack([torch.randint(0, h, (b,), generator=gen), torch.randint(0, w, (b,), generator=gen)], dim=1)
     free[torch.arange(b), start[:, 0], start[:, 1]] = True
     return reward, free, start
 

@@ -41,8 +41,7 @@ def test_log_likelihood_is_sum_of_log_policy():
     free = torch.ones(2, 5, 5, dtype=torch.bool)
     free[:, 1, 3] = False
     soft = soft_value_iteration(reward, free, 4)
-    paths = torch.tensor([[[[2, 2], [2, 3], [3, 3], [3, 3], [3, 4]]],
-                          [[[0, 0], [0, 0], [1, 0], [1, 1], [2, 1]]]])
+    paths = torch.tensor([[[[2, 2], [2, 3], [3, 3], [3, 3], [3, 4]]], [[[0, 0], [0, 0], [1, 0], [1, 1], [2, 1]]]])
     actions = path_actions(paths)
     direct = torch.zeros(2, 1, dtype=torch.float64)
     for t in range(4):

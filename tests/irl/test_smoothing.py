@@ -26,8 +26,9 @@ def _naive_bilateral(reward, free, radius, sigma_s, sigma_c, differentiate_range
                         pairs += (dy, dx) != (0, 0)
                         d2 = (reward[k, i, j] - reward[k, y, x]) ** 2
                         kernel = d2 if differentiate_range else d2.detach()
-                        total = total + d2 * math.exp(-(dy * dy + dx * dx) / (2 * sigma_s ** 2)) \
-                            * torch.exp(-kernel / (2 * sigma_c ** 2))
+                        total = total + d2 * math.exp(-(dy * dy + dx * dx) / (2 * sigma_s**2)) * torch.exp(
+                            -kernel / (2 * sigma_c**2)
+                        )
         per_map.append(total / pairs)
     return torch.stack(per_map).mean()
 
@@ -91,10 +92,9 @@ def test_differentiated_range_kernel_would_sharpen_a_strong_spike():
 
 
 def test_local_maxima_counts_strict_maxima_in_free_space():
-    reward = torch.tensor([[[0.0, 0.0, 0.0, 0.0, 0.0],
-                            [0.0, 2.0, 0.0, 0.0, 0.0],
-                            [0.0, 0.0, 1.0, 0.0, 3.0],
-                            [0.0, 0.0, 0.0, 0.0, 0.0]]])
+    reward = torch.tensor(
+        [[[0.0, 0.0, 0.0, 0.0, 0.0], [0.0, 2.0, 0.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0, 3.0], [0.0, 0.0, 0.0, 0.0, 0.0]]]
+    )
     free = torch.ones_like(reward, dtype=torch.bool)
     # 4-neighbourhood: 2.0, the diagonal 1.0 and 3.0; 8-neighbourhood: 1.0 touches 2.0
     assert count_local_maxima(reward, free).tolist() == [3]
@@ -112,8 +112,7 @@ def test_local_maxima_counts_strict_maxima_in_free_space():
 
 
 def test_total_variation_is_the_mean_over_adjacent_free_pairs():
-    reward = torch.tensor([[[0.0, 1.0, 3.0],
-                            [0.0, 0.0, 0.0]]])
+    reward = torch.tensor([[[0.0, 1.0, 3.0], [0.0, 0.0, 0.0]]])
     free = torch.ones_like(reward, dtype=torch.bool)
     # horizontal |0-1| |1-3| |0-0| |0-0|, vertical |0-0| |1-0| |3-0| -> 7 / 7
     assert total_variation(reward, free).tolist() == [1.0]

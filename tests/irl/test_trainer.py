@@ -124,14 +124,17 @@ def test_every_epoch_is_kept_as_a_loadable_checkpoint(dataset_dir, tmp_path):
     assert len(first.config["history"]) == 1
 
 
-@pytest.mark.parametrize("changes, k, cut, terms", [
-    ({"method": "medirl"}, 2, 0, []),
-    ({"method": "medirl", "extrapolate": True}, 8, 0, []),
-    ({"method": "medirl", "counter_stops": True}, 2, 6, []),
-    ({"method": "medirl", "counter_stops": True, "stop_threshold": 1.5}, 2, 12, []),
-    ({"method": "s-medirl", "extrapolate": False, "counter_stops": False}, 2, 0, ["bilateral"]),
-    ({"method": "s-medirl", "smoothing": False, "extrapolate_n": 3}, 5, 6, []),
-])
+@pytest.mark.parametrize(
+    "changes, k, cut, terms",
+    [
+        ({"method": "medirl"}, 2, 0, []),
+        ({"method": "medirl", "extrapolate": True}, 8, 0, []),
+        ({"method": "medirl", "counter_stops": True}, 2, 6, []),
+        ({"method": "medirl", "counter_stops": True, "stop_threshold": 1.5}, 2, 12, []),
+        ({"method": "s-medirl", "extrapolate": False, "counter_stops": False}, 2, 0, ["bilateral"]),
+        ({"method": "s-medirl", "smoothing": False, "extrapolate_n": 3}, 5, 6, []),
+    ],
+)
 def test_flags_toggle_each_piece(stop_dataset_dir, tmp_path, changes, k, cut, terms):
     ds = read_dataset(stop_dataset_dir)
     trainer = Trainer(ds, replace(TINY, **changes), tmp_path / "run", progress=False)
@@ -148,22 +151,24 @@ def test_flags_toggle_each_piece(stop_dataset_dir, tmp_path, changes, k, cut, te
 def test_smoothing_lowers_the_rewards_total_variation(dataset_dir, tmp_path):
     ds = read_dataset(dataset_dir)
     plain = Trainer(ds, TINY, tmp_path / "plain", progress=False).fit()
-    smooth = Trainer(ds, replace(TINY, smoothing=True), tmp_path / "smooth",
-                     progress=False).fit()
+    smooth = Trainer(ds, replace(TINY, smoothing=True), tmp_path / "smooth", progress=False).fit()
     assert "train_bilateral" not in plain[-1] and smooth[-1]["train_bilateral"] < smooth[0]["train_bilateral"]
     assert smooth[-1]["val_total_variation"] < 0.5 * plain[-1]["val_total_variation"]
 
 
 def test_augmentations_need_their_tensors(dataset_dir, tmp_path):
     ds = read_dataset(dataset_dir)  # written without the optional tensors
-    for changes, flag in [({}, "--no-counter-stops --no-extrapolate"),
-                          ({"counter_stops": False}, "pass --no-extrapolate"),
-                          ({"extrapolate": False}, "pass --no-counter-stops")]:
+    for changes, flag in [
+        ({}, "--no-counter-stops --no-extrapolate"),
+        ({"counter_stops": False}, "pass --no-extrapolate"),
+        ({"extrapolate": False}, "pass --no-counter-stops"),
+    ]:
         with pytest.raises(InputError, match=f"s-medirl with .* needs it .*{flag}") as err:
             Trainer(ds, replace(TINY, method="s-medirl", **changes), tmp_path / "x", progress=False)
         assert err.value.field == "stop_cell" and err.value.source == str(dataset_dir / "samples.safetensors")
-    trainer = Trainer(ds, replace(TINY, method="s-medirl", counter_stops=False, extrapolate=False),
-                      tmp_path / "x", progress=False)
+    trainer = Trainer(
+        ds, replace(TINY, method="s-medirl", counter_stops=False, extrapolate=False), tmp_path / "x", progress=False
+    )
     assert [t.name for t in trainer.terms] == ["bilateral"]
     with pytest.raises(ValueError, match="extrapolate_n"):
         replace(TINY, extrapolate_n=0)

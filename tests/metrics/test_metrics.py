@@ -11,27 +11,36 @@ from smedirl.sim import SimConfig
 from smedirl.sim.log import TrajectoryLog
 
 
-def _log(robot, human, status="success", robot_time=None, human_time=None, solo=2.0, delay=0.0,
-         goals=None):
+def _log(robot, human, status="success", robot_time=None, human_time=None, solo=2.0, delay=0.0, goals=None):
     robot, human = np.asarray(robot, float), np.asarray(human, float)
     n = len(robot)
     rg, hg = goals if goals is not None else (robot[-1].tolist(), human[-1].tolist())
-    meta = {"episode": {"id": "e", "robot": {"start": robot[0].tolist(), "goal": rg},
-                        "human": {"start": human[0].tolist(), "goal": hg,
-                                  "delay": delay, "speed": 1.0}},
-            "seed": 0, "run": 0, "scene": {"name": "doorway", "source": ""}, "policy": "p",
-            "human_model": "orca", "config": SimConfig().__dict__, "radii": {"robot": 0.3, "human": 0.3},
-            "outcome": {"status": status, "steps": n - 1, "duration": (n - 1) * 0.1},
-            "robot_goal_time": robot_time, "human_goal_time": human_time, "human_solo_time": solo}
+    meta = {
+        "episode": {
+            "id": "e",
+            "robot": {"start": robot[0].tolist(), "goal": rg},
+            "human": {"start": human[0].tolist(), "goal": hg, "delay": delay, "speed": 1.0},
+        },
+        "seed": 0,
+        "run": 0,
+        "scene": {"name": "doorway", "source": ""},
+        "policy": "p",
+        "human_model": "orca",
+        "config": SimConfig().__dict__,
+        "radii": {"robot": 0.3, "human": 0.3},
+        "outcome": {"status": status, "steps": n - 1, "duration": (n - 1) * 0.1},
+        "robot_goal_time": robot_time,
+        "human_goal_time": human_time,
+        "human_solo_time": solo,
+    }
     zeros = np.zeros((n, 2))
-    return TrajectoryLog(np.arange(n) * 0.1, robot, zeros, np.zeros(n), human, zeros, np.zeros(n),
-                         robot.copy(), meta)
+    return TrajectoryLog(np.arange(n) * 0.1, robot, zeros, np.zeros(n), human, zeros, np.zeros(n), robot.copy(), meta)
 
 
 def test_straight_walk_figures():
     t = np.arange(31) * 0.1
-    robot = np.stack([t, np.zeros_like(t)], 1)          # 1 m/s along x for 3 s
-    human = np.stack([t, np.full_like(t, 2.0)], 1)      # 2 m away, parallel
+    robot = np.stack([t, np.zeros_like(t)], 1)  # 1 m/s along x for 3 s
+    human = np.stack([t, np.full_like(t, 2.0)], 1)  # 2 m away, parallel
     m = episode_metrics(_log(robot, human, robot_time=3.0, human_time=3.5, solo=3.0))
     assert m.success and not m.collision and not m.deadlock_ever
     assert m.robot_path == pytest.approx(3.0)
@@ -77,8 +86,7 @@ def test_deadlock_ever_and_at_the_end():
     # standing still at the goal is no deadlock
     assert not episode_metrics(_log(still, human, status="timeout")).deadlock_ever
     # standing still while the human has not started yet is no deadlock
-    m = episode_metrics(_log(still + [[-1, 0]], human + [[1, 0]], status="timeout", delay=20.0,
-                             goals=away))
+    m = episode_metrics(_log(still + [[-1, 0]], human + [[1, 0]], status="timeout", delay=20.0, goals=away))
     assert not m.deadlock_ever
 
 

@@ -14,12 +14,17 @@ from smedirl.errors import InputError
 from smedirl.scene import load_scene
 from smedirl.sim.rvo import AgentParams, RVOWorld
 
-SCENE_DOC = {"format": "smedirl-scene", "version": 1, "name": "doorway-ros", "resolution": 0.1,
-             "robot_radius": 0.3, "human_radius": 0.3,
-             "door": {"center": [0.0, 0.0], "width": 1.0, "wall_direction": [0.0, 1.0]},
-             "ros_map": "map.yaml"}
-MAP_DOC = {"image": "map.pgm", "origin": [-5.0, -4.0, 0.0], "negate": 0,
-           "occupied_thresh": 0.65, "free_thresh": 0.196}
+SCENE_DOC = {
+    "format": "smedirl-scene",
+    "version": 1,
+    "name": "doorway-ros",
+    "resolution": 0.1,
+    "robot_radius": 0.3,
+    "human_radius": 0.3,
+    "door": {"center": [0.0, 0.0], "width": 1.0, "wall_direction": [0.0, 1.0]},
+    "ros_map": "map.yaml",
+}
+MAP_DOC = {"image": "map.pgm", "origin": [-5.0, -4.0, 0.0], "negate": 0, "occupied_thresh": 0.65, "free_thresh": 0.196}
 
 
 @pytest.fixture(scope="module")
@@ -28,8 +33,9 @@ def doorway():
     return load_scene("doorway")
 
 
-def write_map(folder: Path, scene, resolution: float, negate: int = 0, rgb: bool = False,
-              overrides: dict | None = None) -> Path:
+def write_map(
+    folder: Path, scene, resolution: float, negate: int = 0, rgb: bool = False, overrides: dict | None = None
+) -> Path:
     """Write `scene`'s occupancy at `resolution` as a map_server map and a scene file using it."""
     occupied = dataclasses.replace(scene, resolution=resolution).occupancy  # rows grow with y
     occupied_value, free_value = (254, 0) if negate else (0, 254)
@@ -127,15 +133,18 @@ def test_unknown_pixels_block(tmp_path, doorway):
     assert scene.occupancy[-10:, :10].all()
 
 
-@pytest.mark.parametrize("change, field", [
-    ({"occupied_thresh": 1.5}, "occupied_thresh"),
-    ({"free_thresh": -0.1}, "free_thresh"),
-    ({"free_thresh": 0.7}, "free_thresh"),
-    ({"negate": 2}, "negate"),
-    ({"resolution": 0}, "resolution"),
-    ({"origin": [0.0, 0.0, 0.5]}, "origin"),
-    ({"image": "nothere.pgm"}, "image"),
-])
+@pytest.mark.parametrize(
+    "change, field",
+    [
+        ({"occupied_thresh": 1.5}, "occupied_thresh"),
+        ({"free_thresh": -0.1}, "free_thresh"),
+        ({"free_thresh": 0.7}, "free_thresh"),
+        ({"negate": 2}, "negate"),
+        ({"resolution": 0}, "resolution"),
+        ({"origin": [0.0, 0.0, 0.5]}, "origin"),
+        ({"image": "nothere.pgm"}, "image"),
+    ],
+)
 def test_bad_map_field_names_file_and_field(tmp_path, doorway, change, field):
     path = write_map(tmp_path, doorway, 0.1, overrides=change)
     with pytest.raises(InputError) as err:

@@ -89,17 +89,20 @@ obstacles:
 """
 
 
-@pytest.mark.parametrize("change, field", [
-    (("resolution: 0.1", "resolution: -1"), "resolution"),
-    (("bounds: [0, 4, 0, 4]", "bounds: [4, 0, 0, 4]"), "bounds"),
-    (("version: 1", "version: 7"), "version"),
-    (("robot_radius: 0.3", "robot_radius: fast"), "robot_radius"),
-    (("[[0, 0], [1, 0], [1, 1]]", "[[0, 0], [1, 0]]"), "obstacles[0].polygon"),
-    (("color: [0.5, 0.5, 0.5]", "color: [2, 0, 0]"), "obstacles[0].color"),
-    (("door: {center: [2, 2]", "door: {center: [9, 9]"), "door.center"),
-    (("name: box", "name: box\nwindoww: 3"), "windoww"),
-    (("wall_direction: [0, 1]", "wall_direction: [0, 0]"), "door.wall_direction"),
-])
+@pytest.mark.parametrize(
+    "change, field",
+    [
+        (("resolution: 0.1", "resolution: -1"), "resolution"),
+        (("bounds: [0, 4, 0, 4]", "bounds: [4, 0, 0, 4]"), "bounds"),
+        (("version: 1", "version: 7"), "version"),
+        (("robot_radius: 0.3", "robot_radius: fast"), "robot_radius"),
+        (("[[0, 0], [1, 0], [1, 1]]", "[[0, 0], [1, 0]]"), "obstacles[0].polygon"),
+        (("color: [0.5, 0.5, 0.5]", "color: [2, 0, 0]"), "obstacles[0].color"),
+        (("door: {center: [2, 2]", "door: {center: [9, 9]"), "door.center"),
+        (("name: box", "name: box\nwindoww: 3"), "windoww"),
+        (("wall_direction: [0, 1]", "wall_direction: [0, 0]"), "door.wall_direction"),
+    ],
+)
 def test_bad_scene_names_file_and_field(tmp_path, change, field):
     path = _write(tmp_path, GOOD.replace(*change))
     with pytest.raises(InputError) as err:

@@ -21,8 +21,10 @@ def scene():
 
 
 def _same(a, b):
-    return all(np.array_equal(getattr(a, k), getattr(b, k))
-               for k in ("robot_position", "human_position", "waypoint")) and a.meta == b.meta
+    return (
+        all(np.array_equal(getattr(a, k), getattr(b, k)) for k in ("robot_position", "human_position", "waypoint"))
+        and a.meta == b.meta
+    )
 
 
 def test_same_seed_same_log_different_seed_different_log(scene):

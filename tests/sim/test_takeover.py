@@ -18,8 +18,15 @@ def test_takeover_keeps_the_prefix_and_then_follows_the_expert(scene):
     ep = load_suite("test", scene)[0]
     plain = run_episode(scene, ep, OrcaPolicy(), seed=0, run=0)
     calls = []
-    took = run_episode(scene, ep, OrcaPolicy(), seed=0, run=0, takeover=Takeover(ExpertPolicy(), 1.0),
-                       watch=lambda obs, policy, waypoint: calls.append((obs.time, policy.name)))
+    took = run_episode(
+        scene,
+        ep,
+        OrcaPolicy(),
+        seed=0,
+        run=0,
+        takeover=Takeover(ExpertPolicy(), 1.0),
+        watch=lambda obs, policy, waypoint: calls.append((obs.time, policy.name)),
+    )
     assert took.meta["takeover"] == {"policy": "expert", "time": 1.0}
     assert "takeover" not in plain.meta
     k = 10  # the 1.0 s prefix (0.1 s steps) is the same run

@@ -105,16 +105,18 @@ def test_bad_output_leaves_nothing(tmp_path, scene, log):
     assert not any((tmp_path / "taken.gif").iterdir())
 
 
-@pytest.mark.skipif(importlib.util.find_spec("imageio_ffmpeg") is not None,
-                    reason="imageio-ffmpeg is installed: .mp4 works")
+@pytest.mark.skipif(
+    importlib.util.find_spec("imageio_ffmpeg") is not None, reason="imageio-ffmpeg is installed: .mp4 works"
+)
 def test_mp4_without_ffmpeg_suggests_gif(tmp_path, scene, log):
     with pytest.raises(SmedirlError, match=r"imageio-ffmpeg.*\.gif"):
         render_log(log, scene, tmp_path / "run.mp4")
     assert not any(tmp_path.iterdir())
 
 
-@pytest.mark.skipif(importlib.util.find_spec("imageio_ffmpeg") is None,
-                    reason="imageio-ffmpeg (optional) is not installed")
+@pytest.mark.skipif(
+    importlib.util.find_spec("imageio_ffmpeg") is None, reason="imageio-ffmpeg (optional) is not installed"
+)
 def test_mp4_with_ffmpeg(tmp_path, scene, log):
     out = render_log(log, scene, tmp_path / "run.mp4", stride=3)
     with imageio_v2.get_reader(out) as reader:
@@ -131,8 +133,9 @@ def test_auto_stride_caps_frames():
 
 def test_timelapse_grid(tmp_path, scene, log):
     other = run_episode(scene, CROSSING, OrcaPolicy(), SimConfig(timeout=3.0), seed=2)
-    out = plot_timelapse({"orca": log, "short": other}, scene, [0.0, 0.4, 1.0], tmp_path / "tl.png",
-                         view=(-4.0, 4.0, -3.0, 3.0))
+    out = plot_timelapse(
+        {"orca": log, "short": other}, scene, [0.0, 0.4, 1.0], tmp_path / "tl.png", view=(-4.0, 4.0, -3.0, 3.0)
+    )
     image = iio.imread(out)[..., :3].astype(int)
     assert image.shape[1] > 1.5 * image.shape[0]  # 3 columns, 2 rows of 4:3 panels
     near = lambda color: np.all(np.abs(image - np.round(np.array(color) * 255)) <= 3, axis=-1)  # noqa: E731
@@ -185,7 +188,7 @@ def test_timelapse_labels_and_titles_do_not_overlap(scene, log):
     for k, box in enumerate(boxes):
         assert fig.bbox.containsx(box.x0) and fig.bbox.containsx(box.x1), texts[k].get_text()
         assert fig.bbox.containsy(box.y0) and fig.bbox.containsy(box.y1), texts[k].get_text()
-        assert not any(box.overlaps(other) for other in boxes[k + 1:]), texts[k].get_text()
+        assert not any(box.overlaps(other) for other in boxes[k + 1 :]), texts[k].get_text()
         assert not any(box.overlaps(panel) for panel in panels), texts[k].get_text()
 
 
@@ -203,8 +206,7 @@ def test_cli_render_uses_scene_name_when_file_is_gone(tmp_path, log):
     meta = {**log.meta, "scene": {"name": "doorway", "source": str(tmp_path / "gone.yaml")}}
     moved = dataclasses.replace(log, meta=meta)
     save_log(moved, tmp_path / "run.npz")
-    assert main(["render", str(tmp_path / "run.npz"), "--out", str(tmp_path / "a.gif"),
-                 "--stride", "30"]) == 0
+    assert main(["render", str(tmp_path / "run.npz"), "--out", str(tmp_path / "a.gif"), "--stride", "30"]) == 0
     assert (tmp_path / "a.gif").is_file()
 
 
@@ -221,7 +223,18 @@ def test_cli_render_corrupt_log(tmp_path, capsys, log):
 
 def test_cli_render_bad_scene_option(tmp_path, capsys, log):
     save_log(log, tmp_path / "run.npz")
-    assert main(["render", str(tmp_path / "run.npz"), "--out", str(tmp_path / "a.gif"),
-                 "--scene", str(tmp_path / "missing.yaml")]) == 2
+    assert (
+        main(
+            [
+                "render",
+                str(tmp_path / "run.npz"),
+                "--out",
+                str(tmp_path / "a.gif"),
+                "--scene",
+                str(tmp_path / "missing.yaml"),
+            ]
+        )
+        == 2
+    )
     assert "missing.yaml" in capsys.readouterr().err
     assert not (tmp_path / "a.gif").exists()

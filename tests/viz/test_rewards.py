@@ -65,8 +65,7 @@ def test_top_down_panel_shows_the_scenes_colours(scene, frame):
     fig = reward_figure(frame, CHANNELS, [("model", reward)], scene)
     context, panel = fig.axes[0], fig.axes[1]
     np.testing.assert_allclose(context.images[0].get_array(), window_image(scene))
-    expected = {WALL: _colour(scene, "wall_north"), SOFA: _colour(scene, "sofa"),
-                FLOOR: np.array(scene.floor_color)}
+    expected = {WALL: _colour(scene, "wall_north"), SOFA: _colour(scene, "sofa"), FLOOR: np.array(scene.floor_color)}
     for point, colour in expected.items():
         cell = _cell(scene, point)
         np.testing.assert_allclose(context.images[0].get_array()[cell], colour, atol=1e-6)

@@ -8,5 +8,14 @@ from smedirl.agents.expert import ExpertConfig, ExpertPolicy
 from smedirl.agents.registry import LEARNED, POLICIES, make_policy
 from smedirl.agents.spec import PolicySpec
 
-__all__ = ["LEARNED", "POLICIES", "ExpertConfig", "ExpertPolicy", "OrcaBackoffPolicy", "OrcaPolicy",
-           "PolicySpec", "both_still", "make_policy"]
+__all__ = [
+    "LEARNED",
+    "POLICIES",
+    "ExpertConfig",
+    "ExpertPolicy",
+    "OrcaBackoffPolicy",
+    "OrcaPolicy",
+    "PolicySpec",
+    "both_still",
+    "make_policy",
+]

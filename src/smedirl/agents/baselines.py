@@ -4,9 +4,8 @@ from __future__ import annotations
 
 import math
 
-
-from smedirl.sim import Observation, Task
 from smedirl.scene import path_field
+from smedirl.sim import Observation, Task
 
 #: Stillness detector of the paper: both agents moved less than this (m) over STILL_STEPS.
 STILL_DISTANCE = 0.1
@@ -36,8 +35,7 @@ def both_still(obs: Observation, steps: int = STILL_STEPS, distance: float = STI
     if obs.step < steps:
         return False
     r, h = obs.robot_history, obs.human_history
-    return (math.dist(r[-1], r[-1 - steps]) < distance and
-            math.dist(h[-1], h[-1 - steps]) < distance)
+    return math.dist(r[-1], r[-1 - steps]) < distance and math.dist(h[-1], h[-1 - steps]) < distance
 
 
 class OrcaBackoffPolicy(OrcaPolicy):

@@ -19,10 +19,17 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from smedirl.sim import Observation, Task
-from smedirl.agents.spacetime import (PersonalSpace, SpaceTimeGrid, backward_values, best_move,
-                                      cost_to_go, interpolate, make_moves)
+from smedirl.agents.spacetime import (
+    PersonalSpace,
+    SpaceTimeGrid,
+    backward_values,
+    best_move,
+    cost_to_go,
+    interpolate,
+    make_moves,
+)
 from smedirl.scene import Grid, PathField, Scene, path_field
+from smedirl.sim import Observation, Task
 
 
 @dataclass(frozen=True)
@@ -42,8 +49,16 @@ class ExpertConfig:
     rings: int = 3  # speeds of the first-move candidates (fractions of max speed)
 
 
-def predict_human(field: PathField, position: np.ndarray, speed: float, start_time: float,
-                  now: float, dt: float, period: float, layers: int) -> np.ndarray:
+def predict_human(
+    field: PathField,
+    position: np.ndarray,
+    speed: float,
+    start_time: float,
+    now: float,
+    dt: float,
+    period: float,
+    layers: int,
+) -> np.ndarray:
     """The human's predicted positions [layers+1, 2] every `period` from `now`.
 
     It stands until `start_time`, then heads for its path's look-ahead waypoint at `speed`
@@ -64,8 +79,7 @@ def predict_human(field: PathField, position: np.ndarray, speed: float, start_ti
     return out
 
 
-def _walk(field: PathField, x: float, y: float, gx: float, gy: float, speed: float,
-          dt: float) -> tuple[float, float]:
+def _walk(field: PathField, x: float, y: float, gx: float, gy: float, speed: float, dt: float) -> tuple[float, float]:
     wx, wy = field.waypoint(x, y)
     d = math.hypot(wx - x, wy - y)
     if d < 1e-9:
@@ -120,8 +134,7 @@ class ExpertPolicy:
         gap = np.linalg.norm(self.centres - task.robot_goal, axis=-1)
         goal = np.unravel_index(np.argmin(np.where(free, gap, np.inf)), grid.shape)
         offsets, move_cost = make_moves(c.cell, self.reach, c.distance_weight, c.motion_weight)
-        self.st = SpaceTimeGrid(grid, free, (int(goal[0]), int(goal[1])), task.policy_period,
-                                offsets, move_cost)
+        self.st = SpaceTimeGrid(grid, free, (int(goal[0]), int(goal[1])), task.policy_period, offsets, move_cost)
         self.terminal = cost_to_go(self.st)
         self.layers = int(round(c.horizon / task.policy_period))
         self.candidates = self._candidate_offsets()
@@ -156,14 +169,22 @@ class ExpertPolicy:
         if self.human_field is None:
             task, c = self.task, self.config
             self.human_field = path_field(task.scene, info.radius, info.goal)
-            self.personal = PersonalSpace(task.robot_radius + info.radius, c.personal_weight,
-                                          c.personal_sigma, c.overlap, c.overlap_penalty)
+            self.personal = PersonalSpace(
+                task.robot_radius + info.radius, c.personal_weight, c.personal_sigma, c.overlap, c.overlap_penalty
+            )
         task = self.task
-        return predict_human(self.human_field, obs.human_position, info.speed, info.start_time,
-                             obs.time, task.dt, task.policy_period, self.layers)
+        return predict_human(
+            self.human_field,
+            obs.human_position,
+            info.speed,
+            info.start_time,
+            obs.time,
+            task.dt,
+            task.policy_period,
+            self.layers,
+        )
 
-    def _first_move(self, here: np.ndarray, next_values: np.ndarray,
-                    human: np.ndarray) -> tuple[float, float]:
+    def _first_move(self, here: np.ndarray, next_values: np.ndarray, human: np.ndarray) -> tuple[float, float]:
         """The plan moves: the best point on the rings, by move cost + personal space + V_1.
 
         V_1 is interpolated between cell centres, so the move is not tied to the grid's
@@ -173,9 +194,11 @@ class ExpertPolicy:
         c = self.config
         points = here + self.candidates
         length = np.linalg.norm(self.candidates, axis=1)
-        score = (c.distance_weight * length
-                 + self.personal.cost(points, human[None])[0]
-                 + interpolate(self.st.grid, next_values, points))
+        score = (
+            c.distance_weight * length
+            + self.personal.cost(points, human[None])[0]
+            + interpolate(self.st.grid, next_values, points)
+        )
         blocked = clearance_at(self.task.scene, points) < self.task.robot_radius
         if blocked.all():
             return float(here[0]), float(here[1])

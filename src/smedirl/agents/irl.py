@@ -21,7 +21,7 @@ import torch
 from smedirl.agents.spec import PolicySpec
 from smedirl.configs import check_settings, config_from_text, setting
 from smedirl.errors import InputError
-from smedirl.features import FeatureSet, irl_free, rasterize
+from smedirl.features import irl_free, rasterize
 from smedirl.irl.inference import RewardModel, load_reward_model, predict_reward, soft_policy
 from smedirl.irl.paths import most_likely_path, sample_path
 from smedirl.scene import path_field
@@ -32,11 +32,9 @@ from smedirl.sim import Observation, Task
 class DeployConfig:
     """How a reward model is deployed: the options of its spec (irl:RUN?horizon=20&step=3)."""
 
-    horizon: int | None = setting(None, "planning steps per replan; none: the training windows'",
-                                  within="[1, 200]")
+    horizon: int | None = setting(None, "planning steps per replan; none: the training windows'", within="[1, 200]")
     step: int = setting(3, "the waypoint is the plan's cell this many actions ahead", within="[1, 200]")
-    goal_radius: float = setting(0.4, "m; within it the robot heads straight for its goal",
-                                 within="[0, 10]")
+    goal_radius: float = setting(0.4, "m; within it the robot heads straight for its goal", within="[0, 10]")
 
     def __post_init__(self) -> None:
         check_settings(self)
@@ -55,8 +53,9 @@ class IRLPolicy:
 
     privileged = False
 
-    def __init__(self, model: RewardModel, name: str = "irl", sample: bool = False,
-                 deploy: DeployConfig = DeployConfig()):
+    def __init__(
+        self, model: RewardModel, name: str = "irl", sample: bool = False, deploy: DeployConfig = DeployConfig()
+    ):
         self.name = name
         self.model = model
         self.horizon = deploy.horizon or model.horizon  # planning horizon; the training one by default
@@ -75,8 +74,11 @@ class IRLPolicy:
         deploy = DeployConfig.from_options(spec.options, str(spec))
         model = load_reward_model(spec.target)
         if model.feature_set is None:
-            raise InputError(Path(spec.target) / "config.json", "channels", "no feature set has the channels "
-                             f"{model.config.get('channels')}: the policy cannot build its features")
+            raise InputError(
+                Path(spec.target) / "config.json",
+                "channels",
+                f"no feature set has the channels {model.config.get('channels')}: the policy cannot build its features",
+            )
         return cls(model, spec.label, sample, deploy)
 
     def reset(self, task: Task) -> None:
@@ -110,8 +112,9 @@ class IRLPolicy:
     def plan_path(self, obs: Observation, cell: np.ndarray) -> np.ndarray:
         """The T-step plan [T + 1, 2] from `cell` on the reward of this moment."""
         m = self.model
-        feats = rasterize(self.scene, obs.robot_history, obs.human_history, self.task.robot_goal,
-                          self.task.dt, m.feature_set)
+        feats = rasterize(
+            self.scene, obs.robot_history, obs.human_history, self.task.robot_goal, self.task.dt, m.feature_set
+        )
         reward = predict_reward(m.net, torch.from_numpy(feats)[None])
         self.reward = reward[0].numpy()
         start = torch.from_numpy(cell)[None]

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Callable
+from collections.abc import Callable
 
 from smedirl.agents.baselines import OrcaBackoffPolicy, OrcaPolicy
 from smedirl.agents.expert import ExpertPolicy

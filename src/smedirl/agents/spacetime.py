@@ -58,8 +58,9 @@ class SpaceTimeGrid:
         return int(np.abs(self.offsets).max())
 
 
-def make_moves(cell: float, reach: float, distance_weight: float,
-               motion_weight: float) -> tuple[np.ndarray, np.ndarray]:
+def make_moves(
+    cell: float, reach: float, distance_weight: float, motion_weight: float
+) -> tuple[np.ndarray, np.ndarray]:
     """All cell offsets no longer than `reach` metres, and their move costs (see module doc)."""
     n = int(math.floor(reach / cell + 1e-9))
     di, dj = np.meshgrid(np.arange(-n, n + 1), np.arange(-n, n + 1), indexing="ij")
@@ -88,16 +89,16 @@ def _backup(st: SpaceTimeGrid, next_total: np.ndarray, padded: np.ndarray) -> np
     """`backup` into a reusable BLOCKED-bordered buffer (only its interior is overwritten)."""
     r = st.reach
     rows, cols = st.grid.shape
-    inner = padded[r:r + rows, r:r + cols]
+    inner = padded[r : r + rows, r : r + cols]
     inner[...] = next_total
     np.copyto(inner, BLOCKED, where=~st.free)
     best = np.full((rows, cols), np.inf)
     nearest = np.empty((rows, cols))
     for cost, group in st.move_groups:
         (di, dj), rest = group[0], group[1:]
-        nearest[...] = padded[r + di:r + di + rows, r + dj:r + dj + cols]
+        nearest[...] = padded[r + di : r + di + rows, r + dj : r + dj + cols]
         for di, dj in rest:
-            np.minimum(nearest, padded[r + di:r + di + rows, r + dj:r + dj + cols], out=nearest)
+            np.minimum(nearest, padded[r + di : r + di + rows, r + dj : r + dj + cols], out=nearest)
         nearest += cost
         np.minimum(best, nearest, out=best)
     best += st.period
@@ -157,8 +158,9 @@ def interpolate(grid: Grid, values: np.ndarray, points: np.ndarray) -> np.ndarra
     j = np.minimum(u.astype(np.int64), grid.cols - 2)
     i = np.minimum(v.astype(np.int64), grid.rows - 2)
     fu, fv = u - j, v - i
-    return ((1 - fv) * ((1 - fu) * values[i, j] + fu * values[i, j + 1])
-            + fv * ((1 - fu) * values[i + 1, j] + fu * values[i + 1, j + 1]))
+    return (1 - fv) * ((1 - fu) * values[i, j] + fu * values[i, j + 1]) + fv * (
+        (1 - fu) * values[i + 1, j] + fu * values[i + 1, j + 1]
+    )
 
 
 @dataclass(frozen=True)

@@ -13,8 +13,19 @@ import sys
 from smedirl.errors import SmedirlError
 
 #: Modules under smedirl.cli that each add one or more sub-commands.
-COMMAND_MODULES = ["simulate", "episodes", "demos", "dataset", "render", "train", "bench", "reproduce", "scaling",
-                   "plot", "diagnose"]
+COMMAND_MODULES = [
+    "simulate",
+    "episodes",
+    "demos",
+    "dataset",
+    "render",
+    "train",
+    "bench",
+    "reproduce",
+    "scaling",
+    "plot",
+    "diagnose",
+]
 
 
 class Parser(argparse.ArgumentParser):

@@ -16,8 +16,7 @@ def add_world_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--episodes", default="test", help="shipped suite (train/val/test) or suite file")
     p.add_argument("--runs", type=bounded(int, "[1, 1000]"), default=5, help="runs per episode (jitter seeds)")
     p.add_argument("--seed", type=bounded(int, "[0, 4294967295]"), default=0)
-    p.add_argument("--workers", type=bounded(int, "[1, 256]"), default=None,
-                   help="worker processes (default: cores)")
+    p.add_argument("--workers", type=bounded(int, "[1, 256]"), default=None, help="worker processes (default: cores)")
     add_config_flags(p, SimConfig())
 
 

@@ -17,8 +17,7 @@ from typing import Any
 from smedirl.configs import Interval, field_types, read_value, updated, value_kind
 
 
-def add_config_flags(p: argparse.ArgumentParser, base: Any, *, skip: tuple[str, ...] = (),
-                     prefix: str = "") -> None:
+def add_config_flags(p: argparse.ArgumentParser, base: Any, *, skip: tuple[str, ...] = (), prefix: str = "") -> None:
     """Add one flag per flagged `setting` field of the config instance `base`, minus those whose
     dotted path (e.g. "train.seed") is in `skip`."""
     hints = field_types(type(base))
@@ -30,8 +29,13 @@ def add_config_flags(p: argparse.ArgumentParser, base: Any, *, skip: tuple[str, 
             add_config_flags(p, default, skip=skip, prefix=f"{prefix}{f.name}.")
             continue
         shown = ",".join(map(str, default)) if isinstance(default, tuple) else default
-        p.add_argument("--" + f.name.replace("_", "-"), dest=prefix + f.name, default=argparse.SUPPRESS,
-                       help=f"{f.metadata['help']} (default {shown})", **_parsing(f, kind))
+        p.add_argument(
+            "--" + f.name.replace("_", "-"),
+            dest=prefix + f.name,
+            default=argparse.SUPPRESS,
+            help=f"{f.metadata['help']} (default {shown})",
+            **_parsing(f, kind),
+        )
 
 
 def _parsing(f: dataclasses.Field, kind: Any) -> dict[str, Any]:

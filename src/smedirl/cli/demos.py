@@ -1,8 +1,8 @@
 """`smedirl demos`: record expert demonstrations, or import one recorded elsewhere.
 
-    smedirl demos --scene doorway --episodes train --count 15 --seed 0 --out DIR
-    smedirl demos --scene doorway --episodes random --count 60 --seed 1 --out DIR
-    smedirl demos import CSV --scene doorway --episodes train --episode train-01 --out DIR
+smedirl demos --scene doorway --episodes train --count 15 --seed 0 --out DIR
+smedirl demos --scene doorway --episodes random --count 60 --seed 1 --out DIR
+smedirl demos import CSV --scene doorway --episodes train --episode train-01 --out DIR
 """
 
 from __future__ import annotations

@@ -28,8 +28,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("diagnose", help="explain a policy's closest approaches to the human")
     add_world_args(p)
     p.add_argument("--policy", required=True, help="policy spec, e.g. irl-sample:RUN?horizon=20")
-    p.add_argument("--worst", type=bounded(int, "[1, 10000]"), default=10,
-                   help="runs to diagnose (smallest min distance)")
+    p.add_argument(
+        "--worst", type=bounded(int, "[1, 10000]"), default=10, help="runs to diagnose (smallest min distance)"
+    )
     p.add_argument("--figure", type=bounded(int, "[0, 20]"), default=3, help="of those, runs drawn in the figure")
     p.add_argument("--out", required=True, type=Path)
     p.set_defaults(func=run)
@@ -47,10 +48,17 @@ def run(args: argparse.Namespace) -> int:
         rows, drawn = [], []
         for episode, run_index, gap in worst_runs(metrics, policy_label(args.policy), args.worst):
             d = diagnose_run(scene, by_id[episode], args.policy, args.seed, run_index, config)
-            rows.append({"episode": episode, "run": run_index, "min_distance": round(gap, 3),
-                         "closest_time": d.closest, "no_return_time": d.no_return,
-                         "lead_time": None if d.no_return is None else round(d.closest - d.no_return, 1),
-                         "cause": d.cause})
+            rows.append(
+                {
+                    "episode": episode,
+                    "run": run_index,
+                    "min_distance": round(gap, 3),
+                    "closest_time": d.closest,
+                    "no_return_time": d.no_return,
+                    "lead_time": None if d.no_return is None else round(d.closest - d.no_return, 1),
+                    "cause": d.cause,
+                }
+            )
             if len(drawn) < args.figure:
                 drawn.append((f"{episode} run {run_index}", d))
         _write_tables(tmp, rows, policy_label(args.policy))

@@ -23,16 +23,21 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("episodes", help="draw random episodes into a suite file")
     p.add_argument("--scene", default="doorway")
     p.add_argument("--count", type=bounded(int, "[1, 100000]"), required=True)
-    p.add_argument("--conflicts", type=bounded(int, "[0, 100000]"), default=None, help="how many conflict (default: all)")
+    p.add_argument(
+        "--conflicts", type=bounded(int, "[0, 100000]"), default=None, help="how many conflict (default: all)"
+    )
     p.add_argument("--seed", type=bounded(int, "[0, 4294967295]"), required=True)
     p.add_argument("--prefix", default="ep", help="episode ids are PREFIX-01, PREFIX-02, ...")
-    p.add_argument("--exclude", action="append", default=[],
-                   help="suite(s) whose episodes must not be repeated")
+    p.add_argument("--exclude", action="append", default=[], help="suite(s) whose episodes must not be repeated")
     p.add_argument("--out", required=True, type=Path)
     for f in dataclasses.fields(EpisodeDistribution):
         kind = "MIN,MAX" if isinstance(f.default, tuple) else "VALUE"
-        p.add_argument(f"--{f.name.replace('_', '-')}", type=_pair if kind == "MIN,MAX" else float,
-                       metavar=kind, help=f"default {f.default}")
+        p.add_argument(
+            f"--{f.name.replace('_', '-')}",
+            type=_pair if kind == "MIN,MAX" else float,
+            metavar=kind,
+            help=f"default {f.default}",
+        )
     p.set_defaults(func=run)
 
 
@@ -48,8 +53,11 @@ def _pair(text: str) -> tuple[float, float]:
 
 def distribution(args: argparse.Namespace) -> EpisodeDistribution:
     """The episode distribution with the options given on the command line."""
-    given = {f.name: getattr(args, f.name) for f in dataclasses.fields(EpisodeDistribution)
-             if getattr(args, f.name) is not None}
+    given = {
+        f.name: getattr(args, f.name)
+        for f in dataclasses.fields(EpisodeDistribution)
+        if getattr(args, f.name) is not None
+    }
     return dataclasses.replace(EpisodeDistribution(), **given)
 
 

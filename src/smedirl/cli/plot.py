@@ -19,10 +19,16 @@ def register(sub: argparse._SubParsersAction) -> None:
     """Add the `plot` sub-command and its `reward` figure."""
     p = sub.add_parser("plot", help="figures of trained reward models")
     kinds = p.add_subparsers(dest="figure", required=True)
-    r = kinds.add_parser("reward", help="the reward map of one frame (two models: side by side)",
-                         description=__doc__.splitlines()[0])
-    r.add_argument("--checkpoint", action="append", required=True, type=Path,
-                   help="run directory (give twice to compare two models)")
+    r = kinds.add_parser(
+        "reward", help="the reward map of one frame (two models: side by side)", description=__doc__.splitlines()[0]
+    )
+    r.add_argument(
+        "--checkpoint",
+        action="append",
+        required=True,
+        type=Path,
+        help="run directory (give twice to compare two models)",
+    )
     r.add_argument("--data", required=True, type=Path, help="dataset directory")
     r.add_argument("--index", required=True, type=int, help="frame index in the dataset")
     r.add_argument("--out", required=True, type=Path, help="output PNG")

@@ -25,11 +25,15 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("render", help="animate a trajectory log into a .gif (or .mp4 with ffmpeg)")
     p.add_argument("log", type=Path, help="trajectory log (.npz) written by `smedirl simulate`")
     p.add_argument("--out", type=Path, required=True, help="output animation (.gif or .mp4)")
-    p.add_argument("--fps", type=bounded(int, "[1, 100]"), default=10, help="frames per second (default 10: real time "
-                   "at stride 1)")
-    p.add_argument("--stride", type=bounded(int, "[1, 100000]"), default=None,
-                   help=f"show every K-th step (default: 1, or enough to keep at most "
-                        f"{MAX_AUTO_FRAMES} frames)")
+    p.add_argument(
+        "--fps", type=bounded(int, "[1, 100]"), default=10, help="frames per second (default 10: real time at stride 1)"
+    )
+    p.add_argument(
+        "--stride",
+        type=bounded(int, "[1, 100000]"),
+        default=None,
+        help=f"show every K-th step (default: 1, or enough to keep at most {MAX_AUTO_FRAMES} frames)",
+    )
     p.add_argument("--scene", default=None, help="scene name or file (default: the log's own)")
     p.set_defaults(func=run)
 
@@ -46,8 +50,11 @@ def scene_for_log(log: TrajectoryLog, log_path: str | Path, override: str | None
         return load_scene(source)
     name = info.get("name")
     if not isinstance(name, str) or not name:
-        raise InputError(log_path, "meta.scene.name", f"scene file {source!r} not found and no "
-                         "scene name to fall back on; pass --scene")
+        raise InputError(
+            log_path,
+            "meta.scene.name",
+            f"scene file {source!r} not found and no scene name to fall back on; pass --scene",
+        )
     return load_scene(name)
 
 

@@ -50,8 +50,14 @@ def run(args: argparse.Namespace) -> int:
         figures = _figures(tmp, result, cfg)
         result["timings"]["figures"] = time.perf_counter() - t0
         print(f"[reproduce] figures: {result['timings']['figures']:.1f} s")
-        atomic_write_text(tmp / "study.json", json.dumps({"config": asdict(cfg), "timings": result["timings"],
-                                                          "selection": result["selection"]}, indent=2, default=str))
+        atomic_write_text(
+            tmp / "study.json",
+            json.dumps(
+                {"config": asdict(cfg), "timings": result["timings"], "selection": result["selection"]},
+                indent=2,
+                default=str,
+            ),
+        )
         report = study_report(result, cfg, [str(p.relative_to(tmp)) for p in figures], time.perf_counter() - start)
         atomic_write_text(tmp / "report.md", report)
     print(f"wrote {args.out}/report.md")
@@ -62,8 +68,17 @@ def _figures(out: Path, result: dict, cfg: StudyConfig) -> list[Path]:
     from smedirl.viz.figures import draw_evaluation_figures
 
     first = cfg.seeds[0]
-    pair = [irl_spec(result["models"][model_name(m, first)], cfg) for m in ("s-medirl", "medirl")
-            if model_name(m, first) in result["models"]]
-    return draw_evaluation_figures(out / "evaluation", result["scene"], result["episodes"],
-                                   result["policies"], result["metrics"], SimConfig().timeout,
-                                   reward_pair=pair)
+    pair = [
+        irl_spec(result["models"][model_name(m, first)], cfg)
+        for m in ("s-medirl", "medirl")
+        if model_name(m, first) in result["models"]
+    ]
+    return draw_evaluation_figures(
+        out / "evaluation",
+        result["scene"],
+        result["episodes"],
+        result["policies"],
+        result["metrics"],
+        SimConfig().timeout,
+        reward_pair=pair,
+    )

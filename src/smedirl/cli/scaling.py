@@ -29,8 +29,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     """Add the `scaling` sub-command."""
     p = sub.add_parser("scaling", help="the data-scaling study (one study per demo count)")
     p.add_argument("--out", required=True, type=Path)
-    p.add_argument("--sizes", type=bounded(int, "[1, 100000]", many=True), default=(15, 30, 60, 120),
-                   metavar="INT,...", help="demonstration counts, one study each (default 15,30,60,120)")
+    p.add_argument(
+        "--sizes",
+        type=bounded(int, "[1, 100000]", many=True),
+        default=(15, 30, 60, 120),
+        metavar="INT,...",
+        help="demonstration counts, one study each (default 15,30,60,120)",
+    )
     add_config_flags(p, SCALING_BASE, skip=(*STUDY_FLAGS_SKIP, "demos"))
     p.set_defaults(func=run)
 

@@ -18,12 +18,18 @@ from smedirl.io_utils import staged_output
 
 def register(sub: argparse._SubParsersAction) -> None:
     """Add the `simulate` and `evaluate` sub-commands."""
-    for name, helptext in (("simulate", "simulate policies on episodes; write metrics and logs"),
-                           ("evaluate", "simulate, then draw the paper's figures")):
+    for name, helptext in (
+        ("simulate", "simulate policies on episodes; write metrics and logs"),
+        ("evaluate", "simulate, then draw the paper's figures"),
+    ):
         p = sub.add_parser(name, help=helptext)
         add_world_args(p)
-        p.add_argument("--policy", action="append", required=True,
-                       help="policy spec (repeatable): orca, orca-backoff, expert, irl:RUN, ...")
+        p.add_argument(
+            "--policy",
+            action="append",
+            required=True,
+            help="policy spec (repeatable): orca, orca-backoff, expert, irl:RUN, ...",
+        )
         p.add_argument("--out", required=True, type=Path)
         p.set_defaults(func=run, figures=name == "evaluate")
 

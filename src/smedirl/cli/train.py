@@ -31,15 +31,19 @@ CURVES_FILE = "curves.png"
 
 def register(sub: argparse._SubParsersAction) -> None:
     """Add the `train` sub-command: --data, --out, --resume and one flag per TrainConfig setting."""
-    p = sub.add_parser("train", help="learn a reward net with (S-)MEDIRL",
-                       description=__doc__.splitlines()[0])
+    p = sub.add_parser("train", help="learn a reward net with (S-)MEDIRL", description=__doc__.splitlines()[0])
     p.add_argument("--data", required=True, type=Path, help="dataset directory")
     p.add_argument("--out", required=True, type=Path, help="run directory (created)")
     add_config_flags(p, TrainConfig())
     p.add_argument("--resume", action="store_true", help="continue the checkpoint in --out")
     p.add_argument("--no-progress", action="store_true", help="hide the progress bar")
-    p.add_argument("--threads", type=bounded(int, "[1, 256]"), default=1, metavar="N",
-                   help="torch threads (default 1: two threads on shared cores can be 10x slower)")
+    p.add_argument(
+        "--threads",
+        type=bounded(int, "[1, 256]"),
+        default=1,
+        metavar="N",
+        help="torch threads (default 1: two threads on shared cores can be 10x slower)",
+    )
     p.set_defaults(func=run)
 
 
@@ -65,7 +69,8 @@ def run(args: argparse.Namespace) -> int:
     if history and not (args.out / CURVES_FILE).exists():
         plot_curves(history, args.out / CURVES_FILE)  # a resumed run that was already done
     last = history[-1] if history else {}
-    print(f"trained {trainer.epoch} epochs into {args.out}: "
-          + ", ".join(f"{k}={v:.4g}" for k, v in last.items()
-                      if isinstance(v, float) and k != "seconds"))
+    print(
+        f"trained {trainer.epoch} epochs into {args.out}: "
+        + ", ".join(f"{k}={v:.4g}" for k, v in last.items() if isinstance(v, float) and k != "seconds")
+    )
     return 0

@@ -41,8 +41,9 @@ def read_tensors(path: Path, sha256: str | None = None) -> dict[str, torch.Tenso
     """Load a safetensors file; checks its sha256 when given. Errors name the file."""
     data = read_bytes(path)
     if sha256 is not None and hashlib.sha256(data).hexdigest() != sha256:
-        raise InputError(path, None, "content does not match the sha256 recorded beside it "
-                         "(corrupt, truncated, or replaced)")
+        raise InputError(
+            path, None, "content does not match the sha256 recorded beside it (corrupt, truncated, or replaced)"
+        )
     try:
         return load_tensors(data)
     except (SafetensorError, ValueError, RuntimeError) as err:
@@ -78,5 +79,4 @@ def require_format(obj: dict, path: Path, name: str, version: int) -> None:
     if require(obj, path, "format", str) != name:
         raise InputError(path, "format", f"is {obj['format']!r}, expected {name!r}")
     if require(obj, path, "version", int) != version:
-        raise InputError(path, "version", f"{obj['version']} is not supported (this smedirl "
-                         f"reads version {version})")
+        raise InputError(path, "version", f"{obj['version']} is not supported (this smedirl reads version {version})")

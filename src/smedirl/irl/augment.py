@@ -37,8 +37,9 @@ from smedirl.irl.mdp import MOVES
 STOP_RADIUS = 0.05
 
 
-def detect_stops(positions: np.ndarray, dt: float, min_duration: float,
-                 radius: float = STOP_RADIUS) -> list[tuple[int, int]]:
+def detect_stops(
+    positions: np.ndarray, dt: float, min_duration: float, radius: float = STOP_RADIUS
+) -> list[tuple[int, int]]:
     """Stops of a trajectory: [(start_step, end_step)], inclusive, in time order.
 
     A stop is a maximal run of ticks start..end whose positions all lie within `radius`
@@ -131,8 +132,7 @@ def geodesic_distance(free: torch.Tensor, goal: torch.Tensor) -> torch.Tensor:
     for i, mask in enumerate(masks):
         rows = np.flatnonzero(mask_id == i)
         sources, which = np.unique(flat_goal[rows], return_inverse=True)
-        dist = shortest_path(_grid_graph(mask.reshape(h, w)), directed=False, unweighted=True,
-                             indices=sources)
+        dist = shortest_path(_grid_graph(mask.reshape(h, w)), directed=False, unweighted=True, indices=sources)
         out[rows] = np.where(np.isfinite(dist), dist, -1).astype(np.int64)[which.reshape(-1)]
     return torch.from_numpy(out).view(m, h, w)
 
@@ -147,8 +147,7 @@ def _nearest_free(free: torch.Tensor, cells: torch.Tensor) -> torch.Tensor:
     return torch.stack((flat // w, flat % w), dim=1)
 
 
-def _descend(dist: torch.Tensor, start: torch.Tensor, horizon: int,
-             generator: torch.Generator) -> torch.Tensor:
+def _descend(dist: torch.Tensor, start: torch.Tensor, horizon: int, generator: torch.Generator) -> torch.Tensor:
     """Paths [M, n, T + 1, 2] from start [M, n, 2] down the distance fields [M, H, W]: each
     step moves to a 4-neighbour one step closer (ties broken at random), staying at the goal."""
     m, h, w = dist.shape
@@ -179,12 +178,20 @@ def near_human(human_path: torch.Tensor, grid: tuple[int, int], clearance: float
     out = torch.zeros((human_path.shape[0], h, w), dtype=torch.bool)
     for k in range(human_path.shape[1]):  # one [M, H, W] test per tick keeps memory small
         r, c = human_path[:, k, 0].view(-1, 1, 1), human_path[:, k, 1].view(-1, 1, 1)
-        out |= (rows - r) ** 2 + (cols - c) ** 2 < clearance ** 2
+        out |= (rows - r) ** 2 + (cols - c) ** 2 < clearance**2
     return out
 
 
-def extrapolate(free: torch.Tensor, start: torch.Tensor, goal: torch.Tensor, *, generator: torch.Generator,
-                n: int, radius_cells: float, horizon: int) -> tuple[torch.Tensor, torch.Tensor]:
+def extrapolate(
+    free: torch.Tensor,
+    start: torch.Tensor,
+    goal: torch.Tensor,
+    *,
+    generator: torch.Generator,
+    n: int,
+    radius_cells: float,
+    horizon: int,
+) -> tuple[torch.Tensor, torch.Tensor]:
     """Extrapolated demonstrations of M frames: (paths [M, n, T + 1, 2], valid [M, n] bool).
 
     Per frame, n distinct random free cells within `radius_cells` (Euclidean, cells; 5 = the
@@ -203,7 +210,7 @@ def extrapolate(free: torch.Tensor, start: torch.Tensor, goal: torch.Tensor, *, 
     dist = geodesic_distance(free, _nearest_free(free, goal))
     rows = torch.arange(h).view(1, h, 1) - start[:, 0].view(m, 1, 1)
     cols = torch.arange(w).view(1, 1, w) - start[:, 1].view(m, 1, 1)
-    near = rows ** 2 + cols ** 2 <= radius_cells ** 2
+    near = rows**2 + cols**2 <= radius_cells**2
     candidate = near & free & (dist >= 0) & ((rows != 0) | (cols != 0))
     keys = torch.rand((m, h * w), generator=generator).masked_fill(~candidate.view(m, -1), -1)
     top, pick = keys.topk(n, dim=1)
@@ -211,9 +218,16 @@ def extrapolate(free: torch.Tensor, start: torch.Tensor, goal: torch.Tensor, *, 
     return _descend(dist, cells, horizon, generator), top >= 0
 
 
-def augment_samples(samples: Samples, *, counter_stops: bool, extrapolate_n: int, radius_cells: float,
-                    stop_threshold: float, generator: torch.Generator,
-                    human_clearance: float = 0.0) -> Samples:
+def augment_samples(
+    samples: Samples,
+    *,
+    counter_stops: bool,
+    extrapolate_n: int,
+    radius_cells: float,
+    stop_threshold: float,
+    generator: torch.Generator,
+    human_clearance: float = 0.0,
+) -> Samples:
     """S-MEDIRL's training targets for `samples`: a copy with new paths and path_weight.
 
     A stop counts when it lasts at least `stop_threshold` seconds (samples.stop_duration).
@@ -236,8 +250,15 @@ def augment_samples(samples: Samples, *, counter_stops: bool, extrapolate_n: int
         free = samples.free
         if human_clearance > 0:
             free = free & ~near_human(samples.human_path, samples.grid, human_clearance)
-        extra, valid = extrapolate(free, samples.paths[:, 0, 0], goal, generator=generator,
-                                   n=extrapolate_n, radius_cells=radius_cells, horizon=samples.horizon)
+        extra, valid = extrapolate(
+            free,
+            samples.paths[:, 0, 0],
+            goal,
+            generator=generator,
+            n=extrapolate_n,
+            radius_cells=radius_cells,
+            horizon=samples.horizon,
+        )
         paths = torch.cat((paths, extra), dim=1)
         weight = torch.cat((weight, valid.to(weight.dtype)), dim=1)
     return replace(samples, paths=paths, path_weight=weight)

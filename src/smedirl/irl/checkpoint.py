@@ -17,8 +17,7 @@ from pathlib import Path
 import torch
 
 from smedirl.errors import InputError
-from smedirl.irl._io import (read_json, read_tensors, require, require_format, save_json_atomic,
-                             save_tensors_atomic)
+from smedirl.irl._io import read_json, read_tensors, require, require_format, save_json_atomic, save_tensors_atomic
 from smedirl.irl.net import RewardNet, RewardNetConfig
 
 FORMAT = "smedirl-irl-checkpoint"
@@ -66,10 +65,16 @@ def save_checkpoint(
     if generator is not None:
         tensors["rng.train"] = generator.get_state()
     sha = save_tensors_atomic(run_dir / MODEL_FILE, tensors)
-    save_json_atomic(run_dir / CONFIG_FILE, {
-        "format": FORMAT, "version": VERSION, **config,
-        "net": net.config.to_dict(), "model_sha256": sha,
-    })
+    save_json_atomic(
+        run_dir / CONFIG_FILE,
+        {
+            "format": FORMAT,
+            "version": VERSION,
+            **config,
+            "net": net.config.to_dict(),
+            "model_sha256": sha,
+        },
+    )
 
 
 def _read_config(path: Path) -> tuple[dict, RewardNetConfig]:
@@ -91,10 +96,13 @@ def _load_weights(net: RewardNet, tensors: dict[str, torch.Tensor], path: Path) 
         if got is None:
             raise InputError(path, f"model.{name}", "missing tensor")
         if got.shape != ref.shape or got.dtype != ref.dtype:
-            raise InputError(path, f"model.{name}", f"is {got.dtype} {list(got.shape)} but the "
-                             f"net in {CONFIG_FILE} expects {ref.dtype} {list(ref.shape)}")
+            raise InputError(
+                path,
+                f"model.{name}",
+                f"is {got.dtype} {list(got.shape)} but the net in {CONFIG_FILE} expects {ref.dtype} {list(ref.shape)}",
+            )
     for key in tensors:
-        if key.startswith("model.") and key[len("model."):] not in expected:
+        if key.startswith("model.") and key[len("model.") :] not in expected:
             raise InputError(path, key, "unexpected tensor for the net in " + CONFIG_FILE)
     net.load_state_dict({name: tensors[f"model.{name}"] for name in expected})
 
@@ -121,9 +129,13 @@ def load_checkpoint(run_dir: str | Path, device: str | torch.device = "cpu") -> 
     rng = tensors.get("rng.train")
     if rng is not None and rng.dtype != torch.uint8:
         raise InputError(model_path, "rng.train", f"must be uint8, got {rng.dtype}")
-    return Checkpoint(net=net.to(device).eval(), config=config,
-                      optimizer_state=_optimizer_state(tensors, model_path),
-                      generator_state=rng, path=run_dir)
+    return Checkpoint(
+        net=net.to(device).eval(),
+        config=config,
+        optimizer_state=_optimizer_state(tensors, model_path),
+        generator_state=rng,
+        path=run_dir,
+    )
 
 
 def restore_optimizer(optimizer: torch.optim.Optimizer, checkpoint: Checkpoint) -> None:
@@ -135,8 +147,10 @@ def restore_optimizer(optimizer: torch.optim.Optimizer, checkpoint: Checkpoint) 
             raise InputError(path, f"optim.{index}", f"no such parameter (net has {len(params)})")
         for key, value in sorted(state.items()):
             if value.dim() > 0 and value.shape != params[index].shape:
-                raise InputError(path, f"optim.{index}.{key}", f"shape {list(value.shape)} does "
-                                 f"not match parameter shape {list(params[index].shape)}")
+                raise InputError(
+                    path,
+                    f"optim.{index}.{key}",
+                    f"shape {list(value.shape)} does not match parameter shape {list(params[index].shape)}",
+                )
     current = optimizer.state_dict()
-    optimizer.load_state_dict({"state": checkpoint.optimizer_state,
-                               "param_groups": current["param_groups"]})
+    optimizer.load_state_dict({"state": checkpoint.optimizer_state, "param_groups": current["param_groups"]})

@@ -43,8 +43,7 @@ from pathlib import Path
 import torch
 
 from smedirl.errors import InputError
-from smedirl.irl._io import (read_json, read_tensors, require, require_format, save_json_atomic,
-                             save_tensors_atomic)
+from smedirl.irl._io import read_json, read_tensors, require, require_format, save_json_atomic, save_tensors_atomic
 
 FORMAT = "smedirl-irl-dataset"
 VERSION = 1
@@ -143,27 +142,38 @@ def _fail(source, name: str, message: str):
 def _check_layout(t: dict[str, torch.Tensor], source) -> None:
     for name in t:
         if name not in _TENSORS and name not in OPTIONAL:
-            _fail(source, name, f"unknown tensor (expected {sorted(_TENSORS)}, optionally "
-                  f"{sorted(OPTIONAL)})")
+            _fail(source, name, f"unknown tensor (expected {sorted(_TENSORS)}, optionally {sorted(OPTIONAL)})")
     given = {**_TENSORS, **{k: v for k, v in OPTIONAL.items() if k in t}}
     for name, (dtype, rank) in given.items():
         if name not in t:
             _fail(source, name, "missing tensor")
         if t[name].dtype != dtype or t[name].dim() != rank:
-            _fail(source, name, f"must be {dtype} with {rank} dims, got {t[name].dtype} "
-                  f"{list(t[name].shape)}")
+            _fail(source, name, f"must be {dtype} with {rank} dims, got {t[name].dtype} {list(t[name].shape)}")
     n, _, h, w = t["features"].shape
     _, k, steps, two = t["paths"].shape
     if n == 0 or k == 0:
         _fail(source, "features" if n == 0 else "paths", "holds no samples")
-    expect = {"paths": (n, k, steps, 2), "path_weight": (n, k), "free": (n, h, w),
-              "demo": (n,), "frame": (n,), "stop_cell": (n, 2), "stop_step": (n,),
-              "stop_duration": (n,), "goal_cell": (n, 2), "human_path": (n, steps, 2)}
+    expect = {
+        "paths": (n, k, steps, 2),
+        "path_weight": (n, k),
+        "free": (n, h, w),
+        "demo": (n,),
+        "frame": (n,),
+        "stop_cell": (n, 2),
+        "stop_step": (n,),
+        "stop_duration": (n,),
+        "goal_cell": (n, 2),
+        "human_path": (n, steps, 2),
+    }
     expect = {name: shape for name, shape in expect.items() if name in t}
     for name, shape in expect.items():
         if tuple(t[name].shape) != shape or two != 2 or steps < 2:
-            _fail(source, name, f"shape {list(t[name].shape)} does not fit features "
-                  f"{list(t['features'].shape)} and paths [N, K, T + 1 >= 2, 2]")
+            _fail(
+                source,
+                name,
+                f"shape {list(t[name].shape)} does not fit features "
+                f"{list(t['features'].shape)} and paths [N, K, T + 1 >= 2, 2]",
+            )
 
 
 def _inside(cells: torch.Tensor, h: int, w: int) -> torch.Tensor:
@@ -189,8 +199,9 @@ def _check_optional(t: dict[str, torch.Tensor], source) -> None:
     if (step < -1).any():
         _fail(source, "stop_step", "must be >= 0, or -1 where no stop follows")
     if not torch.where(none, (cell == -1).all(dim=-1), _inside(cell, h, w)).all():
-        _fail(source, "stop_cell", f"cells must lie inside the {h}x{w} grid, or be (-1, -1) "
-              "exactly where stop_step is -1")
+        _fail(
+            source, "stop_cell", f"cells must lie inside the {h}x{w} grid, or be (-1, -1) exactly where stop_step is -1"
+        )
     if not torch.isfinite(duration).all() or (duration[none] != 0).any() or (duration[~none] <= 0).any():
         _fail(source, "stop_duration", "must be > 0 where a stop follows and 0 where stop_step is -1")
 
@@ -216,8 +227,11 @@ def check_samples(t: dict[str, torch.Tensor], source: Path | None) -> None:
     jumps = (paths[:, :, 1:] - paths[:, :, :-1]).abs().sum(dim=-1) > 1  # [N, K, T]
     if (jumps & used.unsqueeze(-1)).any():
         i, j, s = (jumps & used.unsqueeze(-1)).nonzero()[0].tolist()
-        _fail(source, "paths", f"sample {i} target {j} jumps between steps {s} and {s + 1}: "
-              "steps must stay or move to a 4-adjacent cell")
+        _fail(
+            source,
+            "paths",
+            f"sample {i} target {j} jumps between steps {s} and {s + 1}: steps must stay or move to a 4-adjacent cell",
+        )
     frame_index = torch.arange(n).view(n, 1, 1).expand_as(rows)
     on_free = t["free"][frame_index, rows, cols]  # [N, K, T + 1]
     if (~on_free & used.unsqueeze(-1)).any():
@@ -240,18 +254,24 @@ def write_dataset(directory: str | Path, samples: Samples, meta: DatasetMeta) ->
     except (TypeError, ValueError) as err:
         raise ValueError(f"meta.provenance must be JSON-serialisable: {err}") from None
     sha = save_tensors_atomic(directory / SAMPLES_FILE, samples.tensors())
-    save_json_atomic(directory / META_FILE, {
-        "format": FORMAT,
-        "version": VERSION,
-        "channels": list(meta.channels),
-        "horizon": meta.horizon,
-        "grid": list(samples.grid),
-        "counts": {"samples": len(samples), "targets": samples.paths.shape[1],
-                   "demos": int(samples.demo.unique().numel())},
-        "input_hash": meta.input_hash,
-        "provenance": meta.provenance,
-        "samples_sha256": sha,
-    })
+    save_json_atomic(
+        directory / META_FILE,
+        {
+            "format": FORMAT,
+            "version": VERSION,
+            "channels": list(meta.channels),
+            "horizon": meta.horizon,
+            "grid": list(samples.grid),
+            "counts": {
+                "samples": len(samples),
+                "targets": samples.paths.shape[1],
+                "demos": int(samples.demo.unique().numel()),
+            },
+            "input_hash": meta.input_hash,
+            "provenance": meta.provenance,
+            "samples_sha256": sha,
+        },
+    )
     return directory
 
 
@@ -269,9 +289,12 @@ def _read_meta(path: Path) -> tuple[DatasetMeta, dict]:
     for name in ("samples", "targets", "demos"):
         if not isinstance(counts.get(name), int) or isinstance(counts.get(name), bool):
             raise InputError(path, f"counts.{name}", "missing or not an integer")
-    meta = DatasetMeta(channels=tuple(channels), horizon=horizon,
-                       input_hash=require(obj, path, "input_hash", str),
-                       provenance=require(obj, path, "provenance", dict))
+    meta = DatasetMeta(
+        channels=tuple(channels),
+        horizon=horizon,
+        input_hash=require(obj, path, "input_hash", str),
+        provenance=require(obj, path, "provenance", dict),
+    )
     require(obj, path, "samples_sha256", str)
     return meta, obj
 
@@ -285,10 +308,20 @@ def read_dataset(directory: str | Path) -> Dataset:
     check_samples(tensors, samples_path)
     n, c, h, w = tensors["features"].shape
     k, steps = tensors["paths"].shape[1:3]
-    found = {"channels": c, "horizon": steps - 1, "grid": [h, w], "counts.samples": n,
-             "counts.targets": k, "counts.demos": int(tensors["demo"].unique().numel())}
-    stated = {"channels": len(meta.channels), "horizon": meta.horizon, "grid": obj["grid"],
-              **{f"counts.{key}": value for key, value in obj["counts"].items()}}
+    found = {
+        "channels": c,
+        "horizon": steps - 1,
+        "grid": [h, w],
+        "counts.samples": n,
+        "counts.targets": k,
+        "counts.demos": int(tensors["demo"].unique().numel()),
+    }
+    stated = {
+        "channels": len(meta.channels),
+        "horizon": meta.horizon,
+        "grid": obj["grid"],
+        **{f"counts.{key}": value for key, value in obj["counts"].items()},
+    }
     for key, value in found.items():
         if stated[key] != value:
             raise InputError(meta_path, key, f"says {stated[key]} but {SAMPLES_FILE} holds {value}")

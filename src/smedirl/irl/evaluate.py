@@ -24,8 +24,9 @@ from smedirl.irl.smoothing import count_local_maxima, total_variation
 
 
 @torch.no_grad()
-def evaluate(net: RewardNet, samples: Samples, batch_size: int = 64,
-             device: str | torch.device = "cpu") -> dict[str, float]:
+def evaluate(
+    net: RewardNet, samples: Samples, batch_size: int = 64, device: str | torch.device = "cpu"
+) -> dict[str, float]:
     """Held-out metrics of `net` (put in eval mode, restored after) on `samples`.
 
     Returns nll (nats per step), accuracy, stay_accuracy (NaN without stay frames),

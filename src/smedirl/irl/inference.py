@@ -1,9 +1,9 @@
 """Using a trained reward net online: load it, predict reward maps, plan on them.
 
-    model = load_reward_model(run_dir)                  # net in eval mode, BatchNorm folded
-    reward = predict_reward(model.net, features)        # [B, H, W]
-    policy = soft_policy(reward, free, horizon=10)      # per-step soft policy
-    path = most_likely_path(reward, free, start, 10)    # or sample_path(policy, start, gen)
+model = load_reward_model(run_dir)                  # net in eval mode, BatchNorm folded
+reward = predict_reward(model.net, features)        # [B, H, W]
+policy = soft_policy(reward, free, horizon=10)      # per-step soft policy
+path = most_likely_path(reward, free, start, 10)    # or sample_path(policy, start, gen)
 """
 
 from __future__ import annotations
@@ -33,8 +33,7 @@ class RewardModel:
 _CACHE: dict[tuple, RewardModel] = {}  # (run, weights file stamp, device) -> fused model
 
 
-def load_reward_model(run_dir: str | Path, device: str | torch.device = "cpu", *,
-                      fuse: bool = True) -> RewardModel:
+def load_reward_model(run_dir: str | Path, device: str | torch.device = "cpu", *, fuse: bool = True) -> RewardModel:
     """The reward model of the training run `run_dir`, its net in eval mode on `device`.
 
     With `fuse` (default) BatchNorm is folded into the convs (same output, faster on CPU) and

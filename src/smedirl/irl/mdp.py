@@ -2,8 +2,9 @@
 
 States are the cells of an H x W grid, actions are stay, up (row - 1), down (row + 1), left
 (col - 1) and right (col + 1), and transitions are deterministic. The names follow array
-printing (row 0 on top); in smedirl's window grids rows grow with world y, so "up" is -y. A move into a non-free cell or off the grid is
-masked out (never turned into a stay); stay is always allowed. Each function below cites the
+printing (row 0 on top); in smedirl's window grids rows grow with world y, so "up" is -y.
+A move into a non-free cell or off the grid is masked out (never turned into a stay); stay
+is always allowed. Each function below cites the
 equation it implements, numbered as follows (finite horizon T, undiscounted, reward r(s)):
 
     (1)  V_T(s)      = r(s)
@@ -75,11 +76,9 @@ class SoftPolicy:
 
 def _check_maps(reward: torch.Tensor, free: torch.Tensor) -> None:
     if reward.dim() != 3 or not reward.is_floating_point():
-        raise ValueError(f"reward must be a float [B, H, W] tensor, got {reward.dtype} "
-                         f"{list(reward.shape)}")
+        raise ValueError(f"reward must be a float [B, H, W] tensor, got {reward.dtype} {list(reward.shape)}")
     if free.shape != reward.shape or free.dtype != torch.bool:
-        raise ValueError(f"free must be a bool {list(reward.shape)} tensor, got {free.dtype} "
-                         f"{list(free.shape)}")
+        raise ValueError(f"free must be a bool {list(reward.shape)} tensor, got {free.dtype} {list(free.shape)}")
 
 
 def _neighbours(padded: torch.Tensor) -> tuple[torch.Tensor, ...]:
@@ -165,9 +164,7 @@ def _soft_vi_autograd(reward: torch.Tensor, free: torch.Tensor, horizon: int) ->
     return SoftPolicy(policy=policy, value=torch.stack(values[::-1], dim=1))
 
 
-def _soft_vi_inplace(
-    reward: torch.Tensor, free: torch.Tensor, policy: torch.Tensor, value: torch.Tensor
-) -> None:
+def _soft_vi_inplace(reward: torch.Tensor, free: torch.Tensor, policy: torch.Tensor, value: torch.Tensor) -> None:
     """Eq. (1)-(4) for one chunk of the batch, written into `policy` and `value` in place.
 
     The same arithmetic as `_soft_vi_autograd`, but on small preallocated buffers (a chunk's
@@ -262,8 +259,10 @@ def maxent_loss(
     if expected.dim() == 3:
         expected, demo = expected.unsqueeze(1), demo.unsqueeze(1)
     if expected.shape != demo.shape or expected.dim() != 4 or expected.shape[0] != reward.shape[0]:
-        raise ValueError(f"expected {list(expected.shape)} and demo {list(demo.shape)} must be "
-                         f"[B, K, H, W] matching reward {list(reward.shape)}")
+        raise ValueError(
+            f"expected {list(expected.shape)} and demo {list(demo.shape)} must be "
+            f"[B, K, H, W] matching reward {list(reward.shape)}"
+        )
     b, k = expected.shape[:2]
     weight = reward.new_ones((b, k)) if weight is None else weight.to(reward.dtype)
     if weight.shape != (b, k):

@@ -24,10 +24,10 @@ from smedirl.configs import check_settings, setting
 class RewardNetConfig:
     """Architecture of the reward U-Net; stored in every checkpoint's config.json."""
 
-    in_channels: int = setting(8, "feature channels C (read from the dataset)", within="[1, 256]",
-                               flag=False)
-    channels: tuple[int, ...] = setting((16, 32, 48, 64, 96), "U-Net width per level; depth = len - 1",
-                                        within="[1, 1024]")
+    in_channels: int = setting(8, "feature channels C (read from the dataset)", within="[1, 256]", flag=False)
+    channels: tuple[int, ...] = setting(
+        (16, 32, 48, 64, 96), "U-Net width per level; depth = len - 1", within="[1, 1024]"
+    )
     convs_per_block: int = setting(1, "3x3 conv + BatchNorm + ReLU layers per block", within="[1, 8]")
     reward_scale: float = setting(3.0, "reward = reward_scale * tanh(head)", within="(0, 100]")
 
@@ -99,8 +99,7 @@ class RewardNet(nn.Module):
     def forward(self, features: torch.Tensor) -> torch.Tensor:
         """Reward maps [B, H, W] in (-reward_scale, reward_scale) for features [B, C, H, W]."""
         if features.dim() != 4 or features.shape[1] != self.config.in_channels:
-            raise ValueError(f"features must be [B, {self.config.in_channels}, H, W], "
-                             f"got {list(features.shape)}")
+            raise ValueError(f"features must be [B, {self.config.in_channels}, H, W], got {list(features.shape)}")
         x = self.stem(features.contiguous(memory_format=torch.channels_last))
         skips = []
         for down in self.down:

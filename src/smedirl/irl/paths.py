@@ -70,9 +70,7 @@ def step_policy(policy: SoftPolicy | torch.Tensor, t: int, cells: torch.Tensor) 
 
 
 @torch.no_grad()
-def most_likely_path(
-    reward: torch.Tensor, free: torch.Tensor, start: torch.Tensor, horizon: int
-) -> torch.Tensor:
+def most_likely_path(reward: torch.Tensor, free: torch.Tensor, start: torch.Tensor, horizon: int) -> torch.Tensor:
     """The single most probable T-step path from each start cell, [B, T + 1, 2].
 
     By eq. (7) the most probable path maximises sum_t r(s_t), so hard (max) backups on the
@@ -122,4 +120,3 @@ def first_action_correct(policy: SoftPolicy | torch.Tensor, paths: torch.Tensor)
     chosen = probs.gather(2, actions.unsqueeze(-1))[..., 0]
     others = probs.scatter(2, actions.unsqueeze(-1), -1.0).amax(dim=2)
     return chosen > others
-

@@ -35,8 +35,7 @@ def _pair_views(x: torch.Tensor, dy: int, dx: int) -> tuple[torch.Tensor, torch.
 
 def _half_window(radius: int) -> list[tuple[int, int]]:
     """One offset of every {q - p, p - q} pair in the window: each unordered pair once."""
-    return [(dy, dx) for dy in range(radius + 1) for dx in range(-radius, radius + 1)
-            if dy > 0 or dx > 0]
+    return [(dy, dx) for dy in range(radius + 1) for dx in range(-radius, radius + 1) if dy > 0 or dx > 0]
 
 
 def bilateral_loss(
@@ -74,8 +73,8 @@ def bilateral_loss(
         both = f_p & f_q
         sq = (r_p - r_q).pow(2)
         range_sq = sq if differentiate_range else sq.detach()
-        w_s = math.exp(-(dy * dy + dx * dx) / (2 * sigma_s ** 2))
-        term = sq * torch.exp(-range_sq / (2 * sigma_c ** 2)) * both
+        w_s = math.exp(-(dy * dy + dx * dx) / (2 * sigma_s**2))
+        term = sq * torch.exp(-range_sq / (2 * sigma_c**2)) * both
         total = total + w_s * term.sum(dim=(-2, -1))
         pairs = pairs + both.sum(dim=(-2, -1))
     return (total / pairs.clamp(min=1)).mean()  # each unordered pair once in both sums

@@ -23,9 +23,9 @@ import hashlib
 import io
 import math
 import time
+from collections.abc import Callable
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
-from typing import Callable
 
 import torch
 from tqdm import tqdm
@@ -67,40 +67,37 @@ METHODS: dict[str, Pieces] = {
 class TrainConfig:
     """Everything that decides a training run; stored in the checkpoint's config.json."""
 
-    method: str = setting("medirl", "MEDIRL or S-MEDIRL (turns on the three additions)",
-                          choices=tuple(METHODS))
+    method: str = setting("medirl", "MEDIRL or S-MEDIRL (turns on the three additions)", choices=tuple(METHODS))
     epochs: int = setting(16, "total epochs (a resumed run continues up to this)", within="[1, 10000]")
     batch_size: int = setting(8, "frames per step", within="[1, 4096]")
     lr: float = setting(5e-4, "Adam learning rate", within="(0, 1]")
     weight_decay: float = setting(1e-4, "Adam's L2 term: the prior log P(theta)", within="[0, 1]")
-    seed: int = setting(0, "seeds the net's initial weights, the shuffling and the split",
-                        within="[0, 4294967295]")
+    seed: int = setting(0, "seeds the net's initial weights, the shuffling and the split", within="[0, 4294967295]")
     device: str = setting("cpu", "torch device for the net and the math (cpu, cuda, cuda:N)")
-    val_fraction: float = setting(0.2, "share of demonstrations held out (at least one if >= 2 demos; 0: none)",
-                                  within="[0, 1)")
-    val_demos: tuple[int, ...] | None = setting(None, "explicit held-out demo ids (overrides "
-                                                "--val-fraction)", within="[0, 1000000]")
+    val_fraction: float = setting(
+        0.2, "share of demonstrations held out (at least one if >= 2 demos; 0: none)", within="[0, 1)"
+    )
+    val_demos: tuple[int, ...] | None = setting(
+        None, "explicit held-out demo ids (overrides --val-fraction)", within="[0, 1000000]"
+    )
     net: RewardNetConfig = setting(help="the reward net", default_factory=RewardNetConfig)
-    extrapolate: bool | None = setting(None, "extrapolated demonstrations as extra targets; none: as "
-                                       "the method says")
-    counter_stops: bool | None = setting(None, "cut targets at the robot's next stop; none: as the "
-                                         "method says")
-    smoothing: bool | None = setting(None, "the bilateral loss on the reward map; none: as the method "
-                                     "says")
+    extrapolate: bool | None = setting(None, "extrapolated demonstrations as extra targets; none: as the method says")
+    counter_stops: bool | None = setting(None, "cut targets at the robot's next stop; none: as the method says")
+    smoothing: bool | None = setting(None, "the bilateral loss on the reward map; none: as the method says")
     extrapolate_n: int = setting(6, "extrapolated targets per frame", within="[1, 64]")
-    extrapolate_radius: float = setting(5.0, "cells around the robot's cell they start in (0.5 m)",
-                                        within="(0, 1000]")
-    extrapolate_clearance: float = setting(0.0, "cells; > 0: human-aware extrapolation keeps this far "
-                                           "from the human's path over the frame's window; 0: the "
-                                           "paper's, human-blind", within="[0, 1000]")
-    stop_threshold: float = setting(3.0, "seconds a stop must last to count (counter-stops, goals)",
-                                    within="[0, 1000]")
-    smoothing_weight: float = setting(10.0, "weight of the bilateral loss, a mean over free pairs",
-                                      within="[0, 1e6]")
+    extrapolate_radius: float = setting(5.0, "cells around the robot's cell they start in (0.5 m)", within="(0, 1000]")
+    extrapolate_clearance: float = setting(
+        0.0,
+        "cells; > 0: human-aware extrapolation keeps this far "
+        "from the human's path over the frame's window; 0: the "
+        "paper's, human-blind",
+        within="[0, 1000]",
+    )
+    stop_threshold: float = setting(3.0, "seconds a stop must last to count (counter-stops, goals)", within="[0, 1000]")
+    smoothing_weight: float = setting(10.0, "weight of the bilateral loss, a mean over free pairs", within="[0, 1e6]")
     smoothing_radius: int = setting(2, "the bilateral window is (2 radius + 1)^2 cells", within="[1, 20]")
     sigma_s: float = setting(1.0, "spatial kernel width of the bilateral loss, cells", within="(0, 1000]")
-    sigma_c: float = setting(0.5, "range kernel width of the bilateral loss, reward units",
-                             within="(0, 1000]")
+    sigma_c: float = setting(0.5, "range kernel width of the bilateral loss, reward units", within="(0, 1000]")
 
     def __post_init__(self) -> None:
         check_settings(self)
@@ -108,8 +105,12 @@ class TrainConfig:
     def pieces(self) -> Pieces:
         """The additions this run uses: the method's, with the explicit on/off fields applied."""
         base = METHODS[self.method]
-        return Pieces(**{name: getattr(base, name) if getattr(self, name) is None else getattr(self, name)
-                         for name in ("extrapolate", "counter_stops", "smoothing")})
+        return Pieces(
+            **{
+                name: getattr(base, name) if getattr(self, name) is None else getattr(self, name)
+                for name in ("extrapolate", "counter_stops", "smoothing")
+            }
+        )
 
     def to_dict(self) -> dict:
         """A JSON-ready dict."""
@@ -169,19 +170,29 @@ def training_samples(dataset: Dataset, config: TrainConfig) -> Samples:
     if not (pieces.extrapolate or pieces.counter_stops):
         return samples
     aware = ("human_path",) if config.extrapolate_clearance > 0 else ()
-    needs = {"counter-stops": STOP_TENSORS if pieces.counter_stops else (),
-             "extrapolate": (*STOP_TENSORS, "goal_cell", *aware) if pieces.extrapolate else ()}
+    needs = {
+        "counter-stops": STOP_TENSORS if pieces.counter_stops else (),
+        "extrapolate": (*STOP_TENSORS, "goal_cell", *aware) if pieces.extrapolate else (),
+    }
     for name in (*STOP_TENSORS, "goal_cell", "human_path"):
         users = [piece for piece, names in needs.items() if name in names]
         if users and getattr(samples, name) is None:
-            raise InputError(dataset.path / SAMPLES_FILE, name, f"missing tensor: {config.method} "
-                             f"with {' and '.join(users)} needs it (rebuild the dataset with it, "
-                             f"or pass {' '.join('--no-' + piece for piece in users)})")
-    return augment_samples(samples, counter_stops=pieces.counter_stops,
-                           extrapolate_n=config.extrapolate_n if pieces.extrapolate else 0,
-                           radius_cells=config.extrapolate_radius, stop_threshold=config.stop_threshold,
-                           generator=torch.Generator().manual_seed(config.seed + 2),
-                           human_clearance=config.extrapolate_clearance)
+            raise InputError(
+                dataset.path / SAMPLES_FILE,
+                name,
+                f"missing tensor: {config.method} "
+                f"with {' and '.join(users)} needs it (rebuild the dataset with it, "
+                f"or pass {' '.join('--no-' + piece for piece in users)})",
+            )
+    return augment_samples(
+        samples,
+        counter_stops=pieces.counter_stops,
+        extrapolate_n=config.extrapolate_n if pieces.extrapolate else 0,
+        radius_cells=config.extrapolate_radius,
+        stop_threshold=config.stop_threshold,
+        generator=torch.Generator().manual_seed(config.seed + 2),
+        human_clearance=config.extrapolate_clearance,
+    )
 
 
 def targets_summary(original: Samples, targets: Samples) -> dict:
@@ -189,10 +200,12 @@ def targets_summary(original: Samples, targets: Samples) -> dict:
     extrapolated targets used, and a sha256 of the targets (checked on resume)."""
     digest = hashlib.sha256(targets.paths.numpy().tobytes() + targets.path_weight.numpy().tobytes())
     k = original.paths.shape[1]
-    return {"targets": targets.paths.shape[1],
-            "counter_stop_frames": int((targets.paths[:, 0] != original.paths[:, 0]).any(-1).any(-1).sum()),
-            "extrapolated_targets": int((targets.path_weight[:, k:] > 0).sum()),
-            "sha256": digest.hexdigest()}
+    return {
+        "targets": targets.paths.shape[1],
+        "counter_stop_frames": int((targets.paths[:, 0] != original.paths[:, 0]).any(-1).any(-1).sum()),
+        "extrapolated_targets": int((targets.path_weight[:, k:] > 0).sum()),
+        "sha256": digest.hexdigest(),
+    }
 
 
 def split_by_demo(demo: torch.Tensor, config: TrainConfig) -> tuple[torch.Tensor, torch.Tensor]:
@@ -226,18 +239,25 @@ def write_metrics(path: Path, history: list[dict]) -> None:
 class Trainer:
     """Trains a RewardNet on a Dataset into a run directory; `fit()` runs the epochs."""
 
-    def __init__(self, dataset: Dataset, config: TrainConfig, run_dir: str | Path, *,
-                 resume: bool = False, progress: bool = True):
+    def __init__(
+        self, dataset: Dataset, config: TrainConfig, run_dir: str | Path, *, resume: bool = False, progress: bool = True
+    ):
         if config.method not in METHODS:
             raise ValueError(f"unknown method {config.method!r} (known: {sorted(METHODS)})")
         self.samples: Samples = dataset.samples
         if self.samples.features.shape[1] != config.net.in_channels:
-            raise InputError(dataset.path, "channels", f"{self.samples.features.shape[1]} channels "
-                             f"but the net takes {config.net.in_channels}")
+            raise InputError(
+                dataset.path,
+                "channels",
+                f"{self.samples.features.shape[1]} channels but the net takes {config.net.in_channels}",
+            )
         self.dataset, self.config, self.run_dir = dataset, config, Path(run_dir)
         if not resume and (self.run_dir / CONFIG_FILE).exists():  # refuse before any heavy setup
-            raise InputError(self.run_dir / CONFIG_FILE, None, "a checkpoint is already there: "
-                             "resume it or train into another directory")
+            raise InputError(
+                self.run_dir / CONFIG_FILE,
+                None,
+                "a checkpoint is already there: resume it or train into another directory",
+            )
         self.progress, self.device = progress, torch.device(config.device)
         self.terms = loss_terms(config)
         self.targets = training_samples(dataset, config)  # indexed like self.samples
@@ -246,8 +266,7 @@ class Trainer:
         self.val_samples = self.samples.select(self.val_index) if len(self.val_index) else None
         init = torch.Generator().manual_seed(config.seed)
         self.net = RewardNet(config.net, generator=init).to(self.device)
-        self.optimizer = torch.optim.Adam(self.net.parameters(), lr=config.lr,
-                                          weight_decay=config.weight_decay)
+        self.optimizer = torch.optim.Adam(self.net.parameters(), lr=config.lr, weight_decay=config.weight_decay)
         self.generator = torch.Generator().manual_seed(config.seed + 1)  # batch order
         self.history: list[dict] = []
         self._workspace: dict[int, SoftPolicy] = {}
@@ -268,15 +287,16 @@ class Trainer:
         mine = self.config.to_dict()
         for key in mine.keys() - _RESUMABLE:
             if saved.get(key) != mine[key]:
-                raise InputError(path, f"train.{key}", f"is {saved.get(key)!r} but this run "
-                                 f"asks for {mine[key]!r}")
+                raise InputError(path, f"train.{key}", f"is {saved.get(key)!r} but this run asks for {mine[key]!r}")
         if ckpt.config.get("data_sha256") != self.dataset.sha256:
-            raise InputError(path, "data_sha256", "was trained on other data than "
-                             f"{self.dataset.path}")
+            raise InputError(path, "data_sha256", f"was trained on other data than {self.dataset.path}")
         saved_targets = ckpt.config.get("augment", {}).get("sha256")
         if saved_targets != self.targets_summary["sha256"]:
-            raise InputError(path, "augment.sha256", "the training targets rebuilt from the "
-                             "seed differ from the checkpoint's (augmentation code changed?)")
+            raise InputError(
+                path,
+                "augment.sha256",
+                "the training targets rebuilt from the seed differ from the checkpoint's (augmentation code changed?)",
+            )
         self.net.load_state_dict(ckpt.net.state_dict())
         restore_optimizer(self.optimizer, ckpt)
         if ckpt.generator_state is None:
@@ -288,8 +308,12 @@ class Trainer:
 
     def _batch(self, index: torch.Tensor) -> Batch:
         s, d = self.targets, self.device
-        return Batch(features=s.features[index].to(d), paths=s.paths[index].to(d),
-                     weight=s.path_weight[index].to(d), free=s.free[index].to(d))
+        return Batch(
+            features=s.features[index].to(d),
+            paths=s.paths[index].to(d),
+            weight=s.path_weight[index].to(d),
+            free=s.free[index].to(d),
+        )
 
     def _signal(self, reward: torch.Tensor, batch: Batch) -> tuple[torch.Tensor, ...]:
         """E[mu] and mu_D [B, K, H, W] and the targets' log-likelihoods [B, K]; no gradient."""
@@ -298,7 +322,8 @@ class Trainer:
         if b not in self._workspace:
             self._workspace[b] = SoftPolicy(
                 policy=reward.new_empty((b, horizon, len(Action), *reward.shape[1:])),
-                value=reward.new_empty((b, horizon + 1, *reward.shape[1:])))
+                value=reward.new_empty((b, horizon + 1, *reward.shape[1:])),
+            )
         with torch.no_grad():
             policy = soft_value_iteration(reward.detach(), batch.free, horizon, out=self._workspace[b])
             expected = expected_visitation(policy, batch.paths[:, :, 0])
@@ -332,14 +357,15 @@ class Trainer:
         bs = self.config.batch_size
         n = len(self.train_index)
         steps = math.ceil(n / bs)
-        bar = tqdm(total=steps * max(self.config.epochs - self.epoch, 0), disable=not self.progress,
-                   desc="train", unit="batch")
+        bar = tqdm(
+            total=steps * max(self.config.epochs - self.epoch, 0), disable=not self.progress, desc="train", unit="batch"
+        )
         while self.epoch < self.config.epochs:
             start, sums = time.perf_counter(), {}
             self.net.train()
             order = torch.randperm(n, generator=self.generator)
             for i in range(0, n, bs):
-                logs = self.train_step(self.train_index[order[i:i + bs]])
+                logs = self.train_step(self.train_index[order[i : i + bs]])
                 for k, v in logs.items():
                     sums[k] = sums.get(k, 0.0) + v * min(bs, n - i) / n
                 bar.update()

@@ -23,7 +23,7 @@ class Grid:
     cols: int
 
     @classmethod
-    def covering(cls, bounds: tuple[float, float, float, float], resolution: float) -> "Grid":
+    def covering(cls, bounds: tuple[float, float, float, float], resolution: float) -> Grid:
         """The grid of `resolution` cells covering `bounds` = (xmin, xmax, ymin, ymax)."""
         xmin, xmax, ymin, ymax = bounds
         cols = int(math.ceil((xmax - xmin) / resolution - 1e-9))
@@ -61,7 +61,7 @@ class Grid:
         c = np.asarray(cells)
         return (c[..., 0] >= 0) & (c[..., 0] < self.rows) & (c[..., 1] >= 0) & (c[..., 1] < self.cols)
 
-    def resample_to(self, target: "Grid", values: np.ndarray, fill: float = 0.0) -> np.ndarray:
+    def resample_to(self, target: Grid, values: np.ndarray, fill: float = 0.0) -> np.ndarray:
         """Nearest-cell lookup of `values` ([rows, cols, ...] on this grid) at `target`'s cells."""
         src = self.to_cell(target.cell_centers())
         ok = self.contains(src)

@@ -1,18 +1,18 @@
 """Loading scenes from the documented YAML format (see docs/formats.md, "Scene file").
 
-    format: smedirl-scene
-    version: 1
-    name: doorway
-    resolution: 0.1                 # m per grid cell (the IRL grid's cell size)
-    bounds: [xmin, xmax, ymin, ymax] # m; omitted when `ros_map` gives the extent
-    floor_color: [r, g, b]          # in [0, 1]
-    robot_radius: 0.3               # m
-    human_radius: 0.3               # m
-    door: {center: [x, y], width: 1.0, wall_direction: [0, 1]}
-    obstacles:                      # omitted when `ros_map` is given
-      - {name: wall_w, kind: wall, color: [r, g, b], polygon: [[x, y], ...]}
-    ros_map: map.yaml               # optional: a ROS map_server map (relative to this file)
-    rgb_image: top.png              # optional with ros_map: top-down RGB of the same extent
+format: smedirl-scene
+version: 1
+name: doorway
+resolution: 0.1                 # m per grid cell (the IRL grid's cell size)
+bounds: [xmin, xmax, ymin, ymax] # m; omitted when `ros_map` gives the extent
+floor_color: [r, g, b]          # in [0, 1]
+robot_radius: 0.3               # m
+human_radius: 0.3               # m
+door: {center: [x, y], width: 1.0, wall_direction: [0, 1]}
+obstacles:                      # omitted when `ros_map` is given
+  - {name: wall_w, kind: wall, color: [r, g, b], polygon: [[x, y], ...]}
+ros_map: map.yaml               # optional: a ROS map_server map (relative to this file)
+rgb_image: top.png              # optional with ros_map: top-down RGB of the same extent
 """
 
 from __future__ import annotations
@@ -61,14 +61,12 @@ def load_scene(name_or_path: str | Path) -> Scene:
         image = None
         if "rgb_image" in doc.data:
             image = read_rgb_image(path.parent / doc.text("rgb_image"), raster[0], bounds, resolution)
-        scene = Scene(bounds=bounds, obstacles=obstacles, door=door, raster=raster,
-                      image_override=image, **common)
+        scene = Scene(bounds=bounds, obstacles=obstacles, door=door, raster=raster, image_override=image, **common)
     else:
         bounds = tuple(float(b) for b in doc.array("bounds", (4,)))
         if bounds[0] >= bounds[1] or bounds[2] >= bounds[3]:
             raise doc.error("bounds", "expected xmin < xmax and ymin < ymax")
-        obstacles = tuple(_obstacle(Fields(o, path, f"obstacles[{k}]"))
-                          for k, o in enumerate(doc.items("obstacles")))
+        obstacles = tuple(_obstacle(Fields(o, path, f"obstacles[{k}]")) for k, o in enumerate(doc.items("obstacles")))
         scene = Scene(bounds=bounds, obstacles=obstacles, door=door, **common)
     doc.done()
     _check_door(scene, doc)
@@ -87,8 +85,7 @@ def _door(f: Fields) -> Door:
     norm = float(np.linalg.norm(direction))
     if norm == 0:
         raise f.error("wall_direction", "must be a non-zero vector")
-    door = Door(center=f.array("center", (2,)), width=f.number("width", positive=True),
-                wall_direction=direction / norm)
+    door = Door(center=f.array("center", (2,)), width=f.number("width", positive=True), wall_direction=direction / norm)
     f.done()
     return door
 
@@ -97,8 +94,9 @@ def _obstacle(f: Fields) -> Obstacle:
     polygon = f.array("polygon", (None, 2))
     if len(polygon) < 3:
         raise f.error("polygon", "needs at least 3 vertices")
-    obstacle = Obstacle.solid(f.text("name"), f.text("kind", "furniture"),
-                              _color(f, "color", (0.35, 0.35, 0.35)), polygon)
+    obstacle = Obstacle.solid(
+        f.text("name"), f.text("kind", "furniture"), _color(f, "color", (0.35, 0.35, 0.35)), polygon
+    )
     f.done()
     return obstacle
 

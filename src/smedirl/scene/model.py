@@ -37,7 +37,7 @@ class Obstacle:
         object.__setattr__(self, "vertices", v)
 
     @classmethod
-    def solid(cls, name: str, kind: str, color, vertices) -> "Obstacle":
+    def solid(cls, name: str, kind: str, color, vertices) -> Obstacle:
         """A solid polygon, reordered counter-clockwise (RVO2's convention for solids)."""
         v = np.asarray(vertices, dtype=np.float64)
         if signed_area(v) < 0:

@@ -77,7 +77,7 @@ def _moves(free: np.ndarray):
     rows, cols = free.shape
 
     def at(di: int, dj: int) -> np.ndarray:
-        return padded[1 + di:1 + di + rows, 1 + dj:1 + dj + cols]
+        return padded[1 + di : 1 + di + rows, 1 + dj : 1 + dj + cols]
 
     for di, dj in _OFFSETS:
         ok = free & at(di, dj)
@@ -98,8 +98,7 @@ def _graph(scene: Scene, radius: float):
             dst.append(a + di * cols + dj)
             w.append(np.full(a.size, cost * scene.resolution))
         n = rows * cols
-        graph = coo_matrix((np.concatenate(w), (np.concatenate(src), np.concatenate(dst))),
-                           shape=(n, n)).tocsr()
+        graph = coo_matrix((np.concatenate(w), (np.concatenate(src), np.concatenate(dst))), shape=(n, n)).tocsr()
         scene.cache[key] = (free, graph)
     return scene.cache[key]
 
@@ -133,7 +132,7 @@ def _descent(dist: np.ndarray, free: np.ndarray) -> np.ndarray:
     base = np.arange(rows * cols).reshape(rows, cols)
     nxt = base
     for di, dj, cost, ok in _moves(free):
-        cand = padded[1 + di:1 + di + rows, 1 + dj:1 + dj + cols] + 1e-9 * cost
+        cand = padded[1 + di : 1 + di + rows, 1 + dj : 1 + dj + cols] + 1e-9 * cost
         better = ok & (cand < best)
         best = np.where(better, cand, best)
         nxt = np.where(better, base + di * cols + dj, nxt)

@@ -76,16 +76,16 @@ def contour_obstacles(grid: Grid, occupied: np.ndarray) -> tuple[Obstacle, ...]:
             continue
         if not _occupied_on_left(loop, padded):
             loop = loop[::-1]
-        world = np.stack([grid.x0 + (loop[:, 0] - 0.5) * grid.resolution,
-                          grid.y0 + (loop[:, 1] - 0.5) * grid.resolution], axis=1)
+        world = np.stack(
+            [grid.x0 + (loop[:, 0] - 0.5) * grid.resolution, grid.y0 + (loop[:, 1] - 0.5) * grid.resolution], axis=1
+        )
         obstacles.append(Obstacle(f"contour{k}", "wall", WALL_COLOR, world))
     return tuple(obstacles)
 
 
 def _drop_collinear(loop: np.ndarray) -> np.ndarray:
     prev, nxt = np.roll(loop, 1, axis=0), np.roll(loop, -1, axis=0)
-    cross = (loop[:, 0] - prev[:, 0]) * (nxt[:, 1] - loop[:, 1]) - \
-            (loop[:, 1] - prev[:, 1]) * (nxt[:, 0] - loop[:, 0])
+    cross = (loop[:, 0] - prev[:, 0]) * (nxt[:, 1] - loop[:, 1]) - (loop[:, 1] - prev[:, 1]) * (nxt[:, 0] - loop[:, 0])
     return loop[np.abs(cross) > 1e-9]
 
 
@@ -130,7 +130,11 @@ def read_rgb_image(path: Path, grid: Grid, bounds, resolution: float) -> np.ndar
     width, height = bounds[1] - bounds[0], bounds[3] - bounds[2]
     aspect_map, aspect_img = height / width, rgb.shape[0] / rgb.shape[1]
     if abs(aspect_img / aspect_map - 1) > ASPECT_TOLERANCE:
-        raise InputError(path, "rgb_image", f"image is {rgb.shape[1]}x{rgb.shape[0]} px, but the map "
-                         f"is {width:g} m x {height:g} m: the aspect ratios differ")
+        raise InputError(
+            path,
+            "rgb_image",
+            f"image is {rgb.shape[1]}x{rgb.shape[0]} px, but the map "
+            f"is {width:g} m x {height:g} m: the aspect ratios differ",
+        )
     src = Grid(grid.x0, grid.y0, width / rgb.shape[1], rgb.shape[0], rgb.shape[1])
     return src.resample_to(Grid.covering(bounds, resolution), np.ascontiguousarray(rgb))

@@ -20,9 +20,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from smedirl.configs import check_settings, setting
-from smedirl.sim.interface import Observation, Privileged, Task
 from smedirl.episodes import Episode
 from smedirl.scene import Scene, path_field
+from smedirl.sim.interface import Observation, Privileged, Task
 from smedirl.sim.rvo import AgentParams, RVOWorld
 
 HUMAN_MODELS = ("orca", "invisible")
@@ -39,22 +39,23 @@ class SimConfig:
     """Simulator settings (SI units). Defaults follow the paper where it is explicit."""
 
     dt: float = setting(0.1, "s, simulator step", within="[0.01, 1]", flag=False)
-    policy_period: float = setting(0.2, "s, how often the robot's policy is asked", within="[0.01, 10]",
-                                   flag=False)
+    policy_period: float = setting(0.2, "s, how often the robot's policy is asked", within="[0.01, 10]", flag=False)
     timeout: float = setting(120.0, "s per run", within="(0, 3600]")
-    goal_tolerance: float = setting(0.2, "m, success when both agents are this close to their goals",
-                                    within="(0, 10]", flag=False)
-    collision_tolerance: float = setting(0.05, "m, overlap tolerated (a non-yielding human pushes ~4.5 cm)",
-                                         within="[0, 1]", flag=False)
-    neighbor_dist: float = setting(2.5, "m, ORCA's neighbour distance, centre to centre", within="(0, 100]",
-                                   flag=False)
+    goal_tolerance: float = setting(
+        0.2, "m, success when both agents are this close to their goals", within="(0, 10]", flag=False
+    )
+    collision_tolerance: float = setting(
+        0.05, "m, overlap tolerated (a non-yielding human pushes ~4.5 cm)", within="[0, 1]", flag=False
+    )
+    neighbor_dist: float = setting(2.5, "m, ORCA's neighbour distance, centre to centre", within="(0, 100]", flag=False)
     robot_max_speed: float = setting(1.3, "m/s", within="(0, 10]", flag=False)
     robot_time_horizon: float = setting(4.0, "s, ORCA's horizon for the robot", within="(0, 100]", flag=False)
     human_time_horizon: float = setting(4.0, "s, ORCA's horizon for the human", within="(0, 100]", flag=False)
     time_horizon_obst: float = setting(1.0, "s, ORCA's horizon for walls", within="(0, 100]", flag=False)
     human_model: str = setting("orca", "how the human moves", choices=HUMAN_MODELS)
-    human_stop_gap: float = setting(0.15, "m; the orca human stops closing in on a robot this near "
-                                    "(0: it pushes)", within="[0, 5]")
+    human_stop_gap: float = setting(
+        0.15, "m; the orca human stops closing in on a robot this near (0: it pushes)", within="[0, 5]"
+    )
 
     def __post_init__(self) -> None:
         check_settings(self)
@@ -88,19 +89,24 @@ def human_preferred_velocity(field, x: float, y: float, speed: float, dt: float)
 class Simulation:
     """One episode: build the RVO2 world, then `advance` one policy period at a time."""
 
-    def __init__(self, scene: Scene, episode: Episode, config: SimConfig = SimConfig(),
-                 with_robot: bool = True):
+    def __init__(self, scene: Scene, episode: Episode, config: SimConfig = SimConfig(), with_robot: bool = True):
         self.scene, self.episode, self.config = scene, episode, config
         self.world = RVOWorld(config.dt, [o.vertices for o in scene.obstacles])
         c = config
         self.robot = -1
         if with_robot:
-            self.robot = self.world.add_agent(episode.robot_start, AgentParams(
-                scene.robot_radius, c.robot_max_speed, c.neighbor_dist, 5,
-                c.robot_time_horizon, c.time_horizon_obst))
-        self.human = self.world.add_agent(episode.human_start, AgentParams(
-            scene.human_radius, episode.human_speed, c.neighbor_dist, 5,
-            c.human_time_horizon, c.time_horizon_obst))
+            self.robot = self.world.add_agent(
+                episode.robot_start,
+                AgentParams(
+                    scene.robot_radius, c.robot_max_speed, c.neighbor_dist, 5, c.robot_time_horizon, c.time_horizon_obst
+                ),
+            )
+        self.human = self.world.add_agent(
+            episode.human_start,
+            AgentParams(
+                scene.human_radius, episode.human_speed, c.neighbor_dist, 5, c.human_time_horizon, c.time_horizon_obst
+            ),
+        )
         if c.human_model == "invisible":
             self.world.set_max_neighbors(self.human, 0)
         self.human_field = path_field(scene, scene.human_radius, episode.human_goal)
@@ -130,8 +136,16 @@ class Simulation:
     def task(self, seed: int = 0) -> Task:
         """What the robot's policy is told at the start (`seed` for its own generator)."""
         c = self.config
-        return Task(self.scene, self.episode.robot_start, self.episode.robot_goal,
-                    self.scene.robot_radius, c.robot_max_speed, c.dt, c.policy_period, seed)
+        return Task(
+            self.scene,
+            self.episode.robot_start,
+            self.episode.robot_goal,
+            self.scene.robot_radius,
+            c.robot_max_speed,
+            c.dt,
+            c.policy_period,
+            seed,
+        )
 
     def observation(self, privileged: bool = False) -> Observation:
         """The current observation (histories are views of the state buffer, not copies)."""
@@ -141,9 +155,17 @@ class Simulation:
         if privileged:
             ep = self.episode
             extra = Privileged(ep.human_goal, ep.human_speed, ep.human_delay, self.scene.human_radius)
-        return Observation(self.time, self.step_index, now[ROBOT_POSITION].copy(),
-                           now[ROBOT_VELOCITY].copy(), now[HUMAN_POSITION].copy(),
-                           now[HUMAN_VELOCITY].copy(), s[:, ROBOT_POSITION], s[:, HUMAN_POSITION], extra)
+        return Observation(
+            self.time,
+            self.step_index,
+            now[ROBOT_POSITION].copy(),
+            now[ROBOT_VELOCITY].copy(),
+            now[HUMAN_POSITION].copy(),
+            now[HUMAN_VELOCITY].copy(),
+            s[:, ROBOT_POSITION],
+            s[:, HUMAN_POSITION],
+            extra,
+        )
 
     def advance(self, waypoint: tuple[float, float]) -> None:
         """Run one policy period with the robot heading for `waypoint` (or until the end).
@@ -170,8 +192,7 @@ class Simulation:
         if self.robot >= 0:
             w.set_pref_velocity(self.robot, vx, vy)
         walking = self.time >= ep.human_delay - 1e-9
-        px, py = human_preferred_velocity(self.human_field, hx, hy, ep.human_speed, c.dt) \
-            if walking else (0.0, 0.0)
+        px, py = human_preferred_velocity(self.human_field, hx, hy, ep.human_speed, c.dt) if walking else (0.0, 0.0)
         w.set_pref_velocity(self.human, px, py)
         w.step()
         hx2, hy2, hvx, hvy = w.state(self.human)
@@ -212,9 +233,11 @@ class Simulation:
             if robot_ok and math.isnan(self.robot_goal_time):
                 self.robot_goal_time = t
             at_goals = at_goals and robot_ok
-            if math.hypot(rx - hx, ry - hy) < self._min_gap or \
-                    self._clear(rx, ry) < self.scene.robot_radius - c.collision_tolerance or \
-                    self._clear(hx, hy) < self.scene.human_radius - c.collision_tolerance:
+            if (
+                math.hypot(rx - hx, ry - hy) < self._min_gap
+                or self._clear(rx, ry) < self.scene.robot_radius - c.collision_tolerance
+                or self._clear(hx, hy) < self.scene.human_radius - c.collision_tolerance
+            ):
                 self.status = "collision"
                 return
         if at_goals:

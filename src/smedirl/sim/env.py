@@ -36,8 +36,7 @@ from scipy import ndimage
 
 from smedirl.episodes import Episode, jittered, load_suite, validate_episode
 from smedirl.scene import Scene, load_scene, path_field
-from smedirl.sim.core import (HUMAN_POSITION, HUMAN_VELOCITY, ROBOT_POSITION, ROBOT_VELOCITY, SimConfig,
-                              Simulation)
+from smedirl.sim.core import HUMAN_POSITION, HUMAN_VELOCITY, ROBOT_POSITION, ROBOT_VELOCITY, SimConfig, Simulation
 from smedirl.sim.log import TrajectoryLog
 from smedirl.sim.run import finite_or_none, make_log
 
@@ -73,13 +72,19 @@ class DoorCrossingEnv(gym.Env):
 
     metadata = {"render_modes": [], "render_fps": 5}
 
-    def __init__(self, scene: str | Path | Scene = "doorway",
-                 episodes: str | Path | Sequence[Episode] = "train",
-                 config: SimConfig = SimConfig(), jitter: float = 1.0,
-                 render_mode: str | None = None):
+    def __init__(
+        self,
+        scene: str | Path | Scene = "doorway",
+        episodes: str | Path | Sequence[Episode] = "train",
+        config: SimConfig = SimConfig(),
+        jitter: float = 1.0,
+        render_mode: str | None = None,
+    ):
         if render_mode is not None:
-            raise ValueError(f"DoorCrossingEnv renders nothing itself (got render_mode={render_mode!r}); "
-                             "use smedirl.viz.render_log on `trajectory_log()`")
+            raise ValueError(
+                f"DoorCrossingEnv renders nothing itself (got render_mode={render_mode!r}); "
+                "use smedirl.viz.render_log on `trajectory_log()`"
+            )
         self.scene = scene if isinstance(scene, Scene) else load_scene(scene)
         self.episodes = self._episodes(episodes)
         self.config, self.jitter = config, float(jitter)
@@ -87,8 +92,9 @@ class DoorCrossingEnv(gym.Env):
         self._maps = self._window_maps()
         self.observation_space = self._observation_space()
         xmin, xmax, ymin, ymax = self.scene.bounds
-        self.action_space = spaces.Box(np.array([xmin, ymin], np.float32),
-                                       np.array([xmax, ymax], np.float32), dtype=np.float32)
+        self.action_space = spaces.Box(
+            np.array([xmin, ymin], np.float32), np.array([xmax, ymax], np.float32), dtype=np.float32
+        )
         self.sim: Simulation | None = None
         self._seed: int | None = None
         self._distances: dict[tuple[float, float], np.ndarray] = {}
@@ -105,16 +111,17 @@ class DoorCrossingEnv(gym.Env):
 
     def _window_maps(self) -> dict[str, np.ndarray]:
         s = self.scene
-        return {"free": s.window_view(s.free(s.robot_radius).astype(np.float32), 0.0),
-                "costmap": s.window_view(s.costmap.astype(np.float32), 1.0),
-                "rgb": np.clip(s.window_view(s.image.astype(np.float32), 0.0), 0.0, 1.0)}
+        return {
+            "free": s.window_view(s.free(s.robot_radius).astype(np.float32), 0.0),
+            "costmap": s.window_view(s.costmap.astype(np.float32), 1.0),
+            "rgb": np.clip(s.window_view(s.image.astype(np.float32), 0.0), 0.0, 1.0),
+        }
 
     def _observation_space(self) -> spaces.Dict:
         xmin, xmax, ymin, ymax = self.scene.bounds
         lo, hi = np.array([xmin, ymin], np.float32), np.array([xmax, ymax], np.float32)
         v = np.full(2, MAX_SPEED, np.float32)
-        box = {k: spaces.Box(lo, hi, dtype=np.float32) for k in ("robot_position", "human_position",
-                                                                 "robot_goal")}
+        box = {k: spaces.Box(lo, hi, dtype=np.float32) for k in ("robot_position", "human_position", "robot_goal")}
         box |= {k: spaces.Box(-v, v, dtype=np.float32) for k in ("robot_velocity", "human_velocity")}
         box["time"] = spaces.Box(0.0, np.float32(self.config.timeout), (1,), np.float32)
         for name, m in self._maps.items():
@@ -166,20 +173,28 @@ class DoorCrossingEnv(gym.Env):
     def _observation(self) -> dict[str, np.ndarray]:
         sim, space = self.sim, self.observation_space
         row = sim.states[sim.step_index]
-        values = {"robot_position": row[ROBOT_POSITION], "robot_velocity": row[ROBOT_VELOCITY],
-                  "human_position": row[HUMAN_POSITION], "human_velocity": row[HUMAN_VELOCITY],
-                  "robot_goal": sim.episode.robot_goal, "time": np.array([sim.time])}
-        obs = {k: np.clip(np.asarray(v, np.float32), space[k].low, space[k].high)
-               for k, v in values.items()}
+        values = {
+            "robot_position": row[ROBOT_POSITION],
+            "robot_velocity": row[ROBOT_VELOCITY],
+            "human_position": row[HUMAN_POSITION],
+            "human_velocity": row[HUMAN_VELOCITY],
+            "robot_goal": sim.episode.robot_goal,
+            "time": np.array([sim.time]),
+        }
+        obs = {k: np.clip(np.asarray(v, np.float32), space[k].low, space[k].high) for k, v in values.items()}
         obs |= {k: m.copy() for k, m in self._maps.items()}
         return obs
 
     def _info(self) -> dict:
         sim = self.sim
-        return {"status": sim.status, "time": float(sim.time), "episode_id": sim.episode.id,
-                "robot_goal_time": finite_or_none(sim.robot_goal_time),
-                "human_goal_time": finite_or_none(sim.human_goal_time),
-                "distance_to_goal": self._distance_now}
+        return {
+            "status": sim.status,
+            "time": float(sim.time),
+            "episode_id": sim.episode.id,
+            "robot_goal_time": finite_or_none(sim.robot_goal_time),
+            "human_goal_time": finite_or_none(sim.human_goal_time),
+            "distance_to_goal": self._distance_now,
+        }
 
     def trajectory_log(self, policy_name: str = "env") -> TrajectoryLog:
         """The current run so far as a `TrajectoryLog` (to render it or compute metrics)."""

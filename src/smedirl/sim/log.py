@@ -27,11 +27,30 @@ from smedirl.io_utils import write_atomic
 
 LOG_FORMAT = "smedirl-trajectory"
 LOG_VERSION = 1
-ARRAYS = {"time": (None,), "robot_position": (None, 2), "robot_velocity": (None, 2),
-          "robot_heading": (None,), "human_position": (None, 2), "human_velocity": (None, 2),
-          "human_heading": (None,), "waypoint": (None, 2)}
-META_KEYS = ("episode", "seed", "run", "scene", "policy", "human_model", "config", "radii",
-             "outcome", "robot_goal_time", "human_goal_time", "human_solo_time")
+ARRAYS = {
+    "time": (None,),
+    "robot_position": (None, 2),
+    "robot_velocity": (None, 2),
+    "robot_heading": (None,),
+    "human_position": (None, 2),
+    "human_velocity": (None, 2),
+    "human_heading": (None,),
+    "waypoint": (None, 2),
+}
+META_KEYS = (
+    "episode",
+    "seed",
+    "run",
+    "scene",
+    "policy",
+    "human_model",
+    "config",
+    "radii",
+    "outcome",
+    "robot_goal_time",
+    "human_goal_time",
+    "human_solo_time",
+)
 
 
 @dataclass(frozen=True)
@@ -81,8 +100,13 @@ def save_log(log: TrajectoryLog, path: str | Path) -> None:
     """Write a log atomically (a temporary file renamed into place)."""
     arrays = {name: np.asarray(getattr(log, name)) for name in ARRAYS}
     buffer = io.BytesIO()
-    np.savez_compressed(buffer, format=np.array(LOG_FORMAT), version=np.array(LOG_VERSION),
-                        meta=np.array(json.dumps(log.meta)), **arrays)
+    np.savez_compressed(
+        buffer,
+        format=np.array(LOG_FORMAT),
+        version=np.array(LOG_VERSION),
+        meta=np.array(json.dumps(log.meta)),
+        **arrays,
+    )
     write_atomic(path, buffer.getvalue())
 
 

@@ -4,16 +4,24 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
 
 import numpy as np
 
-from smedirl.sim.interface import Observation, Policy
 from smedirl.episodes import Episode, jittered, run_rng, run_seed
 from smedirl.scene import Scene
-from smedirl.sim.core import (HUMAN_POSITION, HUMAN_VELOCITY, ROBOT_POSITION, ROBOT_VELOCITY, WAYPOINT,
-                              SimConfig, Simulation, human_solo_time)
+from smedirl.sim.core import (
+    HUMAN_POSITION,
+    HUMAN_VELOCITY,
+    ROBOT_POSITION,
+    ROBOT_VELOCITY,
+    WAYPOINT,
+    SimConfig,
+    Simulation,
+    human_solo_time,
+)
+from smedirl.sim.interface import Observation, Policy
 from smedirl.sim.log import TrajectoryLog, headings
 
 
@@ -29,9 +37,17 @@ class Takeover:
 Watcher = Callable[[Observation, Policy, tuple[float, float]], None]
 
 
-def run_episode(scene: Scene, episode: Episode, policy: Policy, config: SimConfig = SimConfig(),
-                seed: int = 0, run: int = 0, jitter: float = 1.0, takeover: Takeover | None = None,
-                watch: Watcher | None = None) -> TrajectoryLog:
+def run_episode(
+    scene: Scene,
+    episode: Episode,
+    policy: Policy,
+    config: SimConfig = SimConfig(),
+    seed: int = 0,
+    run: int = 0,
+    jitter: float = 1.0,
+    takeover: Takeover | None = None,
+    watch: Watcher | None = None,
+) -> TrajectoryLog:
     """Simulate `policy` on `episode` as run `run` of seed `seed`; deterministic in both.
 
     With `takeover`, its policy (reset with the same task) drives from its time on, and the
@@ -65,9 +81,13 @@ def make_log(sim: Simulation, policy_name: str, seed: int, run: int) -> Trajecto
     dt = sim.config.dt
     goal_dir = lambda a, b: math.atan2(b[1] - a[1], b[0] - a[0])  # noqa: E731
     meta = {
-        "episode": ep.to_dict(), "seed": seed, "run": run,
-        "scene": {"name": scene.name, "source": scene.source}, "policy": policy_name,
-        "human_model": sim.config.human_model, "config": dataclasses.asdict(sim.config),
+        "episode": ep.to_dict(),
+        "seed": seed,
+        "run": run,
+        "scene": {"name": scene.name, "source": scene.source},
+        "policy": policy_name,
+        "human_model": sim.config.human_model,
+        "config": dataclasses.asdict(sim.config),
         "radii": {"robot": scene.robot_radius, "human": scene.human_radius},
         "outcome": {"status": sim.status, "steps": sim.step_index, "duration": sim.time},
         "robot_goal_time": finite_or_none(sim.robot_goal_time),
@@ -76,11 +96,15 @@ def make_log(sim: Simulation, policy_name: str, seed: int, run: int) -> Trajecto
     }
     return TrajectoryLog(
         time=np.arange(len(s)) * dt,
-        robot_position=s[:, ROBOT_POSITION].copy(), robot_velocity=s[:, ROBOT_VELOCITY].copy(),
+        robot_position=s[:, ROBOT_POSITION].copy(),
+        robot_velocity=s[:, ROBOT_VELOCITY].copy(),
         robot_heading=headings(s[:, ROBOT_VELOCITY], goal_dir(ep.robot_start, ep.robot_goal)),
-        human_position=s[:, HUMAN_POSITION].copy(), human_velocity=s[:, HUMAN_VELOCITY].copy(),
+        human_position=s[:, HUMAN_POSITION].copy(),
+        human_velocity=s[:, HUMAN_VELOCITY].copy(),
         human_heading=headings(s[:, HUMAN_VELOCITY], goal_dir(ep.human_start, ep.human_goal)),
-        waypoint=s[:, WAYPOINT].copy(), meta=meta)
+        waypoint=s[:, WAYPOINT].copy(),
+        meta=meta,
+    )
 
 
 def finite_or_none(x: float) -> float | None:

@@ -36,9 +36,15 @@ class RVOWorld:
         if not dt > 0:
             raise SmedirlError(f"RVO2 time step must be positive, got {dt}")
         defaults = AgentParams(radius=0.3, max_speed=1.0)
-        self._sim = pyrvo.RVOSimulator(dt, defaults.neighbor_dist, defaults.max_neighbors,
-                                       defaults.time_horizon, defaults.time_horizon_obst,
-                                       defaults.radius, defaults.max_speed)
+        self._sim = pyrvo.RVOSimulator(
+            dt,
+            defaults.neighbor_dist,
+            defaults.max_neighbors,
+            defaults.time_horizon,
+            defaults.time_horizon_obst,
+            defaults.radius,
+            defaults.max_speed,
+        )
         for vertices in obstacles:
             self._sim.add_obstacle([(float(x), float(y)) for x, y in vertices])
         self._sim.process_obstacles()
@@ -48,10 +54,15 @@ class RVOWorld:
         """Add an agent at `position`; returns its index."""
         if params.neighbor_dist <= 0 or params.radius <= 0 or params.max_speed < 0:
             raise SmedirlError(f"invalid ORCA agent parameters {params}")
-        index = self._sim.add_agent((float(position[0]), float(position[1])),
-                                    params.neighbor_dist, params.max_neighbors,
-                                    params.time_horizon, params.time_horizon_obst,
-                                    params.radius, params.max_speed)
+        index = self._sim.add_agent(
+            (float(position[0]), float(position[1])),
+            params.neighbor_dist,
+            params.max_neighbors,
+            params.time_horizon,
+            params.time_horizon_obst,
+            params.radius,
+            params.max_speed,
+        )
         if index != self._n:
             raise SmedirlError(f"RVO2 refused the agent (returned {index})")
         self._n += 1

@@ -74,8 +74,17 @@ def _goals(log: TrajectoryLog) -> tuple[np.ndarray, np.ndarray]:
 
 def _draw_goals(ax, log: TrajectoryLog, size: float) -> None:
     for goal, color in zip(_goals(log), (ROBOT_COLOR, HUMAN_COLOR)):
-        ax.plot([goal[0]], [goal[1]], marker="*", markersize=size, color=color,
-                markeredgecolor="black", markeredgewidth=0.8, linestyle="none", zorder=2)
+        ax.plot(
+            [goal[0]],
+            [goal[1]],
+            marker="*",
+            markersize=size,
+            color=color,
+            markeredgecolor="black",
+            markeredgewidth=0.8,
+            linestyle="none",
+            zorder=2,
+        )
 
 
 def _radii(log: TrajectoryLog) -> tuple[float, float]:
@@ -97,8 +106,7 @@ class _FramePainter:
         _draw_background(ax, scene)
         _draw_goals(ax, log, size=16)
         title = f"{log.meta.get('policy', '?')}  |  {log.meta['episode'].get('id', '?')}  |  {log.status}"
-        ax.text(0.99, 0.98, title, transform=ax.transAxes, ha="right", va="top", fontsize=9,
-                bbox=_TEXT_BOX, zorder=8)
+        ax.text(0.99, 0.98, title, transform=ax.transAxes, ha="right", va="top", fontsize=9, bbox=_TEXT_BOX, zorder=8)
         self.moving = self._moving_artists(_radii(log))
         self.canvas.draw()
         self.background = self.canvas.copy_from_bbox(self.fig.bbox)
@@ -108,15 +116,29 @@ class _FramePainter:
         artists = {}
         for who, color, radius in (("robot", ROBOT_COLOR, radii[0]), ("human", HUMAN_COLOR, radii[1])):
             artists[f"{who}_path"] = ax.add_line(Line2D([], [], color=color, lw=1.6, alpha=0.8, zorder=3, **a))
-            artists[f"{who}_disc"] = ax.add_patch(Circle((0, 0), radius, facecolor=color,
-                                                         edgecolor="black", lw=1.0, zorder=6, **a))
+            artists[f"{who}_disc"] = ax.add_patch(
+                Circle((0, 0), radius, facecolor=color, edgecolor="black", lw=1.0, zorder=6, **a)
+            )
             artists[f"{who}_tick"] = ax.add_line(Line2D([], [], color="white", lw=1.5, zorder=7, **a))
-        artists["waypoint_link"] = ax.add_line(Line2D([], [], color=ROBOT_COLOR, lw=0.8, ls="--",
-                                                      zorder=4, **a))
-        artists["waypoint"] = ax.add_line(Line2D([], [], marker="X", markersize=8, color=ROBOT_COLOR,
-                                                 markeredgecolor="white", ls="none", zorder=5, **a))
-        artists["time"] = ax.text(0.01, 0.98, "", transform=ax.transAxes, ha="left", va="top",
-                                  fontsize=10, family="monospace", bbox=_TEXT_BOX, zorder=8, **a)
+        artists["waypoint_link"] = ax.add_line(Line2D([], [], color=ROBOT_COLOR, lw=0.8, ls="--", zorder=4, **a))
+        artists["waypoint"] = ax.add_line(
+            Line2D(
+                [], [], marker="X", markersize=8, color=ROBOT_COLOR, markeredgecolor="white", ls="none", zorder=5, **a
+            )
+        )
+        artists["time"] = ax.text(
+            0.01,
+            0.98,
+            "",
+            transform=ax.transAxes,
+            ha="left",
+            va="top",
+            fontsize=10,
+            family="monospace",
+            bbox=_TEXT_BOX,
+            zorder=8,
+            **a,
+        )
         return artists
 
     def _place_agent(self, who: str, positions: np.ndarray, heading: float, i: int) -> None:
@@ -144,8 +166,7 @@ class _FramePainter:
         return np.asarray(self.canvas.buffer_rgba())[..., :3].copy()
 
 
-def render_frames(log: TrajectoryLog, scene: Scene, stride: int = 1,
-                  width: int = FRAME_WIDTH) -> Iterator[np.ndarray]:
+def render_frames(log: TrajectoryLog, scene: Scene, stride: int = 1, width: int = FRAME_WIDTH) -> Iterator[np.ndarray]:
     """Yield the animation's frames ([H, W, 3] uint8), one per row of `frame_rows`."""
     painter = _FramePainter(log, scene, width)
     for i in frame_rows(len(log.time), stride):
@@ -169,7 +190,7 @@ def _gif_palette(samples: list[np.ndarray]) -> Image.Image:
     return palette
 
 
-def _write_gif(path: Path, painter: "_FramePainter", rows: np.ndarray, fps: int) -> None:
+def _write_gif(path: Path, painter: _FramePainter, rows: np.ndarray, fps: int) -> None:
     """Write with Pillow itself, the writer imageio's pillow plugin wraps: through imageio a
     shared palette costs a Python loop over 256x256 entries per frame (5x slower overall)."""
     palette = _gif_palette([painter.frame(int(rows[0])), painter.frame(int(rows[-1]))])
@@ -178,14 +199,14 @@ def _write_gif(path: Path, painter: "_FramePainter", rows: np.ndarray, fps: int)
         return Image.fromarray(painter.frame(int(i))).quantize(palette=palette, dither=Image.Dither.NONE)
 
     first = indexed(rows[0])
-    first.save(path, format="GIF", save_all=True, append_images=(indexed(i) for i in rows[1:]),
-               duration=1000.0 / fps, loop=0)
+    first.save(
+        path, format="GIF", save_all=True, append_images=(indexed(i) for i in rows[1:]), duration=1000.0 / fps, loop=0
+    )
 
 
-def _write_mp4(path: Path, painter: "_FramePainter", rows: np.ndarray, fps: int) -> None:
+def _write_mp4(path: Path, painter: _FramePainter, rows: np.ndarray, fps: int) -> None:
     # macro_block_size=2: frames already have even sides, so ffmpeg must not resize them
-    writer = imageio_v2.get_writer(path, format="FFMPEG", mode="I", fps=fps, codec="libx264",
-                                   macro_block_size=2)
+    writer = imageio_v2.get_writer(path, format="FFMPEG", mode="I", fps=fps, codec="libx264", macro_block_size=2)
     try:
         for i in rows:
             writer.append_data(painter.frame(int(i)))
@@ -199,8 +220,10 @@ def _check_writer(out: Path):
         return _write_gif
     if suffix == ".mp4":
         if importlib.util.find_spec("imageio_ffmpeg") is None:
-            raise SmedirlError(f"{out}: writing .mp4 needs the optional package imageio-ffmpeg "
-                               "(pip install imageio-ffmpeg); write a .gif instead")
+            raise SmedirlError(
+                f"{out}: writing .mp4 needs the optional package imageio-ffmpeg "
+                "(pip install imageio-ffmpeg); write a .gif instead"
+            )
         return _write_mp4
     raise InputError(out, None, f"unsupported animation type {out.suffix!r}: use .gif or .mp4")
 
@@ -237,13 +260,22 @@ def _fading_path(ax, positions: np.ndarray, color, zorder: int) -> None:
 def _draw_snapshot(ax, log: TrajectoryLog, i: int) -> None:
     """Both agents at log row `i`, their paths so far fading into the past, the waypoint."""
     radii = _radii(log)
-    for positions, color, radius in ((log.robot_position, ROBOT_COLOR, radii[0]),
-                                     (log.human_position, HUMAN_COLOR, radii[1])):
+    for positions, color, radius in (
+        (log.robot_position, ROBOT_COLOR, radii[0]),
+        (log.human_position, HUMAN_COLOR, radii[1]),
+    ):
         _fading_path(ax, positions[: i + 1], color, zorder=3)
-        ax.add_patch(Circle(tuple(positions[i]), radius, facecolor=color, edgecolor="black",
-                            lw=0.8, zorder=6))
-    ax.plot([log.waypoint[i, 0]], [log.waypoint[i, 1]], marker="X", markersize=6, color=ROBOT_COLOR,
-            markeredgecolor="white", ls="none", zorder=5)
+        ax.add_patch(Circle(tuple(positions[i]), radius, facecolor=color, edgecolor="black", lw=0.8, zorder=6))
+    ax.plot(
+        [log.waypoint[i, 0]],
+        [log.waypoint[i, 1]],
+        marker="X",
+        markersize=6,
+        color=ROBOT_COLOR,
+        markeredgecolor="white",
+        ls="none",
+        zorder=5,
+    )
 
 
 def snapshot_rows(n_rows: int, fractions) -> np.ndarray:
@@ -295,14 +327,24 @@ def _grid_axes(fig: Figure, rows: int, cols: int, left: float, panel: tuple[floa
     width = left + cols * pw + (cols - 1) * _GAP + _MARGIN
     height = rows * (ph + _TITLE_ROOM) + _MARGIN
     fig.set_size_inches(width, height)
-    return fig.subplots(rows, cols, squeeze=False, gridspec_kw=dict(
-        left=left / width, right=1 - _MARGIN / width, bottom=_MARGIN / height,
-        top=1 - _TITLE_ROOM / height, wspace=_GAP / pw, hspace=_TITLE_ROOM / ph))
+    return fig.subplots(
+        rows,
+        cols,
+        squeeze=False,
+        gridspec_kw=dict(
+            left=left / width,
+            right=1 - _MARGIN / width,
+            bottom=_MARGIN / height,
+            top=1 - _TITLE_ROOM / height,
+            wspace=_GAP / pw,
+            hspace=_TITLE_ROOM / ph,
+        ),
+    )
 
 
 def _draw_row(axes, log: TrajectoryLog, scene: Scene, rows: np.ndarray, view) -> None:
     """One policy's panels, one per log row in `rows`; columns left over are blanked."""
-    for ax in axes[len(rows):]:
+    for ax in axes[len(rows) :]:
         ax.set_axis_off()  # a short run has fewer distinct moments than there are columns
     for ax, i in zip(axes, rows):
         _draw_background(ax, scene, view)
@@ -311,8 +353,9 @@ def _draw_row(axes, log: TrajectoryLog, scene: Scene, rows: np.ndarray, view) ->
         ax.set_title(_panel_title(log, int(i)), fontsize=_TITLE_SIZE, pad=3)
 
 
-def timelapse_figure(logs: dict[str, TrajectoryLog], scene: Scene, fractions, view=None,
-                     panel_width: float = 2.6, dpi: int = 150) -> Figure:
+def timelapse_figure(
+    logs: dict[str, TrajectoryLog], scene: Scene, fractions, view=None, panel_width: float = 2.6, dpi: int = 150
+) -> Figure:
     """The time-lapse as a Figure: one row per policy (the dict's keys, as labels in a left
     margin sized to fit them), one panel per row of `snapshot_rows(len(log.time), fractions)`,
     each titled with its own time; the run's last row is titled as its end."""
@@ -327,16 +370,30 @@ def timelapse_figure(logs: dict[str, TrajectoryLog], scene: Scene, fractions, vi
     panel = (panel_width, panel_width * (view[3] - view[2]) / (view[1] - view[0]))
     axes = _grid_axes(fig, len(logs), max(len(r) for r in shown.values()), left, panel)
     for r, ((name, log), label) in enumerate(zip(logs.items(), labels)):
-        axes[r, 0].annotate(label, xy=(0, 0.5), xycoords="axes fraction", ha="right", va="center",
-                            xytext=(-_LABEL_PAD * 72, 0), textcoords="offset points",
-                            fontsize=_LABEL_SIZE, gid="row-label")
+        axes[r, 0].annotate(
+            label,
+            xy=(0, 0.5),
+            xycoords="axes fraction",
+            ha="right",
+            va="center",
+            xytext=(-_LABEL_PAD * 72, 0),
+            textcoords="offset points",
+            fontsize=_LABEL_SIZE,
+            gid="row-label",
+        )
         _draw_row(axes[r], log, scene, shown[name], view)
     return fig
 
 
-def plot_timelapse(logs: dict[str, TrajectoryLog], scene: Scene, fractions, out: Path,
-                   view: tuple[float, float, float, float] | None = None, panel_width: float = 2.6,
-                   dpi: int = 150) -> Path:
+def plot_timelapse(
+    logs: dict[str, TrajectoryLog],
+    scene: Scene,
+    fractions,
+    out: Path,
+    view: tuple[float, float, float, float] | None = None,
+    panel_width: float = 2.6,
+    dpi: int = 150,
+) -> Path:
     """A grid of snapshots: one row per policy (the dict's keys), one column per fraction.
 
     `fractions` (in [0, 1], e.g. (0, 0.25, 0.5, 0.75, 1)) are taken of each row's own run, so

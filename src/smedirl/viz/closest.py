@@ -41,8 +41,15 @@ def _reward_panel(ax, scene: Scene, d: Diagnosis, t: float, title: str, vlim) ->
     m = d.moment_at(t)
     ax.set_facecolor("0.55")
     if m.reward is not None:
-        ax.imshow(np.ma.masked_array(m.reward, ~irl_free(scene)), origin="lower", cmap="viridis",
-                  extent=_window_extent(scene), vmin=vlim[0], vmax=vlim[1], interpolation="nearest")
+        ax.imshow(
+            np.ma.masked_array(m.reward, ~irl_free(scene)),
+            origin="lower",
+            cmap="viridis",
+            extent=_window_extent(scene),
+            vmin=vlim[0],
+            vmax=vlim[1],
+            interpolation="nearest",
+        )
     if m.plan is not None:
         plan = scene.window.to_world(m.plan)
         ax.plot(plan[:, 0], plan[:, 1], "--", color="k", lw=1.4, label="learner's plan")
@@ -69,9 +76,11 @@ def _disk(centre: np.ndarray, radius: float, colour: str):
 def _scene_panel(ax, scene: Scene, d: Diagnosis) -> None:
     _draw_background(ax, scene, _window_extent(scene))
     at = lambda log: int(np.argmin(np.abs(log.time - d.closest)))  # noqa: E731
-    for log, who, colour, label in ((d.log, "robot", COLOURS["robot"], "learner"),
-                                    (d.expert, "robot", COLOURS["expert"], "expert's own run"),
-                                    (d.log, "human", COLOURS["human"], "human")):
+    for log, who, colour, label in (
+        (d.log, "robot", COLOURS["robot"], "learner"),
+        (d.expert, "robot", COLOURS["expert"], "expert's own run"),
+        (d.log, "human", COLOURS["human"], "human"),
+    ):
         p = getattr(log, f"{who}_position")
         ax.plot(p[:, 0], p[:, 1], "-", color=colour, lw=1.2, label=label)
         ax.add_patch(_disk(p[at(log)], log.meta["radii"][who], colour))
@@ -112,8 +121,14 @@ def plot_closest_approaches(scene: Scene, diagnoses: list[tuple[str, Diagnosis]]
         rewards = [m.reward for m in d.moments if m.reward is not None]
         vlim = (min(r.min() for r in rewards), max(r.max() for r in rewards)) if rewards else (0, 1)
         before = d.no_return if d.no_return is not None else max(0.0, d.closest - 1.0)
-        _reward_panel(row[0], scene, d, before, f"{label}\npoint of no return"
-                      if d.no_return is not None else f"{label}\n1 s before (no expert rescue)", vlim)
+        _reward_panel(
+            row[0],
+            scene,
+            d,
+            before,
+            f"{label}\npoint of no return" if d.no_return is not None else f"{label}\n1 s before (no expert rescue)",
+            vlim,
+        )
         _reward_panel(row[1], scene, d, d.closest, "closest approach", vlim)
         row[0].legend(loc="lower left", fontsize=5)
         _scene_panel(row[2], scene, d)

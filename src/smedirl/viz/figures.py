@@ -37,10 +37,12 @@ def plot_success_per_episode(metrics: list[EpisodeMetrics], out: Path) -> None:
     ax = fig.add_subplot(1, 1, 1)
     width = 0.8 / len(policies)
     for k, policy in enumerate(policies):
-        rates = [np.mean([m.success for m in metrics if m.policy == policy and m.episode == e] or [0])
-                 for e in episodes]
-        ax.bar(np.arange(len(episodes)) + (k - (len(policies) - 1) / 2) * width, rates, width,
-               label=policy_label(policy))
+        rates = [
+            np.mean([m.success for m in metrics if m.policy == policy and m.episode == e] or [0]) for e in episodes
+        ]
+        ax.bar(
+            np.arange(len(episodes)) + (k - (len(policies) - 1) / 2) * width, rates, width, label=policy_label(policy)
+        )
     ax.set_xticks(np.arange(len(episodes)), episodes, rotation=45, ha="right", fontsize=8)
     ax.set_ylabel("success rate")
     ax.set_ylim(0, 1.05)
@@ -49,8 +51,7 @@ def plot_success_per_episode(metrics: list[EpisodeMetrics], out: Path) -> None:
     save_figure(fig, out, dpi=130)
 
 
-def plot_conflict_times(metrics: list[EpisodeMetrics], conflicts: set[str], timeout: float,
-                        out: Path) -> None:
+def plot_conflict_times(metrics: list[EpisodeMetrics], conflicts: set[str], timeout: float, out: Path) -> None:
     """Robot and human time on the conflict episodes, per policy; a failed run counts as the timeout."""
     policies = _policies(metrics)
     runs = [conflict_runs(metrics, {p}, conflicts, timeout) for p in policies]
@@ -58,16 +59,18 @@ def plot_conflict_times(metrics: list[EpisodeMetrics], conflicts: set[str], time
     for panel, label in enumerate(("robot time (s)", "human time (s)")):
         ax = fig.add_subplot(1, 2, panel + 1)
         ax.boxplot([r[panel] or [np.nan] for r in runs], showfliers=True)
-        ax.set_xticks(np.arange(1, len(policies) + 1), [policy_label(p) for p in policies],
-                      rotation=30, ha="right", fontsize=7)
+        ax.set_xticks(
+            np.arange(1, len(policies) + 1), [policy_label(p) for p in policies], rotation=30, ha="right", fontsize=7
+        )
         ax.set_ylabel(label)
         ax.set_title(f"{label.split(' (')[0]} on conflict episodes", fontsize=9)
     fig.tight_layout()
     save_figure(fig, out, dpi=130)
 
 
-def draw_evaluation_figures(out: Path, scene, episodes, policies, metrics, timeout: float,
-                            reward_pair: list[str] | None = None) -> list[Path]:
+def draw_evaluation_figures(
+    out: Path, scene, episodes, policies, metrics, timeout: float, reward_pair: list[str] | None = None
+) -> list[Path]:
     """The evaluation figures into out/figures; returns their paths.
 
     With two learned policies (`reward_pair`, by default the first two `irl` specs) it also
@@ -75,8 +78,7 @@ def draw_evaluation_figures(out: Path, scene, episodes, policies, metrics, timeo
     """
     figures = out / "figures"
     figures.mkdir(exist_ok=True)
-    made = [figures / "success_per_episode.png", figures / "conflict_times.png",
-            figures / "timelapse.png"]
+    made = [figures / "success_per_episode.png", figures / "conflict_times.png", figures / "timelapse.png"]
     plot_success_per_episode(metrics, made[0])
     conflicts = {e.id for e in episodes if e.conflict}
     plot_conflict_times(metrics, conflicts, timeout, made[1])
@@ -104,8 +106,12 @@ def plot_scaling(rows: list[dict], out: Path) -> None:
     sizes = sorted({r["demos"] for r in rows})
     for key, color in (("val_success", "tab:blue"), ("test_success", "tab:orange")):
         ax.scatter([r["demos"] for r in rows], [r[key] for r in rows], color=color, alpha=0.5, s=18)
-        ax.plot(sizes, [np.mean([r[key] for r in rows if r["demos"] == n]) for n in sizes],
-                color=color, label=key.split("_")[0])
+        ax.plot(
+            sizes,
+            [np.mean([r[key] for r in rows if r["demos"] == n]) for n in sizes],
+            color=color,
+            label=key.split("_")[0],
+        )
     ax.set_xscale("log")
     ax.set_xticks(sizes, [str(n) for n in sizes])
     ax.set_xticks([], minor=True)  # no log-scale minor labels between the sizes

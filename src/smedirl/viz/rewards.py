@@ -25,8 +25,7 @@ from smedirl.irl.paths import most_likely_path
 from smedirl.irl.smoothing import count_local_maxima, total_variation
 
 #: Lower-case channel names taken for the red, green and blue of the top-down image.
-_RGB_NAMES = ({"r", "red", "rgb_r", "image_r"}, {"g", "green", "rgb_g", "image_g"},
-              {"b", "blue", "rgb_b", "image_b"})
+_RGB_NAMES = ({"r", "red", "rgb_r", "image_r"}, {"g", "green", "rgb_g", "image_g"}, {"b", "blue", "rgb_b", "image_b"})
 
 
 def _label(run: Path, config: dict) -> str:
@@ -48,8 +47,10 @@ def _top_down(ax, frame: Samples, lower: list[str], scene) -> None:
     if scene is not None:
         image = window_image(scene)
         if image.shape[:2] != tuple(frame.free.shape[1:]):
-            raise ValueError(f"scene {scene.name}'s IRL window is {image.shape[:2]} cells, the frame "
-                             f"{tuple(frame.free.shape[1:])}: not the frame's scene")
+            raise ValueError(
+                f"scene {scene.name}'s IRL window is {image.shape[:2]} cells, the frame "
+                f"{tuple(frame.free.shape[1:])}: not the frame's scene"
+            )
         ax.imshow(image, origin="lower", interpolation="nearest")
         ax.set_title(f"top-down view ({scene.name})")
     elif None in rgb:
@@ -67,8 +68,7 @@ def _context(ax, frame: Samples, channels: tuple[str, ...], scene=None) -> None:
     lower = [c.lower() for c in channels]
     _top_down(ax, frame, lower, scene)
     for who, colour in (("human", "tab:red"), ("robot", "tab:blue")):
-        i = next((i for i, c in enumerate(lower)
-                  if who in c and any(k in c for k in ("past", "recent", "traj"))), None)
+        i = next((i for i, c in enumerate(lower) if who in c and any(k in c for k in ("past", "recent", "traj"))), None)
         if i is not None:
             rows, cols = np.nonzero(frame.features[0, i].numpy() > 0)
             ax.plot(cols, rows, "s", ms=2, color=colour, alpha=0.6, label=f"{who} past")
@@ -88,8 +88,7 @@ def _paths(ax, frame: Samples, plan: torch.Tensor | None) -> None:
         ax.plot(plan[:, 1], plan[:, 0], "--", color="k", lw=1.2, label="most likely path")
 
 
-def reward_figure(frame: Samples, channels: tuple[str, ...], rewards: list[tuple[str, torch.Tensor]],
-                  scene=None):
+def reward_figure(frame: Samples, channels: tuple[str, ...], rewards: list[tuple[str, torch.Tensor]], scene=None):
     """A Figure: the context of `frame` (a one-frame Samples; in `scene`'s real colours when
     the frame's scene is given), then one panel per (label, reward [H, W]) on a shared colour
     scale over the free cells."""
@@ -106,8 +105,9 @@ def reward_figure(frame: Samples, channels: tuple[str, ...], rewards: list[tuple
     _paths(axes[0], frame, None)
     for ax, (label, reward) in zip(axes[1:], rewards):
         ax.set_facecolor("0.55")  # walls show through the mask
-        image = ax.imshow(np.ma.masked_array(reward.numpy(), ~free.numpy()), cmap="viridis",
-                          vmin=vmin, vmax=vmax, origin="lower")
+        image = ax.imshow(
+            np.ma.masked_array(reward.numpy(), ~free.numpy()), cmap="viridis", vmin=vmin, vmax=vmax, origin="lower"
+        )
         plan = most_likely_path(reward[None], free[None], frame.paths[0, 0, 0][None], frame.horizon)[0]
         _paths(ax, frame, plan)
         maxima = count_local_maxima(reward[None], free[None]).item()
@@ -133,8 +133,11 @@ def plot_reward_maps(dataset, index: int, runs: list[Path], out: Path, scene=Non
     for run in runs:
         model = load_reward_model(run)
         if model.net.config.in_channels != frame.features.shape[1]:
-            raise InputError(run / "config.json", "net.in_channels", f"{model.net.config.in_channels} "
-                             f"but {dataset.path} has {frame.features.shape[1]} channels")
+            raise InputError(
+                run / "config.json",
+                "net.in_channels",
+                f"{model.net.config.in_channels} but {dataset.path} has {frame.features.shape[1]} channels",
+            )
         rewards.append((_label(run, model.config), predict_reward(model.net, frame.features)[0]))
     save_figure(reward_figure(frame, dataset.meta.channels, rewards, scene), out, dpi=110)
 

@@ -16,8 +16,9 @@ def plot_sample(dataset, index: int, out: Path) -> None:
     """Draw sample `index` of a `smedirl.irl.data.Dataset` into an image file."""
     samples = dataset.samples
     if not 0 <= index < len(samples):
-        raise InputError(dataset.path if hasattr(dataset, "path") else None, "--index",
-                         f"must lie in [0, {len(samples)})")
+        raise InputError(
+            dataset.path if hasattr(dataset, "path") else None, "--index", f"must lie in [0, {len(samples)})"
+        )
     feats = samples.features[index].numpy()
     path = samples.paths[index, 0].numpy()
     names = dataset.meta.channels
