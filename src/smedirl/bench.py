@@ -26,7 +26,7 @@ from smedirl.irl.mdp import SoftPolicy, expected_visitation, maxent_loss, soft_v
 from smedirl.irl.net import RewardNet, RewardNetConfig, count_parameters, fuse_for_inference
 from smedirl.irl.paths import demo_visitation
 from smedirl.scene import load_scene
-from smedirl.sim import SimConfig, Simulation, run_episode
+from smedirl.sim import Observation, SimConfig, Simulation, run_episode
 
 
 def bench_sim(min_steps: int = 200_000) -> dict[str, float]:
@@ -75,7 +75,7 @@ def bench_replan(
     sim = Simulation(scene, episode, SimConfig())
     driver = OrcaPolicy()
     driver.reset(sim.task())
-    observations = []
+    observations: list[Observation] = []
     while not sim.done and len(observations) < 60:
         obs = sim.observation()
         if scene.window.contains(scene.window.to_cell(obs.robot_position)):

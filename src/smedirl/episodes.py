@@ -18,6 +18,7 @@ import zlib
 from dataclasses import dataclass, replace
 from importlib import resources
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import yaml
@@ -56,7 +57,7 @@ class Episode:
 
     def to_dict(self) -> dict:
         """The episode as plain YAML/JSON-ready data (the suite file's entry)."""
-        d = {
+        d: dict[str, Any] = {
             "id": self.id,
             "robot": {"start": _pt(self.robot_start), "goal": _pt(self.robot_goal)},
             "human": {
@@ -89,7 +90,9 @@ def episode_from_dict(data, source, prefix: str = "") -> Episode:
         human_speed=human.number("speed", positive=True),
         conflict=f.boolean("conflict", None) if f.data.get("conflict") is not None else None,
     )
-    robot.done(), human.done(), f.done()
+    robot.done()
+    human.done()
+    f.done()
     return ep
 
 

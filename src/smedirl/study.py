@@ -19,6 +19,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -170,7 +171,7 @@ def select_models(
     )
     table, chosen = [], {}
     for name in runs:
-        rows = []
+        rows: list[dict[str, Any]] = []
         for model, ckpt, stay, tmp, spec in candidates:
             if model != name:
                 continue

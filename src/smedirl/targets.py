@@ -52,7 +52,7 @@ def action_path(
     `cells` [S, 2] are the robot's cells at every later tick (row 0 = now), `inside` [S] whether
     each lies in the window. The path stops at the window's edge and is padded with stays.
     """
-    path = [tuple(int(v) for v in cells[0])]
+    path = [(int(cells[0][0]), int(cells[0][1]))]
     for cell, ok in zip(cells[1:], inside[1:]):
         if len(path) > horizon or not ok:
             break

@@ -155,12 +155,14 @@ class ExpertPolicy:
         if math.dist(here, goal) <= self.reach:
             return float(goal[0]), float(goal[1])
         humans = self._predict(obs)
-        costs = self.personal.cost(self.centres, humans[1:])  # layers 1..L
+        personal = self.personal
+        assert personal is not None  # _predict builds it with the human's path field
+        costs = personal.cost(self.centres, humans[1:])  # layers 1..L
         values = backward_values(self.st, self.terminal, costs[1:])  # values[0] is V_1
         cell = np.clip(self.st.grid.to_cell(here), 0, np.array(self.st.grid.shape) - 1)
         if not self.st.offsets[best_move(self.st, cell, costs[0] + values[0])].any():
             return float(here[0]), float(here[1])  # the plan waits: stand still
-        return self._first_move(here, values[0], humans[1])
+        return self._first_move(here, values[0], humans[1], personal)
 
     def _predict(self, obs: Observation) -> np.ndarray:
         info = obs.privileged
@@ -184,7 +186,9 @@ class ExpertPolicy:
             self.layers,
         )
 
-    def _first_move(self, here: np.ndarray, next_values: np.ndarray, human: np.ndarray) -> tuple[float, float]:
+    def _first_move(
+        self, here: np.ndarray, next_values: np.ndarray, human: np.ndarray, personal: PersonalSpace
+    ) -> tuple[float, float]:
         """The plan moves: the best point on the rings, by move cost + personal space + V_1.
 
         V_1 is interpolated between cell centres, so the move is not tied to the grid's
@@ -196,7 +200,7 @@ class ExpertPolicy:
         length = np.linalg.norm(self.candidates, axis=1)
         score = (
             c.distance_weight * length
-            + self.personal.cost(points, human[None])[0]
+            + personal.cost(points, human[None])[0]
             + interpolate(self.st.grid, next_values, points)
         )
         blocked = clearance_at(self.task.scene, points) < self.task.robot_radius

@@ -21,7 +21,7 @@ import torch
 from smedirl.agents.spec import PolicySpec
 from smedirl.configs import check_settings, config_from_text, setting
 from smedirl.errors import InputError
-from smedirl.features import irl_free, rasterize
+from smedirl.features import FeatureSet, irl_free, rasterize
 from smedirl.irl.inference import RewardModel, load_reward_model, predict_reward, soft_policy
 from smedirl.irl.paths import most_likely_path, sample_path
 from smedirl.scene import path_field
@@ -56,8 +56,11 @@ class IRLPolicy:
     def __init__(
         self, model: RewardModel, name: str = "irl", sample: bool = False, deploy: DeployConfig = DeployConfig()
     ):
+        if model.feature_set is None:
+            raise ValueError("IRLPolicy needs a reward model whose channels are a feature set (model.feature_set)")
         self.name = name
         self.model = model
+        self.feature_set: FeatureSet = model.feature_set  # the features `plan_path` rasterizes
         self.horizon = deploy.horizon or model.horizon  # planning horizon; the training one by default
         self.sample = sample
         self.waypoint_step = deploy.step
@@ -113,7 +116,7 @@ class IRLPolicy:
         """The T-step plan [T + 1, 2] from `cell` on the reward of this moment."""
         m = self.model
         feats = rasterize(
-            self.scene, obs.robot_history, obs.human_history, self.task.robot_goal, self.task.dt, m.feature_set
+            self.scene, obs.robot_history, obs.human_history, self.task.robot_goal, self.task.dt, self.feature_set
         )
         reward = predict_reward(m.net, torch.from_numpy(feats)[None])
         self.reward = reward[0].numpy()

@@ -71,7 +71,7 @@ def given_settings(args: argparse.Namespace, config_type: type, prefix: str = ""
     values = vars(args)
     out: dict[str, Any] = {}
     for name, kind in field_types(config_type).items():
-        if dataclasses.is_dataclass(kind):
+        if isinstance(kind, type) and dataclasses.is_dataclass(kind):
             nested = given_settings(args, kind, f"{prefix}{name}.")
             if nested:
                 out[name] = nested

@@ -38,14 +38,15 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Simulate, diagnose the worst runs, write the table and the figure."""
-    from smedirl.diagnose import diagnose_run, worst_runs
+    from smedirl.diagnose import Diagnosis, diagnose_run, worst_runs
     from smedirl.viz.closest import plot_closest_approaches
 
     scene, episodes, config = load_world(args)
     by_id = {e.id: e for e in episodes}
     with staged_output(args.out) as tmp:
         metrics = evaluate(scene, episodes, [args.policy], args.runs, args.seed, tmp, config, args.workers)
-        rows, drawn = [], []
+        rows: list[dict] = []
+        drawn: list[tuple[str, Diagnosis]] = []
         for episode, run_index, gap in worst_runs(metrics, policy_label(args.policy), args.worst):
             d = diagnose_run(scene, by_id[episode], args.policy, args.seed, run_index, config)
             rows.append(

@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from smedirl.cli.config_flags import bounded
-from smedirl.episodes import EpisodeDistribution, load_suite, sample_episode, write_suite
+from smedirl.episodes import Episode, EpisodeDistribution, load_suite, sample_episode, write_suite
 from smedirl.errors import InputError
 from smedirl.scene import load_scene
 
@@ -72,7 +72,7 @@ def run(args: argparse.Namespace) -> int:
     rng = np.random.default_rng(args.seed)
     flags = np.array([True] * conflicts + [False] * (args.count - conflicts))
     rng.shuffle(flags)
-    episodes = []
+    episodes: list[Episode] = []
     for k, conflict in enumerate(flags):
         while True:
             ep = sample_episode(scene, rng, f"{args.prefix}-{k + 1:02d}", bool(conflict), dist=dist)

@@ -240,16 +240,19 @@ def augment_samples(
     for extrapolation and human_path for human-aware extrapolation (`smedirl.irl.data`).
     """
     paths, weight = samples.paths, samples.path_weight
-    counted = (samples.stop_step >= 0) & (samples.stop_duration >= stop_threshold)
+    stop_cell = _required(samples.stop_cell, "stop_cell")
+    stop_step = _required(samples.stop_step, "stop_step")
+    counted = (stop_step >= 0) & (_required(samples.stop_duration, "stop_duration") >= stop_threshold)
     if counter_stops:
-        step = samples.stop_step.masked_fill(~counted, -1)
+        step = stop_step.masked_fill(~counted, -1)
         paths = paths.clone()
-        paths[:, 0] = counter_stop_paths(paths[:, 0], samples.stop_cell, step)
+        paths[:, 0] = counter_stop_paths(paths[:, 0], stop_cell, step)
     if extrapolate_n > 0:
-        goal = torch.where(counted.unsqueeze(1), samples.stop_cell, samples.goal_cell)
+        goal = torch.where(counted.unsqueeze(1), stop_cell, _required(samples.goal_cell, "goal_cell"))
         free = samples.free
         if human_clearance > 0:
-            free = free & ~near_human(samples.human_path, samples.grid, human_clearance)
+            human_path = _required(samples.human_path, "human_path")
+            free = free & ~near_human(human_path, samples.grid, human_clearance)
         extra, valid = extrapolate(
             free,
             samples.paths[:, 0, 0],
@@ -262,3 +265,10 @@ def augment_samples(
         paths = torch.cat((paths, extra), dim=1)
         weight = torch.cat((weight, valid.to(weight.dtype)), dim=1)
     return replace(samples, paths=paths, path_weight=weight)
+
+
+def _required(tensor: torch.Tensor | None, name: str) -> torch.Tensor:
+    """An optional tensor of `Samples` that `augment_samples` needs; a clear error if absent."""
+    if tensor is None:
+        raise ValueError(f"augment_samples needs the optional tensor {name} (see smedirl.irl.data)")
+    return tensor

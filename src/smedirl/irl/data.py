@@ -106,7 +106,8 @@ class Samples:
     @property
     def grid(self) -> tuple[int, int]:
         """(H, W)."""
-        return tuple(self.features.shape[-2:])
+        h, w = self.features.shape[-2:]
+        return h, w
 
     def select(self, index: torch.Tensor) -> Samples:
         """The frames at `index` (an int64 index or bool mask over N)."""

@@ -46,7 +46,7 @@ def load_reward_model(run_dir: str | Path, device: str | torch.device = "cpu", *
         key = (str(run_dir.resolve()), stat.st_mtime_ns, stat.st_size, str(device))
     except OSError:
         key = None  # load_checkpoint names what is missing
-    if fuse and key in _CACHE:
+    if fuse and key is not None and key in _CACHE:
         return _CACHE[key]
     checkpoint = load_checkpoint(run_dir, device)
     config = checkpoint.config
@@ -57,8 +57,10 @@ def load_reward_model(run_dir: str | Path, device: str | torch.device = "cpu", *
         raise InputError(run_dir / CONFIG_FILE, "horizon", f"must be a positive integer, got {horizon!r}")
     if not fuse:
         return RewardModel(checkpoint.net, feature_set, horizon, config)
-    _CACHE[key] = RewardModel(fuse_for_inference(checkpoint.net), feature_set, horizon, config)
-    return _CACHE[key]
+    model = RewardModel(fuse_for_inference(checkpoint.net), feature_set, horizon, config)
+    if key is not None:  # None: the stat failed yet the load worked (a file written meanwhile)
+        _CACHE[key] = model
+    return model
 
 
 @torch.inference_mode()

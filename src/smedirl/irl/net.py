@@ -130,4 +130,5 @@ def fuse_for_inference(net: RewardNet) -> RewardNet:
             block[i] = torch.nn.utils.fusion.fuse_conv_bn_eval(conv, bn)
             block[i + 1] = nn.Identity()
     fused.requires_grad_(False)
-    return fused.to(memory_format=torch.channels_last)
+    # Module.to takes memory_format (documented), but torch's stubs for Module.to lack it.
+    return fused.to(memory_format=torch.channels_last)  # type: ignore[call-overload]

@@ -361,7 +361,8 @@ class Trainer:
             total=steps * max(self.config.epochs - self.epoch, 0), disable=not self.progress, desc="train", unit="batch"
         )
         while self.epoch < self.config.epochs:
-            start, sums = time.perf_counter(), {}
+            start = time.perf_counter()
+            sums: dict[str, float] = {}
             self.net.train()
             order = torch.randperm(n, generator=self.generator)
             for i in range(0, n, bs):
@@ -378,7 +379,7 @@ class Trainer:
         return self.history
 
     def _epoch_row(self, sums: dict[str, float], seconds: float) -> dict:
-        row = {"epoch": self.epoch + 1, "train_nll": sums["nll"]}
+        row: dict[str, float | None] = {"epoch": self.epoch + 1, "train_nll": sums["nll"]}
         row.update({f"train_{k}": v for k, v in sums.items() if k != "nll"})
         if self.val_samples is not None:
             val = evaluate(self.net, self.val_samples, device=self.device)

@@ -24,6 +24,7 @@ import numpy as np
 
 from smedirl.errors import InputError
 from smedirl.fields import Fields, read_yaml
+from smedirl.scene.grid import Grid
 from smedirl.scene.model import Door, Obstacle, Scene
 from smedirl.scene.rosmap import load_ros_map, read_rgb_image
 
@@ -45,29 +46,39 @@ def load_scene(name_or_path: str | Path) -> Scene:
     doc = Fields(read_yaml(path), path)
     doc.check_format(SCENE_FORMAT, (1,))
     resolution = doc.number("resolution", positive=True)
-    common = dict(
-        name=doc.text("name"),
-        resolution=resolution,
-        floor_color=tuple(_color(doc, "floor_color", (0.86, 0.83, 0.76))),
-        robot_radius=doc.number("robot_radius", positive=True),
-        human_radius=doc.number("human_radius", positive=True),
-        window_cells=doc.integer("window_cells", 60, minimum=8),
-        source=str(path),
-    )
+    name = doc.text("name")
+    floor = _color(doc, "floor_color", (0.86, 0.83, 0.76))
+    robot_radius = doc.number("robot_radius", positive=True)
+    human_radius = doc.number("human_radius", positive=True)
+    window_cells = doc.integer("window_cells", 60, minimum=8)
     door = _door(doc.sub("door"))
+    raster: tuple[Grid, np.ndarray] | None = None
+    image = None
     if "ros_map" in doc.data:
         map_path = path.parent / doc.text("ros_map")
         bounds, obstacles, raster = load_ros_map(map_path)
-        image = None
         if "rgb_image" in doc.data:
             image = read_rgb_image(path.parent / doc.text("rgb_image"), raster[0], bounds, resolution)
-        scene = Scene(bounds=bounds, obstacles=obstacles, door=door, raster=raster, image_override=image, **common)
     else:
-        bounds = tuple(float(b) for b in doc.array("bounds", (4,)))
-        if bounds[0] >= bounds[1] or bounds[2] >= bounds[3]:
+        xmin, xmax, ymin, ymax = (float(b) for b in doc.array("bounds", (4,)))
+        if xmin >= xmax or ymin >= ymax:
             raise doc.error("bounds", "expected xmin < xmax and ymin < ymax")
+        bounds = (xmin, xmax, ymin, ymax)
         obstacles = tuple(_obstacle(Fields(o, path, f"obstacles[{k}]")) for k, o in enumerate(doc.items("obstacles")))
-        scene = Scene(bounds=bounds, obstacles=obstacles, door=door, **common)
+    scene = Scene(
+        name=name,
+        bounds=bounds,
+        resolution=resolution,
+        obstacles=obstacles,
+        door=door,
+        robot_radius=robot_radius,
+        human_radius=human_radius,
+        floor_color=(floor[0], floor[1], floor[2]),
+        window_cells=window_cells,
+        image_override=image,
+        raster=raster,
+        source=str(path),
+    )
     doc.done()
     _check_door(scene, doc)
     return scene

@@ -10,6 +10,7 @@ p = (255 - v) / 255 (p = v / 255 with negate: 1); p < free_thresh is free, anyth
 from __future__ import annotations
 
 from pathlib import Path
+from typing import cast
 
 import contourpy
 import numpy as np
@@ -25,7 +26,9 @@ WALL_COLOR = (0.3, 0.3, 0.3)
 ASPECT_TOLERANCE = 0.02
 
 
-def load_ros_map(path: Path) -> tuple[tuple[float, ...], tuple[Obstacle, ...], tuple[Grid, np.ndarray]]:
+def load_ros_map(
+    path: Path,
+) -> tuple[tuple[float, float, float, float], tuple[Obstacle, ...], tuple[Grid, np.ndarray]]:
     """Read a map_server yaml + image: (bounds, contour obstacles, (grid, occupied [rows, cols]))."""
     f = Fields(read_yaml(path), path)
     resolution = f.number("resolution", positive=True)
@@ -68,7 +71,9 @@ def contour_obstacles(grid: Grid, occupied: np.ndarray) -> tuple[Obstacle, ...]:
     counts as occupied, so the map's edge is always a wall.
     """
     padded = np.pad(occupied.astype(np.float64), 1, constant_values=1.0)
-    lines = contourpy.contour_generator(z=padded).lines(0.5)
+    # The default line type, LineType.Separate: one [n, 2] array per line. The stubs type
+    # `lines` as the union over every line type, so name the one this generator returns.
+    lines = cast("list[np.ndarray]", contourpy.contour_generator(z=padded).lines(0.5))
     obstacles = []
     for k, loop in enumerate(lines):
         loop = _drop_collinear(loop[:-1] if np.allclose(loop[0], loop[-1]) else loop)

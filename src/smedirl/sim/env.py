@@ -90,7 +90,8 @@ class DoorCrossingEnv(gym.Env):
         self.config, self.jitter = config, float(jitter)
         self.render_mode = None
         self._maps = self._window_maps()
-        self.observation_space = self._observation_space()
+        self._boxes = self._observation_boxes()
+        self.observation_space = spaces.Dict(dict(self._boxes))
         xmin, xmax, ymin, ymax = self.scene.bounds
         self.action_space = spaces.Box(
             np.array([xmin, ymin], np.float32), np.array([xmax, ymax], np.float32), dtype=np.float32
@@ -98,6 +99,13 @@ class DoorCrossingEnv(gym.Env):
         self.sim: Simulation | None = None
         self._seed: int | None = None
         self._distances: dict[tuple[float, float], np.ndarray] = {}
+
+    @property
+    def _current(self) -> Simulation:
+        """The current run's simulation; a clear error before the first `reset`."""
+        if self.sim is None:
+            raise RuntimeError("call reset() first")
+        return self.sim
 
     def _episodes(self, episodes) -> list[Episode]:
         if isinstance(episodes, (str, Path)):
@@ -117,7 +125,8 @@ class DoorCrossingEnv(gym.Env):
             "rgb": np.clip(s.window_view(s.image.astype(np.float32), 0.0), 0.0, 1.0),
         }
 
-    def _observation_space(self) -> spaces.Dict:
+    def _observation_boxes(self) -> dict[str, spaces.Box[np.float32]]:
+        """The observation space's Box of every key."""
         xmin, xmax, ymin, ymax = self.scene.bounds
         lo, hi = np.array([xmin, ymin], np.float32), np.array([xmax, ymax], np.float32)
         v = np.full(2, MAX_SPEED, np.float32)
@@ -126,7 +135,7 @@ class DoorCrossingEnv(gym.Env):
         box["time"] = spaces.Box(0.0, np.float32(self.config.timeout), (1,), np.float32)
         for name, m in self._maps.items():
             box[name] = spaces.Box(0.0, 1.0, m.shape, np.float32)
-        return spaces.Dict(box)
+        return box
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         """Start a new run: pick an episode (or `options["episode_index"]`), jitter, simulate."""
@@ -163,15 +172,16 @@ class DoorCrossingEnv(gym.Env):
         return self._observation(), float(reward), terminated, truncated, self._info()
 
     def _distance(self) -> float:
-        ep, grid = self.sim.episode, self.scene.grid
+        sim, grid = self._current, self.scene.grid
+        ep = sim.episode
         key = (float(ep.robot_goal[0]), float(ep.robot_goal[1]))
         if key not in self._distances:
             self._distances[key] = filled_distance(self.scene, self.scene.robot_radius, ep.robot_goal)
-        i, j = grid.to_cell(self.sim.states[self.sim.step_index, ROBOT_POSITION])
+        i, j = grid.to_cell(sim.states[sim.step_index, ROBOT_POSITION])
         return float(self._distances[key][np.clip(i, 0, grid.rows - 1), np.clip(j, 0, grid.cols - 1)])
 
     def _observation(self) -> dict[str, np.ndarray]:
-        sim, space = self.sim, self.observation_space
+        sim, space = self._current, self._boxes
         row = sim.states[sim.step_index]
         values = {
             "robot_position": row[ROBOT_POSITION],
@@ -186,7 +196,7 @@ class DoorCrossingEnv(gym.Env):
         return obs
 
     def _info(self) -> dict:
-        sim = self.sim
+        sim = self._current
         return {
             "status": sim.status,
             "time": float(sim.time),
@@ -198,6 +208,4 @@ class DoorCrossingEnv(gym.Env):
 
     def trajectory_log(self, policy_name: str = "env") -> TrajectoryLog:
         """The current run so far as a `TrajectoryLog` (to render it or compute metrics)."""
-        if self.sim is None:
-            raise RuntimeError("call reset() first")
-        return make_log(self.sim, policy_name, -1 if self._seed is None else self._seed, 0)
+        return make_log(self._current, policy_name, -1 if self._seed is None else self._seed, 0)

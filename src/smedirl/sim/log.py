@@ -105,6 +105,7 @@ def save_log(log: TrajectoryLog, path: str | Path) -> None:
         format=np.array(LOG_FORMAT),
         version=np.array(LOG_VERSION),
         meta=np.array(json.dumps(log.meta)),
+        allow_pickle=False,  # numbers and text only: load_log reads without pickle too
         **arrays,
     )
     write_atomic(path, buffer.getvalue())

@@ -15,10 +15,12 @@ from __future__ import annotations
 
 import importlib.util
 from collections.abc import Iterator
+from dataclasses import dataclass
 from pathlib import Path
 
 import imageio.v2 as imageio_v2
 import numpy as np
+from matplotlib.artist import Artist
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.collections import LineCollection
 from matplotlib.figure import Figure
@@ -92,6 +94,15 @@ def _radii(log: TrajectoryLog) -> tuple[float, float]:
     return float(radii["robot"]), float(radii["human"])
 
 
+@dataclass
+class _AgentArtists:
+    """An agent's moving artists: its path so far, its disc and its heading tick."""
+
+    path: Line2D
+    disc: Circle
+    tick: Line2D
+
+
 class _FramePainter:
     """One figure for a whole animation: a static layer drawn once, moving artists per frame."""
 
@@ -107,26 +118,35 @@ class _FramePainter:
         _draw_goals(ax, log, size=16)
         title = f"{log.meta.get('policy', '?')}  |  {log.meta['episode'].get('id', '?')}  |  {log.status}"
         ax.text(0.99, 0.98, title, transform=ax.transAxes, ha="right", va="top", fontsize=9, bbox=_TEXT_BOX, zorder=8)
-        self.moving = self._moving_artists(_radii(log))
+        self._add_moving_artists(_radii(log))
         self.canvas.draw()
         self.background = self.canvas.copy_from_bbox(self.fig.bbox)
 
-    def _moving_artists(self, radii: tuple[float, float]) -> dict:
-        ax, a = self.ax, dict(animated=True)
-        artists = {}
+    def _add_moving_artists(self, radii: tuple[float, float]) -> None:
+        """The animated artists, each frame drawn in the order of `self.moving`."""
+        ax = self.ax
+        self.agents: dict[str, _AgentArtists] = {}
         for who, color, radius in (("robot", ROBOT_COLOR, radii[0]), ("human", HUMAN_COLOR, radii[1])):
-            artists[f"{who}_path"] = ax.add_line(Line2D([], [], color=color, lw=1.6, alpha=0.8, zorder=3, **a))
-            artists[f"{who}_disc"] = ax.add_patch(
-                Circle((0, 0), radius, facecolor=color, edgecolor="black", lw=1.0, zorder=6, **a)
-            )
-            artists[f"{who}_tick"] = ax.add_line(Line2D([], [], color="white", lw=1.5, zorder=7, **a))
-        artists["waypoint_link"] = ax.add_line(Line2D([], [], color=ROBOT_COLOR, lw=0.8, ls="--", zorder=4, **a))
-        artists["waypoint"] = ax.add_line(
+            path = ax.add_line(Line2D([], [], color=color, lw=1.6, alpha=0.8, zorder=3, animated=True))
+            disc = Circle((0, 0), radius, facecolor=color, edgecolor="black", lw=1.0, zorder=6, animated=True)
+            ax.add_patch(disc)
+            tick = ax.add_line(Line2D([], [], color="white", lw=1.5, zorder=7, animated=True))
+            self.agents[who] = _AgentArtists(path, disc, tick)
+        self.waypoint_link = ax.add_line(Line2D([], [], color=ROBOT_COLOR, lw=0.8, ls="--", zorder=4, animated=True))
+        self.waypoint = ax.add_line(
             Line2D(
-                [], [], marker="X", markersize=8, color=ROBOT_COLOR, markeredgecolor="white", ls="none", zorder=5, **a
+                [],
+                [],
+                marker="X",
+                markersize=8,
+                color=ROBOT_COLOR,
+                markeredgecolor="white",
+                ls="none",
+                zorder=5,
+                animated=True,
             )
         )
-        artists["time"] = ax.text(
+        self.clock = ax.text(
             0.01,
             0.98,
             "",
@@ -137,31 +157,35 @@ class _FramePainter:
             family="monospace",
             bbox=_TEXT_BOX,
             zorder=8,
-            **a,
+            animated=True,
         )
-        return artists
+        self.moving: list[Artist] = [
+            *(artist for a in self.agents.values() for artist in (a.path, a.disc, a.tick)),
+            self.waypoint_link,
+            self.waypoint,
+            self.clock,
+        ]
 
     def _place_agent(self, who: str, positions: np.ndarray, heading: float, i: int) -> None:
-        m = self.moving
+        a = self.agents[who]
         x, y = positions[i]
-        m[f"{who}_path"].set_data(positions[: i + 1, 0], positions[: i + 1, 1])
-        disc = m[f"{who}_disc"]
-        disc.set_center((x, y))
-        r = disc.get_radius()
+        a.path.set_data(positions[: i + 1, 0], positions[: i + 1, 1])
+        a.disc.set_center((x, y))
+        r = a.disc.get_radius()
         c, s = np.cos(heading), np.sin(heading)
-        m[f"{who}_tick"].set_data([x + 0.4 * r * c, x + r * c], [y + 0.4 * r * s, y + r * s])
+        a.tick.set_data([x + 0.4 * r * c, x + r * c], [y + 0.4 * r * s, y + r * s])
 
     def frame(self, i: int) -> np.ndarray:
         """[H, W, 3] uint8 RGB of log row `i`."""
-        log, m = self.log, self.moving
+        log = self.log
         self._place_agent("robot", log.robot_position, log.robot_heading[i], i)
         self._place_agent("human", log.human_position, log.human_heading[i], i)
         (rx, ry), (wx, wy) = log.robot_position[i], log.waypoint[i]
-        m["waypoint"].set_data([wx], [wy])
-        m["waypoint_link"].set_data([rx, wx], [ry, wy])
-        m["time"].set_text(f"t = {log.time[i]:5.1f} s")
+        self.waypoint.set_data([wx], [wy])
+        self.waypoint_link.set_data([rx, wx], [ry, wy])
+        self.clock.set_text(f"t = {log.time[i]:5.1f} s")
         self.canvas.restore_region(self.background)
-        for artist in m.values():
+        for artist in self.moving:
             self.ax.draw_artist(artist)
         return np.asarray(self.canvas.buffer_rgba())[..., :3].copy()
 
@@ -251,7 +275,7 @@ def _fading_path(ax, positions: np.ndarray, color, zorder: int) -> None:
     """A path whose segments fade from nearly transparent (oldest) to opaque (newest)."""
     if len(positions) < 2:
         return
-    segments = np.stack([positions[:-1], positions[1:]], axis=1)
+    segments = list(np.stack([positions[:-1], positions[1:]], axis=1))  # [2, 2] each
     rgba = np.tile(np.array([*color, 1.0]), (len(segments), 1))
     rgba[:, 3] = np.linspace(0.05, 1.0, len(segments)) ** 1.5
     ax.add_collection(LineCollection(segments, colors=rgba, linewidths=1.8, zorder=zorder))
@@ -309,9 +333,9 @@ _GAP, _TITLE_ROOM, _MARGIN, _LABEL_PAD = 0.06, 0.32, 0.08, 0.12
 _LABEL_SIZE, _TITLE_SIZE = 9, 8
 
 
-def _label_width(fig: Figure, labels: list[str]) -> float:
-    """Width in inches of the widest row label, as the figure's renderer sets it."""
-    renderer = fig.canvas.get_renderer()
+def _label_width(fig: Figure, canvas: FigureCanvasAgg, labels: list[str]) -> float:
+    """Width in inches of the widest row label, as the figure's renderer (`canvas`'s) sets it."""
+    renderer = canvas.get_renderer()
     widths = []
     for label in labels:
         text = fig.text(0, 0, label, fontsize=_LABEL_SIZE)
@@ -364,9 +388,9 @@ def timelapse_figure(
     view = view or scene.bounds
     shown = {name: snapshot_rows(len(log.time), fractions) for name, log in logs.items()}
     fig = Figure(dpi=dpi)
-    FigureCanvasAgg(fig)
+    canvas = FigureCanvasAgg(fig)
     labels = [_wrapped(name) for name in logs]
-    left = _MARGIN + _label_width(fig, labels) + _LABEL_PAD
+    left = _MARGIN + _label_width(fig, canvas, labels) + _LABEL_PAD
     panel = (panel_width, panel_width * (view[3] - view[2]) / (view[1] - view[0]))
     axes = _grid_axes(fig, len(logs), max(len(r) for r in shown.values()), left, panel)
     for r, ((name, log), label) in enumerate(zip(logs.items(), labels)):

@@ -57,7 +57,7 @@ def _reward_panel(ax, scene: Scene, d: Diagnosis, t: float, title: str, vlim) ->
         seg = _segment(d.log, who, m.time, m.time + AHEAD)
         ax.plot(seg[:, 0], seg[:, 1], "-", color=COLOURS[who], lw=1.5, label=f"{who}, next {AHEAD:g} s")
         ax.add_patch(_disk(getattr(m, who), d.log.meta["radii"][who], COLOURS[who]))
-    if d.correction is not None and abs(t - d.no_return) < 1e-9:
+    if d.correction is not None and d.no_return is not None and abs(t - d.no_return) < 1e-9:
         seg = _segment(d.correction, "robot", m.time, m.time + AHEAD)
         ax.plot(seg[:, 0], seg[:, 1], "-", color=COLOURS["expert"], lw=1.5, label="expert from here")
     ax.set_xlim(*_window_extent(scene)[:2])

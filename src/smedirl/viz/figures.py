@@ -38,7 +38,7 @@ def plot_success_per_episode(metrics: list[EpisodeMetrics], out: Path) -> None:
     width = 0.8 / len(policies)
     for k, policy in enumerate(policies):
         rates = [
-            np.mean([m.success for m in metrics if m.policy == policy and m.episode == e] or [0]) for e in episodes
+            np.mean([m.success for m in metrics if m.policy == policy and m.episode == e] or [False]) for e in episodes
         ]
         ax.bar(
             np.arange(len(episodes)) + (k - (len(policies) - 1) / 2) * width, rates, width, label=policy_label(policy)
