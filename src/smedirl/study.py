@@ -46,9 +46,9 @@ BASELINES = ("orca", "orca-backoff", "expert")
 STUDY_TRAINING = TrainConfig(epochs=8, stop_threshold=1.0, extrapolate_radius=15.0, extrapolate_clearance=10.5)
 
 
-#: Settings the study sets per model (method, training seed) or takes from its dataset (the
-#: net's input channels), so they are no flags of `reproduce` and `scaling`.
-STUDY_FLAGS_SKIP = ("train.method", "train.seed", "train.net.in_channels")
+#: Settings the study sets per model (method, training seed), so they are no flags of
+#: `reproduce` and `scaling`.
+STUDY_FLAGS_SKIP = ("train.method", "train.seed")
 
 
 @dataclass(frozen=True)

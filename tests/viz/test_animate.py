@@ -19,7 +19,7 @@ from smedirl.scene import load_scene
 from smedirl.sim import SimConfig, run_episode, save_log
 from smedirl.sim.log import ARRAYS
 from smedirl.viz import HUMAN_COLOR, ROBOT_COLOR, frame_rows, plot_timelapse, render_log
-from smedirl.viz.animate import snapshot_rows, timelapse_figure
+from smedirl.viz.timelapse import snapshot_rows, timelapse_figure
 
 #: The human walks from the start (no delay) while the robot crosses: both move in every frame.
 CROSSING = Episode("crossing", [-3.5, -0.8], [3.5, 0.8], [3.5, -1.0], [-3.5, 0.8], 4.0, 1.0, False)

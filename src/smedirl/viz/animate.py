@@ -1,4 +1,4 @@
-"""Animations and time-lapse figures of trajectory logs, drawn with Matplotlib's Agg backend.
+"""Animations of trajectory logs, drawn with Matplotlib's Agg backend (time-lapses: `timelapse`).
 
 An animation frame shows the scene's top-down image, both agents as discs of their true radii
 with a heading tick, their past paths, the robot's current waypoint, both goals as stars and
@@ -22,14 +22,13 @@ import imageio.v2 as imageio_v2
 import numpy as np
 from matplotlib.artist import Artist
 from matplotlib.backends.backend_agg import FigureCanvasAgg
-from matplotlib.collections import LineCollection
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Circle
 from PIL import Image
 
 from smedirl.errors import InputError, SmedirlError
-from smedirl.io_utils import atomic_path, save_figure
+from smedirl.io_utils import atomic_path
 from smedirl.scene import Scene
 from smedirl.sim.log import TrajectoryLog
 
@@ -59,7 +58,8 @@ def _extent(scene: Scene) -> tuple[float, float, float, float]:
     return (g.x0, g.x0 + g.cols * g.resolution, g.y0, g.y0 + g.rows * g.resolution)
 
 
-def _draw_background(ax, scene: Scene, view=None) -> None:
+def draw_background(ax, scene: Scene, view=None) -> None:
+    """The scene's top-down image on `ax`, cropped to `view` (xmin, xmax, ymin, ymax) or its bounds."""
     ax.imshow(scene.image, origin="lower", extent=_extent(scene), interpolation="nearest")
     xmin, xmax, ymin, ymax = view or scene.bounds
     ax.set_xlim(xmin, xmax)
@@ -74,7 +74,8 @@ def _goals(log: TrajectoryLog) -> tuple[np.ndarray, np.ndarray]:
     return np.asarray(ep["robot"]["goal"], float), np.asarray(ep["human"]["goal"], float)
 
 
-def _draw_goals(ax, log: TrajectoryLog, size: float) -> None:
+def draw_goals(ax, log: TrajectoryLog, size: float) -> None:
+    """Both agents' goals as stars in their colours."""
     for goal, color in zip(_goals(log), (ROBOT_COLOR, HUMAN_COLOR)):
         ax.plot(
             [goal[0]],
@@ -89,7 +90,8 @@ def _draw_goals(ax, log: TrajectoryLog, size: float) -> None:
         )
 
 
-def _radii(log: TrajectoryLog) -> tuple[float, float]:
+def agent_radii(log: TrajectoryLog) -> tuple[float, float]:
+    """The robot's and the human's radius (m) recorded in the log."""
     radii = log.meta["radii"]
     return float(radii["robot"]), float(radii["human"])
 
@@ -114,11 +116,11 @@ class _FramePainter:
         self.canvas = FigureCanvasAgg(self.fig)
         ax = self.ax = self.fig.add_axes((0, 0, 1, 1))
         ax.set_axis_off()
-        _draw_background(ax, scene)
-        _draw_goals(ax, log, size=16)
+        draw_background(ax, scene)
+        draw_goals(ax, log, size=16)
         title = f"{log.meta.get('policy', '?')}  |  {log.meta['episode'].get('id', '?')}  |  {log.status}"
         ax.text(0.99, 0.98, title, transform=ax.transAxes, ha="right", va="top", fontsize=9, bbox=_TEXT_BOX, zorder=8)
-        self._add_moving_artists(_radii(log))
+        self._add_moving_artists(agent_radii(log))
         self.canvas.draw()
         self.background = self.canvas.copy_from_bbox(self.fig.bbox)
 
@@ -268,169 +270,4 @@ def render_log(log: TrajectoryLog, scene: Scene, out: Path, fps: int = 10, strid
     painter = _FramePainter(log, scene)
     with atomic_path(out) as tmp:
         write(tmp, painter, rows, fps)
-    return out
-
-
-def _fading_path(ax, positions: np.ndarray, color, zorder: int) -> None:
-    """A path whose segments fade from nearly transparent (oldest) to opaque (newest)."""
-    if len(positions) < 2:
-        return
-    segments = list(np.stack([positions[:-1], positions[1:]], axis=1))  # [2, 2] each
-    rgba = np.tile(np.array([*color, 1.0]), (len(segments), 1))
-    rgba[:, 3] = np.linspace(0.05, 1.0, len(segments)) ** 1.5
-    ax.add_collection(LineCollection(segments, colors=rgba, linewidths=1.8, zorder=zorder))
-
-
-def _draw_snapshot(ax, log: TrajectoryLog, i: int) -> None:
-    """Both agents at log row `i`, their paths so far fading into the past, the waypoint."""
-    radii = _radii(log)
-    for positions, color, radius in (
-        (log.robot_position, ROBOT_COLOR, radii[0]),
-        (log.human_position, HUMAN_COLOR, radii[1]),
-    ):
-        _fading_path(ax, positions[: i + 1], color, zorder=3)
-        ax.add_patch(Circle(tuple(positions[i]), radius, facecolor=color, edgecolor="black", lw=0.8, zorder=6))
-    ax.plot(
-        [log.waypoint[i, 0]],
-        [log.waypoint[i, 1]],
-        marker="X",
-        markersize=6,
-        color=ROBOT_COLOR,
-        markeredgecolor="white",
-        ls="none",
-        zorder=5,
-    )
-
-
-def snapshot_rows(n_rows: int, fractions) -> np.ndarray:
-    """The distinct log rows a time-lapse row shows: `fractions` (in [0, 1]) of its own run,
-    rounded to rows (1.0 is the last row), sorted and without repeats."""
-    f = np.asarray(fractions, dtype=float)
-    if f.size == 0 or not np.all((f >= 0) & (f <= 1)):
-        raise SmedirlError(f"time-lapse fractions must lie in [0, 1] (of each run), got {f.tolist()}")
-    return np.unique(np.rint(f * (n_rows - 1)).astype(int))
-
-
-def _panel_title(log: TrajectoryLog, i: int) -> str:
-    """The panel's own time; the run's last row is marked as its end, with the outcome."""
-    end = f" (end: {log.status})" if i == len(log.time) - 1 else ""
-    return f"t = {float(log.time[i]):.1f} s{end}"
-
-
-def _wrapped(name: str, width: int = 14) -> str:
-    """A long policy label broken after ':' and before '?' ("irl:" / "run" / "?sample")."""
-    if len(name) <= width:
-        return name
-    head, colon, rest = name.partition(":")
-    body, query, tail = (rest if colon else head).partition("?")
-    lines = [head + colon, body, query + tail] if colon else [body, query + tail]
-    return "\n".join(line for line in lines if line)
-
-
-#: Time-lapse layout, in inches: the gap between panels, the room above each row for its
-#: panels' titles, the outer margin, and the gap between a row's label and its first panel.
-_GAP, _TITLE_ROOM, _MARGIN, _LABEL_PAD = 0.06, 0.32, 0.08, 0.12
-_LABEL_SIZE, _TITLE_SIZE = 9, 8
-
-
-def _label_width(fig: Figure, canvas: FigureCanvasAgg, labels: list[str]) -> float:
-    """Width in inches of the widest row label, as the figure's renderer (`canvas`'s) sets it."""
-    renderer = canvas.get_renderer()
-    widths = []
-    for label in labels:
-        text = fig.text(0, 0, label, fontsize=_LABEL_SIZE)
-        widths.append(text.get_window_extent(renderer).width / fig.dpi)
-        text.remove()
-    return max(widths)
-
-
-def _grid_axes(fig: Figure, rows: int, cols: int, left: float, panel: tuple[float, float]):
-    """Size `fig` for rows x cols panels of `panel` (w, h) inches with a `left` margin for
-    the row labels and room above every row for titles; returns the [rows, cols] axes."""
-    pw, ph = panel
-    width = left + cols * pw + (cols - 1) * _GAP + _MARGIN
-    height = rows * (ph + _TITLE_ROOM) + _MARGIN
-    fig.set_size_inches(width, height)
-    return fig.subplots(
-        rows,
-        cols,
-        squeeze=False,
-        gridspec_kw=dict(
-            left=left / width,
-            right=1 - _MARGIN / width,
-            bottom=_MARGIN / height,
-            top=1 - _TITLE_ROOM / height,
-            wspace=_GAP / pw,
-            hspace=_TITLE_ROOM / ph,
-        ),
-    )
-
-
-def _draw_row(axes, log: TrajectoryLog, scene: Scene, rows: np.ndarray, view) -> None:
-    """One policy's panels, one per log row in `rows`; columns left over are blanked."""
-    for ax in axes[len(rows) :]:
-        ax.set_axis_off()  # a short run has fewer distinct moments than there are columns
-    for ax, i in zip(axes, rows):
-        _draw_background(ax, scene, view)
-        _draw_goals(ax, log, size=9)
-        _draw_snapshot(ax, log, int(i))
-        ax.set_title(_panel_title(log, int(i)), fontsize=_TITLE_SIZE, pad=3)
-
-
-def timelapse_figure(
-    logs: dict[str, TrajectoryLog], scene: Scene, fractions, view=None, panel_width: float = 2.6, dpi: int = 150
-) -> Figure:
-    """The time-lapse as a Figure: one row per policy (the dict's keys, as labels in a left
-    margin sized to fit them), one panel per row of `snapshot_rows(len(log.time), fractions)`,
-    each titled with its own time; the run's last row is titled as its end."""
-    if not logs:
-        raise SmedirlError("plot_timelapse needs at least one log")
-    view = view or scene.bounds
-    shown = {name: snapshot_rows(len(log.time), fractions) for name, log in logs.items()}
-    fig = Figure(dpi=dpi)
-    canvas = FigureCanvasAgg(fig)
-    labels = [_wrapped(name) for name in logs]
-    left = _MARGIN + _label_width(fig, canvas, labels) + _LABEL_PAD
-    panel = (panel_width, panel_width * (view[3] - view[2]) / (view[1] - view[0]))
-    axes = _grid_axes(fig, len(logs), max(len(r) for r in shown.values()), left, panel)
-    for r, ((name, log), label) in enumerate(zip(logs.items(), labels)):
-        axes[r, 0].annotate(
-            label,
-            xy=(0, 0.5),
-            xycoords="axes fraction",
-            ha="right",
-            va="center",
-            xytext=(-_LABEL_PAD * 72, 0),
-            textcoords="offset points",
-            fontsize=_LABEL_SIZE,
-            gid="row-label",
-        )
-        _draw_row(axes[r], log, scene, shown[name], view)
-    return fig
-
-
-def plot_timelapse(
-    logs: dict[str, TrajectoryLog],
-    scene: Scene,
-    fractions,
-    out: Path,
-    view: tuple[float, float, float, float] | None = None,
-    panel_width: float = 2.6,
-    dpi: int = 150,
-) -> Path:
-    """A grid of snapshots: one row per policy (the dict's keys), one column per fraction.
-
-    `fractions` (in [0, 1], e.g. (0, 0.25, 0.5, 0.75, 1)) are taken of each row's own run, so
-    a run that ended early is not shown ended several times over; each panel is titled with
-    its own time, a run's last moment with "(end: <status>)". Each panel shows both agents
-    with their paths so far fading into the past, the robot's waypoint and both goals. `view`
-    = (xmin, xmax, ymin, ymax) crops every panel (default: the whole scene). The format
-    follows `out`'s suffix (.png, .pdf, .svg); written atomically. Returns `out`.
-    """
-    out = Path(out)
-    fmt = out.suffix.lower().lstrip(".")
-    if fmt not in ("png", "pdf", "svg"):
-        raise InputError(out, None, f"unsupported figure type {out.suffix!r}: use .png, .pdf or .svg")
-    fig = timelapse_figure(logs, scene, fractions, view, panel_width, dpi)
-    save_figure(fig, out, dpi)
     return out

@@ -19,7 +19,7 @@ from smedirl.io_utils import save_figure
 from smedirl.metrics import CONTACT_DISTANCE, INTIMATE_ZONE, surface_gap
 from smedirl.scene import Scene
 from smedirl.sim import TrajectoryLog
-from smedirl.viz.animate import _draw_background
+from smedirl.viz.animate import draw_background
 
 AHEAD = 2.0  # s of the future drawn on the reward panels
 COLOURS = {"robot": "tab:blue", "human": "tab:red", "expert": "tab:green"}
@@ -74,7 +74,7 @@ def _disk(centre: np.ndarray, radius: float, colour: str):
 
 
 def _scene_panel(ax, scene: Scene, d: Diagnosis) -> None:
-    _draw_background(ax, scene, _window_extent(scene))
+    draw_background(ax, scene, _window_extent(scene))
     at = lambda log: int(np.argmin(np.abs(log.time - d.closest)))  # noqa: E731
     for log, who, colour, label in (
         (d.log, "robot", COLOURS["robot"], "learner"),

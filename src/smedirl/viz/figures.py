@@ -16,7 +16,8 @@ from smedirl.io_utils import save_figure
 from smedirl.metrics import EpisodeMetrics
 from smedirl.report import conflict_runs
 from smedirl.sim import load_log
-from smedirl.viz.animate import plot_timelapse, render_log
+from smedirl.viz.animate import render_log
+from smedirl.viz.timelapse import plot_timelapse
 
 
 def _figure(width: float, height: float) -> Figure:
