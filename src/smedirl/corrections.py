@@ -8,6 +8,13 @@ times), the expert takes over the learner's state (`smedirl.sim.Takeover`) and d
 end. Each takeover that succeeds is a demonstration labelled over the `label_seconds` after
 the takeover only (`Demo.label_from`, `label_until`): before it the learner drove, and later
 frames are ordinary expert behaviour that the first demonstrations already show.
+
+A learner that freezes does so after its closest approach, where the first rule never looks:
+so the expert also takes over where the learner stands still after it (moved less than 0.1 m
+over `stall_seconds`, more than 0.5 m from its goal), once per `stall_seconds`, at most
+`max_stall_takeovers` times. A round drives the demonstrations' configurations and, in the
+study, random new ones (`StudyConfig.correction_episodes`): on the configurations it was
+trained on the learner rarely freezes, so the states that need correcting are elsewhere.
 """
 
 from __future__ import annotations
@@ -23,7 +30,7 @@ from smedirl.episodes import Episode
 from smedirl.metrics import surface_gap
 from smedirl.parallel import parallel_map
 from smedirl.scene import Scene, load_scene
-from smedirl.sim import SimConfig, Takeover, run_episode, save_log
+from smedirl.sim import SimConfig, Takeover, TrajectoryLog, run_episode, save_log
 
 
 @dataclass(frozen=True)
@@ -35,6 +42,8 @@ class CorrectionConfig:
     label_seconds: float = 2.0  # s of the expert's continuation kept as demonstration
     runs: int = 3  # learner runs per episode
     max_takeovers: int = 10  # per learner run: the last ones before its closest approach
+    stall_seconds: float = 1.0  # after it: stalled when the robot moved < STALL_MOVE in this long
+    max_stall_takeovers: int = 4  # per learner run, the first ones after its closest approach
 
 
 def takeover_times(gap: np.ndarray, dt: float, period: float, cfg: CorrectionConfig) -> list[float]:
@@ -49,13 +58,48 @@ def takeover_times(gap: np.ndarray, dt: float, period: float, cfg: CorrectionCon
     return sorted({round(np.floor(t / period + 1e-9) * period, 6) for t in times})[-cfg.max_takeovers :]
 
 
+#: m: a robot that moved less than this over `stall_seconds` stands still.
+STALL_MOVE = 0.1
+#: m: a robot nearer its goal than this is arriving, not stalled.
+ARRIVING = 0.5
+
+
+def stall_times(
+    positions: np.ndarray, goal: np.ndarray, closest: int, dt: float, period: float, cfg: CorrectionConfig
+) -> list[float]:
+    """Takeover times (s, on the policy period) after step `closest` where the robot (positions
+    [S, 2]) stands still away from its `goal`: one per `cfg.stall_seconds`, the first
+    `cfg.max_stall_takeovers`."""
+    k = int(round(cfg.stall_seconds / dt))
+    times: list[float] = []
+    last = -np.inf
+    for i in range(max(closest, k), len(positions)):
+        t = i * dt
+        still = np.linalg.norm(positions[i] - positions[i - k]) < STALL_MOVE
+        if still and np.linalg.norm(positions[i] - goal) > ARRIVING and t - last >= cfg.stall_seconds - 1e-9:
+            times.append(round(np.floor(t / period + 1e-9) * period, 6))
+            last = t
+            if len(times) >= cfg.max_stall_takeovers:
+                break
+    return times
+
+
+def correction_times(log: TrajectoryLog, dt: float, period: float, cfg: CorrectionConfig) -> list[float]:
+    """Every takeover time of a learner run: near the human (`takeover_times`) and where it
+    stalls after its closest approach (`stall_times`), in order."""
+    gap = surface_gap(log)
+    goal = np.asarray(log.meta["episode"]["robot"]["goal"], dtype=float)
+    stalls = stall_times(log.robot_position, goal, int(np.argmin(gap)), dt, period, cfg)
+    return sorted(set(takeover_times(gap, dt, period, cfg)) | set(stalls))
+
+
 def _correct_one(job: tuple) -> list[tuple[str, dict]]:
     """Worker: one learner run and its corrections; returns (log path, demo fields) per kept one."""
     scene_source, episode, learner, seed, run, cfg, config, folder, stem = job
     scene = load_scene(scene_source)
     log = run_episode(scene, episode, make_policy(learner), config, seed=seed, run=run)
     kept = []
-    for k, t in enumerate(takeover_times(surface_gap(log), config.dt, config.policy_period, cfg)):
+    for k, t in enumerate(correction_times(log, config.dt, config.policy_period, cfg)):
         fixed = run_episode(
             scene,
             episode,

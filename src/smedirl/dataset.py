@@ -22,9 +22,11 @@ import torch
 
 from smedirl.configs import check_settings, setting
 from smedirl.demos import MANIFEST, read_demos
+from smedirl.errors import InputError
 from smedirl.features import FeatureSet, irl_free, rasterize
+from smedirl.fields import is_file
 from smedirl.irl.augment import detect_stops, next_stops
-from smedirl.irl.data import META_FILE, DatasetMeta, Samples, write_dataset
+from smedirl.irl.data import DatasetMeta, Samples, read_dataset, write_dataset
 from smedirl.scene import Scene, load_scene
 from smedirl.sim import TrajectoryLog
 from smedirl.targets import TARGET_MODES, demo_targets
@@ -64,10 +66,11 @@ def input_hash(demos_dir: Path, options: DatasetOptions) -> str:
 
 
 def cached_hash(out: Path) -> str | None:
-    """The input hash of the dataset already in `out`, if any."""
+    """The input hash of the dataset already in `out`, if there is one that reads back intact
+    (`read_dataset`: its samples file present and matching the sha256 recorded beside it)."""
     try:
-        return json.loads((out / META_FILE).read_text()).get("input_hash")
-    except (OSError, json.JSONDecodeError, AttributeError):
+        return read_dataset(out).meta.input_hash
+    except InputError:
         return None
 
 
@@ -86,8 +89,14 @@ def build_dataset(demos_dir: Path, out: Path, options: DatasetOptions = DatasetO
     for index, (demo, log) in enumerate(demos):
         source = log.meta["scene"]["source"] or log.meta["scene"]["name"]
         if source not in scenes:
-            scenes[source] = load_scene(source if Path(source).exists() else log.meta["scene"]["name"])
+            scenes[source] = log_scene(log)
         parts.append(demo_samples(scenes[source], log, index, options, demo.labelled(log.time)))
+    if not any(len(p["frame"]) for p in parts):
+        raise InputError(
+            demos_dir / MANIFEST,
+            "demos",
+            "no demonstration has a frame with its robot in a free cell of the IRL window (within its labelled span)",
+        )
     samples = Samples(**{k: torch.cat([p[k] for p in parts]) for k in parts[0]})
     meta = DatasetMeta(
         tuple(c.value for c in options.feature_set.channels),
@@ -102,6 +111,13 @@ def build_dataset(demos_dir: Path, out: Path, options: DatasetOptions = DatasetO
     )
     write_dataset(out, samples, meta)
     return True
+
+
+def log_scene(log: TrajectoryLog) -> Scene:
+    """The scene a demo's log names: its source file where that still exists, else the
+    shipped scene of its name."""
+    source, name = log.meta["scene"]["source"], log.meta["scene"]["name"]
+    return load_scene(source if source and is_file(source) else name)
 
 
 def demo_samples(

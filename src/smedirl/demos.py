@@ -12,12 +12,18 @@ demonstrations (a correction: the learner drove before `label_from`, the expert 
 
 Imported demonstrations come from a CSV with a header and the columns
 `time, robot_x, robot_y, human_x, human_y` (seconds, metres, world frame), resampled to 0.1 s.
+An import must be physical and of its episode (`check_demo`): no step faster than
+`SPEED_SLACK` times the agent's top speed, no agent inside or through an obstacle, no overlap
+beyond the simulator's tolerance, starts and ends within `MATCH_TOLERANCE` of the episode's
+starts and goals, and a robot that enters the IRL window (else it gives no training frame).
 """
 
 from __future__ import annotations
 
 import csv
 import dataclasses
+import io
+import itertools
 import json
 import math
 from dataclasses import dataclass
@@ -26,19 +32,35 @@ from pathlib import Path
 import numpy as np
 
 from smedirl.agents import make_policy
-from smedirl.episodes import Episode, load_suite, sample_episode
+from smedirl.episodes import MAX_DRAWS, Episode, episode_from_dict, load_suite, sample_episode
 from smedirl.errors import InputError
-from smedirl.fields import Fields
+from smedirl.features import irl_free
+from smedirl.fields import Fields, is_file, read_json, read_text
 from smedirl.io_utils import atomic_write_text
 from smedirl.scene import Scene
+from smedirl.scene.model import FINE_RESOLUTION, MAX_COORDINATE
 from smedirl.sim import SimConfig, TrajectoryLog, human_solo_time, load_log, run_episode, save_log
-from smedirl.sim.log import headings
+from smedirl.sim.log import ARRAYS, headings
 from smedirl.sim.run import finite_or_none
 
 MANIFEST = "manifest.json"
 DEMOS_FORMAT = "smedirl-demos"
 CSV_COLUMNS = ("time", "robot_x", "robot_y", "human_x", "human_y")
 CONFLICT_SHARE = 0.8  # share of conflicts among random demo episodes, as in the shipped suites
+#: Most demonstrations in a folder, and the longest demo file name (corrections add a suffix).
+MAX_DEMOS = 100_000
+MAX_FILE_NAME = 128
+#: Most rows of an imported CSV, and its longest time span (s): 5x the simulator's timeout.
+MAX_CSV_ROWS = 200_000
+MAX_DEMO_SECONDS = 600.0
+#: Largest time stamp (s) an imported CSV may hold: seconds since 1970 fit, nanoseconds do not.
+MAX_TIME = 1e12
+#: An imported step may be this many times faster than the agent's top speed (noise, resampling).
+SPEED_SLACK = 2.0
+#: How near (m) an import must start to the episode's starts and end to its goals.
+MATCH_TOLERANCE = 0.5
+#: Human speed (relative) the run jitter allows at most: the simulator clips it to +-20 %.
+HUMAN_SPEED_JITTER = 1.2
 
 
 @dataclass(frozen=True)
@@ -65,11 +87,17 @@ def random_episodes(scene: Scene, count: int, seed: int) -> list[Episode]:
     rng = np.random.default_rng(seed)
     held_out = [e for suite in ("val", "test") for e in load_suite(suite, scene)]
     out: list[Episode] = []
-    while len(out) < count:
+    for _ in range(count + MAX_DRAWS):
+        if len(out) == count:
+            break
         conflict = bool(rng.uniform() < CONFLICT_SHARE)
         ep = sample_episode(scene, rng, f"random-{seed}-{len(out) + 1:03d}", conflict)
         if not any(_same_configuration(ep, h) for h in held_out + out):
             out.append(ep)
+    else:
+        raise InputError(
+            scene.source, None, f"only {len(out)} of {count} random episodes differ from val, test and each other"
+        )
     return out
 
 
@@ -135,68 +163,170 @@ def write_manifest(out: Path, scene: Scene, demos: list[Demo]) -> None:
 def read_demos(folder: Path) -> list[tuple[Demo, TrajectoryLog]]:
     """The demonstrations of a folder (manifest order), logs loaded and checked."""
     path = Path(folder) / MANIFEST
-    try:
-        doc = json.loads(path.read_text())
-    except OSError:
-        raise InputError(path, None, "no demo manifest here") from None
-    except json.JSONDecodeError:
-        raise InputError(path, None, "not valid JSON") from None
-    f = Fields(doc, path)
+    if not is_file(path):
+        raise InputError(path, None, "no demo manifest here")
+    f = Fields(read_json(path), path)
     f.check_format(DEMOS_FORMAT, (1,))
     out = []
-    for k, entry in enumerate(f.items("demos")):
-        e = Fields(entry, path, f"demos[{k}]")
-        demo = Demo(
-            e.text("file"),
-            e.text("episode"),
-            e.integer("run"),
-            e.integer("seed"),
-            e.text("policy"),
-            e.text("status"),
-            e.number("label_from", 0.0, minimum=0.0),
-            None if e.raw("label_until", None) is None else e.number("label_until"),
-        )
-        out.append((demo, load_log(Path(folder) / demo.file)))
+    for k, entry in enumerate(f.items("demos", max_length=MAX_DEMOS)):
+        demo = _demo(Fields(entry, path, f"demos[{k}]"))
+        log_path = Path(folder) / demo.file
+        log = load_log(log_path)
+        check_log(log_path, log)
+        out.append((demo, log))
     return out
+
+
+def _demo(e: Fields) -> Demo:
+    """One manifest entry; `file` must name a file inside the folder."""
+    label_from = e.number("label_from", 0.0, minimum=0.0)
+    until = e.raw("label_until", None)
+    return Demo(
+        e.identifier("file", max_length=MAX_FILE_NAME),
+        e.identifier("episode"),
+        e.integer("run", minimum=0, maximum=2**32 - 1),
+        e.integer("seed", minimum=0, maximum=2**32 - 1),
+        e.text("policy"),
+        e.text("status"),
+        label_from,
+        None if until is None else e.number("label_until", minimum=label_from),
+    )
+
+
+def check_log(path: Path, log: TrajectoryLog) -> None:
+    """Check what building samples reads from a demo's log: finite arrays, the episode, the
+    scene's name and source, and a time step in (0, 1] s."""
+    for name in ARRAYS:
+        if not np.all(np.isfinite(getattr(log, name))):
+            raise InputError(path, name, "holds NaN or inf")
+    meta = Fields(log.meta, path, "meta")
+    episode_from_dict(meta.raw("episode"), path, "meta.episode")
+    scene = meta.sub("scene")
+    scene.identifier("name")
+    if scene.raw("source", None) is not None:
+        scene.text("source")
+    meta.sub("config").number("dt", positive=True, maximum=1.0)
 
 
 def import_csv(path: Path, scene: Scene, episode: Episode, dt: float = 0.1) -> TrajectoryLog:
     """A demonstration recorded elsewhere (CSV, see the module docstring) as a trajectory log."""
     t, robot, human = _read_csv(path)
-    grid = np.arange(0.0, t[-1] - t[0] + 1e-9, dt)
-    robot = np.stack([np.interp(grid + t[0], t, robot[:, i]) for i in range(2)], 1)
-    human = np.stack([np.interp(grid + t[0], t, human[:, i]) for i in range(2)], 1)
-    for who, pos, radius in (("robot", robot, scene.robot_radius), ("human", human, scene.human_radius)):
-        for k, p in enumerate(pos):
-            if scene.point_clearance(*p) < radius - SimConfig.collision_tolerance:
-                raise InputError(
-                    path,
-                    f"{who}_x/{who}_y",
-                    f"position {p.round(2).tolist()} at t = {grid[k]:.1f} s lies inside an obstacle",
-                )
+    t = t - t[0]
+    grid = np.arange(0.0, t[-1] + 1e-9, dt)
+    robot = np.stack([np.interp(grid, t, robot[:, i]) for i in range(2)], 1)
+    human = np.stack([np.interp(grid, t, human[:, i]) for i in range(2)], 1)
+    check_demo(path, scene, episode, grid, robot, human)
     return _log_from_positions(path, scene, episode, grid, robot, human, dt)
 
 
+def check_demo(
+    path: Path, scene: Scene, episode: Episode, time: np.ndarray, robot: np.ndarray, human: np.ndarray
+) -> None:
+    """Reject a resampled demonstration ([S] s, [S, 2] m each) that the simulator could not have
+    produced or that is not of `episode` (the module docstring lists the checks)."""
+    config = SimConfig()
+    top = {"robot": config.robot_max_speed, "human": HUMAN_SPEED_JITTER * episode.human_speed}
+    radius = {"robot": scene.robot_radius, "human": scene.human_radius}
+    for who, pos in (("robot", robot), ("human", human)):
+        field = f"{who}_x/{who}_y"
+        _check_speed(path, field, time, pos, SPEED_SLACK * top[who])
+        _check_obstacles(path, field, scene, time, pos, radius[who] - config.collision_tolerance)
+    gap = np.linalg.norm(robot - human, axis=1) - scene.robot_radius - scene.human_radius
+    if gap.min() < -config.collision_tolerance:
+        k = int(np.argmin(gap))
+        raise InputError(
+            path,
+            "human_x/human_y",
+            f"the agents overlap by {-gap[k]:.2f} m at t = {time[k]:.1f} s "
+            f"(the simulator tolerates {config.collision_tolerance:g} m)",
+        )
+    _check_episode(path, episode, robot, human)
+    cells = scene.window.to_cell(robot)
+    inside = scene.window.contains(cells)
+    if not irl_free(scene)[cells[inside, 0], cells[inside, 1]].any():
+        raise InputError(
+            path, "robot_x/robot_y", "the robot never enters a free cell of the IRL window: no training frame"
+        )
+
+
+def _check_speed(path: Path, field: str, time: np.ndarray, pos: np.ndarray, bound: float) -> None:
+    speed = np.linalg.norm(np.diff(pos, axis=0), axis=1) / np.diff(time)
+    if len(speed) and speed.max() > bound:
+        k = int(np.argmax(speed > bound))
+        raise InputError(
+            path,
+            field,
+            f"moves at {speed[k]:.1f} m/s between t = {time[k]:.1f} and {time[k + 1]:.1f} s, "
+            f"faster than {bound:.2f} m/s: a jump in the recording?",
+        )
+
+
+def _check_obstacles(path: Path, field: str, scene: Scene, time: np.ndarray, pos: np.ndarray, clear: float) -> None:
+    """Every point of the path, steps included (sampled finer than the collision raster),
+    must keep `clear` m from obstacles."""
+    parts = np.maximum(1, np.ceil(np.linalg.norm(np.diff(pos, axis=0), axis=1) / FINE_RESOLUTION)).astype(int)
+    step = np.repeat(np.arange(len(parts)), parts)  # the step each sub-step belongs to
+    frac = (np.arange(len(step)) - (np.cumsum(parts) - parts)[step]) / parts[step]  # 0, 1/n, ..., (n-1)/n
+    points = np.vstack([pos[step] + frac[:, None] * (pos[step + 1] - pos[step]), pos[-1:]])
+    at = np.append(time[step] + frac * np.diff(time)[step], time[-1])
+    bad = np.flatnonzero(scene.clearance_at(points) < clear)
+    if len(bad):
+        p, t = points[bad[0]].round(2).tolist(), at[bad[0]]
+        raise InputError(path, field, f"position {p} at t = {t:.1f} s lies inside an obstacle (or passes through one)")
+
+
+def _check_episode(path: Path, episode: Episode, robot: np.ndarray, human: np.ndarray) -> None:
+    for who, pos, start, goal in (
+        ("robot", robot, episode.robot_start, episode.robot_goal),
+        ("human", human, episode.human_start, episode.human_goal),
+    ):
+        for when, p, want in (("starts", pos[0], start), ("ends", pos[-1], goal)):
+            off = float(np.linalg.norm(p - want))
+            if off > MATCH_TOLERANCE:
+                raise InputError(
+                    path,
+                    f"{who}_x/{who}_y",
+                    f"{when} {off:.2f} m from episode {episode.id}'s {who} "
+                    f"{'start' if when == 'starts' else 'goal'} {np.round(want, 2).tolist()} "
+                    f"(at most {MATCH_TOLERANCE:g} m): a recording of another episode?",
+                )
+
+
 def _read_csv(path: Path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    reader = csv.reader(io.StringIO(read_text(path), newline=""))
     try:
-        with open(path, newline="") as f:
-            rows = list(csv.DictReader(f))
-    except OSError as err:
-        raise InputError(path, None, f"cannot read file ({err.strerror})") from None
-    header = set(rows[0]) if rows else set()
-    missing = [c for c in CSV_COLUMNS if c not in header]
-    if missing:
-        raise InputError(path, missing[0], "missing column")
+        header = next(reader, [])
+        rows = [r for r in itertools.islice(reader, MAX_CSV_ROWS + 1) if r]
+    except csv.Error as err:
+        raise InputError(path, None, f"malformed CSV at line {reader.line_num} ({err})") from None
+    index = _columns(path, header)
+    if len(rows) > MAX_CSV_ROWS:
+        raise InputError(path, None, f"more than {MAX_CSV_ROWS} rows")
     try:
-        data = np.array([[float(r[c]) for c in CSV_COLUMNS] for r in rows])
-    except (TypeError, ValueError):
-        raise InputError(path, None, "a value is not a number") from None
+        data = np.array([[float(r[index[c]]) for c in CSV_COLUMNS] for r in rows])
+    except (IndexError, ValueError):
+        raise InputError(path, None, "a value is not a number (or a row is short)") from None
     if len(data) < 2 or not np.all(np.isfinite(data)):
         raise InputError(path, None, "need at least two rows of finite numbers")
+    for k, (name, bound) in enumerate(zip(CSV_COLUMNS, (MAX_TIME, *[MAX_COORDINATE] * 4))):
+        if np.abs(data[:, k]).max() > bound:
+            raise InputError(path, name, f"values must lie within +-{bound:g}")
     if np.any(np.diff(data[:, 0]) <= 0):
         row = int(np.argmax(np.diff(data[:, 0]) <= 0)) + 2
         raise InputError(path, "time", f"not strictly increasing at row {row}")
+    if not data[-1, 0] - data[0, 0] <= MAX_DEMO_SECONDS:
+        raise InputError(path, "time", f"spans {data[-1, 0] - data[0, 0]:.3g} s, at most {MAX_DEMO_SECONDS:g}")
     return data[:, 0], data[:, 1:3], data[:, 3:5]
+
+
+def _columns(path: Path, header: list[str]) -> dict[str, int]:
+    """Column name -> index in the header; a missing or repeated column is an error."""
+    for name in CSV_COLUMNS:
+        if name not in header:
+            raise InputError(path, name, "missing column")
+        if header.count(name) > 1:
+            raise InputError(path, name, "column given twice")
+    return {name: header.index(name) for name in CSV_COLUMNS}
 
 
 def _log_from_positions(path, scene, episode, time, robot, human, dt) -> TrajectoryLog:
@@ -210,12 +340,7 @@ def _log_from_positions(path, scene, episode, time, robot, human, dt) -> Traject
         return float(time[hit[0]]) if len(hit) else None
 
     rt, ht = arrival(robot, episode.robot_goal), arrival(human, episode.human_goal)
-    gap = np.linalg.norm(robot - human, axis=1) - scene.robot_radius - scene.human_radius
-    status = (
-        "collision"
-        if gap.min() < -config.collision_tolerance
-        else ("success" if rt is not None and ht is not None else "timeout")
-    )
+    status = "success" if rt is not None and ht is not None else "timeout"  # check_demo rules out collisions
     meta = {
         "episode": episode.to_dict(),
         "seed": 0,

@@ -15,7 +15,7 @@ Episode file format (see docs/formats.md, "Episode suite"):
 from __future__ import annotations
 
 import zlib
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, fields, replace
 from importlib import resources
 from pathlib import Path
 from typing import Any
@@ -24,15 +24,31 @@ import numpy as np
 import yaml
 
 from smedirl.errors import InputError
-from smedirl.fields import Fields, read_yaml
+from smedirl.fields import (
+    Fields,
+    brief,
+    finite_number,
+    identifier_rule,
+    is_file,
+    is_identifier,
+    read_yaml,
+    safe_name,
+)
 from smedirl.io_utils import atomic_write_text
-from smedirl.scene import Scene, path_field
+from smedirl.scene import Scene, path_field, reachable
 
 EPISODES_FORMAT = "smedirl-episodes"
 #: Standard deviations / half-widths of the per-run jitter (scaled by `jitter`).
 SPEED_JITTER = 0.05  # relative, Gaussian
 DELAY_JITTER = 0.3  # s, uniform +-
 POSITION_JITTER = 0.05  # m, uniform in a disk
+#: Most episodes in a suite: each is checked against the scene when the suite is loaded.
+MAX_EPISODES = 10_000
+#: Most random draws `sample_episode` makes before it gives up on a scene that leaves no room.
+MAX_DRAWS = 10_000
+#: Largest human start delay (s, the longest run) and preferred speed (m/s, a sprint).
+MAX_DELAY = 3600.0
+MAX_HUMAN_SPEED = 10.0
 
 
 @dataclass(frozen=True)
@@ -81,13 +97,13 @@ def episode_from_dict(data, source, prefix: str = "") -> Episode:
     f = Fields(data, source, prefix)
     robot, human = f.sub("robot"), f.sub("human")
     ep = Episode(
-        id=str(f.raw("id")),
+        id=f.identifier("id"),
         robot_start=robot.array("start", (2,)),
         robot_goal=robot.array("goal", (2,)),
         human_start=human.array("start", (2,)),
         human_goal=human.array("goal", (2,)),
-        human_delay=human.number("delay", 0.0, minimum=0.0),
-        human_speed=human.number("speed", positive=True),
+        human_delay=human.number("delay", 0.0, minimum=0.0, maximum=MAX_DELAY),
+        human_speed=human.number("speed", positive=True, maximum=MAX_HUMAN_SPEED),
         conflict=f.boolean("conflict", None) if f.data.get("conflict") is not None else None,
     )
     robot.done()
@@ -104,25 +120,37 @@ def builtin_suite_path(scene_name: str, suite: str) -> Path:
 def load_suite(name_or_path: str | Path, scene: Scene) -> list[Episode]:
     """Load a shipped suite by name (train/val/test) or a suite file; validates against `scene`."""
     path = Path(name_or_path)
-    if not path.suffix and not path.exists():
+    if not path.suffix and not is_file(path):
         path = builtin_suite_path(scene.name, str(name_or_path))
-        if not path.exists():
+        if not is_file(path):
             raise InputError(name_or_path, None, f"no such suite file or shipped suite for '{scene.name}'")
     doc = Fields(read_yaml(path), path)
     doc.check_format(EPISODES_FORMAT, (1,))
-    doc.text("scene")
-    entries = doc.items("episodes")
+    if doc.text("scene") != scene.name:
+        raise doc.error("scene", f"the suite is for scene {brief(doc.data['scene'])}, not {scene.name!r}")
+    entries = doc.items("episodes", max_length=MAX_EPISODES)
     doc.done()
-    episodes = []
-    for k, entry in enumerate(entries):
-        ep = episode_from_dict(entry, path, f"episodes[{k}]")
+    episodes = [episode_from_dict(entry, path, f"episodes[{k}]") for k, entry in enumerate(entries)]
+    check_ids([e.id for e in episodes], path)
+    for k, ep in enumerate(episodes):
         validate_episode(ep, scene, path, f"episodes[{k}]")
-        episodes.append(ep)
-    ids = [e.id for e in episodes]
-    dup = sorted({i for i in ids if ids.count(i) > 1})
-    if dup:
-        raise InputError(path, "episodes.id", f"duplicate episode id {dup[0]!r}")
     return episodes
+
+
+def check_ids(ids: list[str], source=None) -> None:
+    """Reject ids that are not identifiers, repeat, or name the same log file: `evaluate` writes
+    `safe_name(id)`, and macOS and Windows file names ignore case."""
+    seen: dict[str, str] = {}
+    for k, episode_id in enumerate(ids):
+        if not is_identifier(episode_id):
+            raise InputError(source, f"episodes[{k}].id", f"{identifier_rule()}, got {brief(episode_id)}")
+        name = safe_name(episode_id).lower()
+        if name in seen:
+            other = seen[name]
+            same = other == episode_id
+            why = f"duplicate episode id {other!r}" if same else f"ids {other!r} and {episode_id!r} name the same log"
+            raise InputError(source, "episodes.id", why)
+        seen[name] = episode_id
 
 
 def validate_episode(ep: Episode, scene: Scene, source=None, prefix: str = "") -> None:
@@ -147,7 +175,7 @@ def validate_episode(ep: Episode, scene: Scene, source=None, prefix: str = "") -
         ("robot", ep.robot_start, ep.robot_goal, scene.robot_radius),
         ("human", ep.human_start, ep.human_goal, scene.human_radius),
     ):
-        if not np.isfinite(path_field(scene, radius, goal).distance_at(start)):
+        if not reachable(scene, radius, start, goal):
             raise InputError(source, f"{pre}{who}.goal", f"unreachable from {who}.start")
 
 
@@ -204,6 +232,29 @@ class EpisodeDistribution:
     free_lag: tuple[float, float] = (4.0, 6.0)  # s, for non-conflict episodes
     margin: float = 0.1  # m of clearance beyond the agent's radius at starts and goals
 
+    def __post_init__(self) -> None:
+        for f in fields(self):
+            pair = isinstance(f.default, tuple)
+            value = _check_range(f.name, getattr(self, f.name), pair, f.name.endswith("_lag"))
+            object.__setattr__(self, f.name, value if pair else value[0])
+        if not 0 < self.human_speed[0] <= self.human_speed[1] <= MAX_HUMAN_SPEED:
+            raise InputError(None, "human_speed", f"must lie in (0, {MAX_HUMAN_SPEED:g}] m/s, got {self.human_speed}")
+
+
+def _check_range(name: str, value: Any, pair: bool, signed: bool) -> tuple[float, ...]:
+    """One field of an `EpisodeDistribution`: a finite number, or a (MIN, MAX) pair with
+    MIN <= MAX; not negative unless `signed`. Returns its floats (-0.0 made 0.0, so that
+    +-lateral is an interval numpy accepts)."""
+    parts = value if pair and isinstance(value, tuple) and len(value) == 2 else None if pair else (value,)
+    numbers = [finite_number(v) for v in parts or (None,)]
+    if None in numbers:
+        raise InputError(None, name, f"expected {'MIN,MAX' if pair else 'a finite number'}, got {brief(value)}")
+    if numbers[0] > numbers[-1]:  # type: ignore[operator]
+        raise InputError(None, name, f"MIN must not exceed MAX, got {brief(value)}")
+    if not signed and numbers[0] < 0:  # type: ignore[operator]
+        raise InputError(None, name, f"must not be negative, got {brief(value)}")
+    return tuple(x + 0.0 for x in numbers)  # type: ignore[operator]
+
 
 def sample_episode(
     scene: Scene,
@@ -213,39 +264,66 @@ def sample_episode(
     robot_speed: float = 1.3,
     dist: EpisodeDistribution = EpisodeDistribution(),
 ) -> Episode:
-    """Draw one valid crossing: robot and human on opposite sides, each going to the other side."""
+    """Draw one valid crossing: robot and human on opposite sides, each going to the other side.
+
+    Gives up with an `InputError` after `MAX_DRAWS` draws, when the scene leaves no room for
+    the distribution's starts and goals (or the human cannot arrive as late as asked).
+    """
+    for _ in range(MAX_DRAWS):
+        ep = _draw(scene, rng, episode_id, conflict, robot_speed, dist)
+        if ep is not None:
+            return ep
+    raise InputError(
+        scene.source,
+        None,
+        f"no valid {'conflict' if conflict else 'free'} crossing in {MAX_DRAWS} random draws: the scene leaves no "
+        "room around its door for the episode distribution's starts and goals",
+    )
+
+
+def _draw(
+    scene: Scene,
+    rng: np.random.Generator,
+    episode_id: str,
+    conflict: bool,
+    robot_speed: float,
+    dist: EpisodeDistribution,
+) -> Episode | None:
+    """One random crossing (`sample_episode`), or None when this draw does not give a valid one."""
     door = scene.door
-    while True:
-        side = 1 if rng.uniform() < 0.5 else -1
+    side = 1 if rng.uniform() < 0.5 else -1
 
-        def draw(sign: int, along: tuple[float, float], lateral: float) -> np.ndarray:
-            return (
-                door.center
-                + sign * rng.uniform(*along) * door.normal
-                + rng.uniform(-lateral, lateral) * door.wall_direction
-            )
+    def draw(sign: int, along: tuple[float, float], lateral: float) -> np.ndarray:
+        return (
+            door.center
+            + sign * rng.uniform(*along) * door.normal
+            + rng.uniform(-lateral, lateral) * door.wall_direction
+        )
 
-        rs, hs = draw(side, dist.start_along, dist.start_lateral), draw(-side, dist.start_along, dist.start_lateral)
-        rg, hg = draw(-side, dist.goal_along, dist.goal_lateral), draw(side, dist.goal_along, dist.goal_lateral)
-        radii = (scene.robot_radius, scene.human_radius, scene.robot_radius, scene.human_radius)
-        if any(scene.point_clearance(*p) < r + dist.margin for p, r in zip((rs, hs, rg, hg), radii)):
-            continue
-        speed = float(rng.uniform(*dist.human_speed))
-        to_door_r = path_field(scene, scene.robot_radius, door.center).distance_at(rs)
-        to_door_h = path_field(scene, scene.human_radius, door.center).distance_at(hs)
-        lag = float(rng.uniform(*(dist.conflict_lag if conflict else dist.free_lag)))
-        delay = to_door_r / robot_speed + lag - to_door_h / speed
-        if delay < 0:  # the human is too close to arrive that late: draw again
-            continue
-        ep = Episode(episode_id, rs, rg, hs, hg, round(delay, 2), round(speed, 3), conflict)
-        try:
-            validate_episode(ep, scene)
-        except InputError:
-            continue
-        return ep
+    rs, hs = draw(side, dist.start_along, dist.start_lateral), draw(-side, dist.start_along, dist.start_lateral)
+    rg, hg = draw(-side, dist.goal_along, dist.goal_lateral), draw(side, dist.goal_along, dist.goal_lateral)
+    radii = (scene.robot_radius, scene.human_radius, scene.robot_radius, scene.human_radius)
+    if any(scene.point_clearance(*p) < r + dist.margin for p, r in zip((rs, hs, rg, hg), radii)):
+        return None
+    speed = float(rng.uniform(*dist.human_speed))
+    to_door_r = path_field(scene, scene.robot_radius, door.center).distance_at(rs)
+    to_door_h = path_field(scene, scene.human_radius, door.center).distance_at(hs)
+    lag = float(rng.uniform(*(dist.conflict_lag if conflict else dist.free_lag)))
+    delay = to_door_r / robot_speed + lag - to_door_h / speed
+    if not 0 <= delay <= MAX_DELAY:  # too close to arrive that late, or cut off from the door
+        return None
+    ep = Episode(episode_id, rs, rg, hs, hg, round(delay, 2), round(speed, 3), conflict)
+    try:
+        validate_episode(ep, scene)
+    except InputError:
+        return None
+    return ep
 
 
 def write_suite(path: str | Path, scene: Scene, episodes: list[Episode]) -> None:
-    """Write episodes as a suite file (atomically)."""
+    """Write episodes as a suite file (atomically); refuses what `load_suite` would reject."""
+    if not 0 < len(episodes) <= MAX_EPISODES:
+        raise InputError(path, "episodes", f"a suite holds 1 to {MAX_EPISODES} episodes, got {len(episodes)}")
+    check_ids([e.id for e in episodes], path)
     doc = {"format": EPISODES_FORMAT, "version": 1, "scene": scene.name, "episodes": [e.to_dict() for e in episodes]}
     atomic_write_text(path, yaml.safe_dump(doc, sort_keys=False, default_flow_style=None))

@@ -10,14 +10,14 @@ from __future__ import annotations
 import dataclasses
 import json
 import os
-import re
 from dataclasses import dataclass
 from pathlib import Path
 
 from smedirl.agents import make_policy
 from smedirl.agents.spec import PolicySpec
-from smedirl.episodes import Episode, episode_from_dict
+from smedirl.episodes import Episode, check_ids, episode_from_dict
 from smedirl.errors import InputError
+from smedirl.fields import safe_name
 from smedirl.io_utils import atomic_write_text, write_csv
 from smedirl.metrics import METRIC_NAMES, EpisodeMetrics, episode_metrics, summarize
 from smedirl.parallel import parallel_map
@@ -54,11 +54,6 @@ def run_job(job: Job) -> EpisodeMetrics:
     return episode_metrics(log)
 
 
-def safe_name(text: str) -> str:
-    """Text as a file or folder name (e.g. "irl:s-medirl_s0" -> "irl_s-medirl_s0")."""
-    return re.sub(r"[^A-Za-z0-9_.-]+", "_", text).strip("_")
-
-
 def policy_label(spec: str | PolicySpec) -> str:
     """A policy spec as tables and folders name it (`PolicySpec.label`): a run folder shortened
     to its name ("irl:out/models/s-medirl_s0" -> "irl:s-medirl_s0"), the same as the policy's `name`."""
@@ -85,8 +80,9 @@ def evaluate(
     for spec in policies:  # fail fast on an unknown policy, before any worker starts
         make_policy(spec)
     labels = [policy_label(p) for p in policies]
-    if len(set(labels)) != len(labels):
-        raise InputError(None, "policy", f"two policies share a name: {labels}")
+    if len({safe_name(label).lower() for label in labels}) != len(labels):
+        raise InputError(None, "policy", f"two policies share a name or a log folder: {labels}")
+    check_ids([ep.id for ep in episodes])  # one log file per (episode, run)
     jobs = []
     for spec in policies:
         log_path(out, spec, "x", 0).parent.mkdir(parents=True, exist_ok=True)

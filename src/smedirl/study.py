@@ -2,13 +2,15 @@
 
 `run_study` is what `smedirl reproduce` calls. Learned methods are trained with several seeds
 (the spread is reported, never only the best), then corrected `corrections` times: the expert
-takes over each model's own runs near the human and the model is trained again on its
-demonstrations plus these corrections (`correction_round`). Each seed's checkpoint is selected on the `val`
-episodes, never on `test`: the candidates are the final epoch and the epoch with the best stay
-accuracy on held-out demo frames; the one with more polite successes on `val` wins (runs that
-reach the goal without contact, min surface distance >= 0.10 m; ties: the higher success,
-then the better stay accuracy). Only then is the `test` suite run, once. Learned models are
-deployed as `irl_spec` says: a seeded sampled plan of `plan_horizon` steps by default.
+takes over each model's own runs near the human and where it stalls, on the demonstrations'
+configurations and `correction_episodes` random new ones, and the model is trained again on
+its demonstrations plus these corrections (`correction_round`). Each seed's checkpoint is
+selected on the `val` episodes, never on `test`: the candidates are the final epoch and the
+epoch with the best stay accuracy on held-out demo frames; the one with more polite successes
+on `val` wins (runs that reach the goal without contact, min surface distance >= 0.10 m; ties:
+the higher success, then the better stay accuracy). Only then is the `test` suite run, once.
+Learned models are deployed as `irl_spec` says: a seeded sampled plan of `plan_horizon` steps
+by default.
 """
 
 from __future__ import annotations
@@ -46,6 +48,10 @@ BASELINES = ("orca", "orca-backoff", "expert")
 STUDY_TRAINING = TrainConfig(epochs=8, stop_threshold=1.0, extrapolate_radius=15.0, extrapolate_clearance=10.5)
 
 
+#: Added to the study's seed to draw the correction round's random configurations, so that they
+#: are not those of random demonstrations (`--demo-episodes random`, drawn with the seed itself).
+CORRECTION_SEED_OFFSET = 7919
+
 #: Settings the study sets per model (method, training seed), so they are no flags of
 #: `reproduce` and `scaling`.
 STUDY_FLAGS_SKIP = ("train.method", "train.seed")
@@ -64,6 +70,11 @@ class StudyConfig:
     train: TrainConfig = setting(help="training", default_factory=lambda: STUDY_TRAINING)
     corrections: int = setting(
         1, "DAgger-style expert correction rounds after the first training (smedirl.corrections)", within="[0, 10]"
+    )
+    correction_episodes: int = setting(
+        14,
+        "random configurations (never val or test) the learner also drives in a correction round",
+        within="[0, 1000]",
     )
     val_episodes: str = setting("val", "the suite checkpoints are selected on")
     val_runs: int = setting(1, "selection runs per val episode", within="[1, 100]")
@@ -223,11 +234,11 @@ def run_study(out: Path, cfg: StudyConfig = StudyConfig(), say: Callable[[str], 
     stage(f"training ({len(runs)} runs)", t0)
     demos = {name: out / "demos" for name in runs}
     shown = {d.episode for d, _ in read_demos(out / "demos")}
+    fresh = demo_episodes(scene, "random", cfg.correction_episodes, cfg.seed + CORRECTION_SEED_OFFSET)
     for k in range(cfg.corrections):
         t0 = time.perf_counter()
-        runs, demos = correction_round(
-            scene, [e for e in demo_eps if e.id in shown], runs, demos, out / f"corrections_{k + 1}", cfg
-        )
+        corrected = [e for e in demo_eps if e.id in shown] + fresh
+        runs, demos = correction_round(scene, corrected, runs, demos, out / f"corrections_{k + 1}", cfg)
         stage(f"correction round {k + 1}", t0)
     t0 = time.perf_counter()
     models, selection = select_models(scene, runs, out / "models", out / "selection", cfg)

@@ -6,17 +6,8 @@ import json
 import pytest
 
 from smedirl.cli import main
-from smedirl.episodes import load_suite, write_suite
+from smedirl.episodes import load_suite
 from smedirl.scene import load_scene
-
-
-@pytest.fixture(scope="module")
-def small_suite(tmp_path_factory):
-    scene = load_scene("doorway")
-    eps = load_suite("test", scene)
-    path = tmp_path_factory.mktemp("suite") / "two.yaml"
-    write_suite(path, scene, [next(e for e in eps if e.conflict), next(e for e in eps if not e.conflict)])
-    return path
 
 
 def test_simulate_writes_metrics_summary_and_logs(tmp_path, small_suite, capsys):
@@ -89,6 +80,13 @@ def test_episodes_command_draws_a_valid_suite(tmp_path):
     assert main(["episodes", "--count", "4", "--conflicts", "3", "--seed", "1", "--out", str(out)]) == 0
     eps = load_suite(out, load_scene("doorway"))
     assert len(eps) == 4 and sum(e.conflict for e in eps) == 3
+
+
+def test_episodes_command_gives_up_when_the_distribution_has_no_room(tmp_path, capsys):
+    args = ["episodes", "--count", "3", "--seed", "0", "--start-along", "2,2", "--start-lateral", "0"]
+    assert main([*args, "--out", str(tmp_path / "x.yaml")]) == 2  # every draw repeats a robot start
+    err = capsys.readouterr().err
+    assert "distinct robot starts" in err and err.count("\n") == 1 and not (tmp_path / "x.yaml").exists()
 
 
 def test_evaluate_draws_the_figures(tmp_path, small_suite):

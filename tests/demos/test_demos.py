@@ -51,13 +51,25 @@ def _csv(path, rows, header="time,robot_x,robot_y,human_x,human_y"):
     return path
 
 
+def _free_rows(step: float = 0.5) -> np.ndarray:
+    """A physical recording of FREE every `step` s: the robot crosses the door first (0-5 s),
+    the human waits 6 s and follows it the other way (6-11 s)."""
+    t = np.arange(0.0, 11.0 + 1e-9, step)
+
+    def along(times, points):
+        return np.stack([np.interp(t, times, [p[i] for p in points]) for i in range(2)], 1)
+
+    robot = along([0, 2, 3, 5], [(-2.5, 1.0), (-0.5, 0.0), (0.5, 0.0), (2.5, 0.5)])
+    human = along([6, 8, 9, 11], [(2.5, -0.6), (0.5, 0.0), (-0.5, 0.0), (-2.5, -0.6)])
+    return np.column_stack([t, robot, human])
+
+
 def test_import_csv_resamples_to_the_sim_step(scene, tmp_path):
-    t = np.linspace(0, 5.0, 11)  # every 0.5 s
-    rows = np.stack([t, -2.5 + t, 0 * t, 2.5 + 0 * t, -0.6 + 0 * t], 1)
-    log = import_csv(_csv(tmp_path / "ok.csv", rows), scene, FREE)
-    assert np.allclose(np.diff(log.time), 0.1) and len(log.time) == 51
-    assert np.allclose(log.robot_position[10], [-1.5, 0.0])
+    log = import_csv(_csv(tmp_path / "ok.csv", _free_rows()), scene, FREE)  # every 0.5 s
+    assert np.allclose(np.diff(log.time), 0.1) and len(log.time) == 111
+    assert np.allclose(log.robot_position[10], [-1.5, 0.5])
     assert log.meta["policy"] == "import:ok.csv" and log.meta["human_solo_time"] > 0
+    assert log.status == "success"
 
 
 @pytest.mark.parametrize(
@@ -85,8 +97,7 @@ def test_import_rejects_non_numbers(scene, tmp_path):
 def test_cli_import_appends_to_a_demo_folder(scene, tmp_path, capsys):
     suite = tmp_path / "s.yaml"
     write_suite(suite, scene, [FREE])
-    t = np.linspace(0, 5.0, 11)
-    csv_path = _csv(tmp_path / "rec.csv", np.stack([t, -2.5 + t, 0 * t, 2.5 + 0 * t, -0.6 + 0 * t], 1))
+    csv_path = _csv(tmp_path / "rec.csv", _free_rows())
     out = tmp_path / "demos"
     for _ in range(2):
         assert (
@@ -162,3 +173,132 @@ def test_show_sample_writes_a_figure(demo_dir, tmp_path):
     assert main(["show-sample", str(data), "--index", "3", "--out", str(tmp_path / "s.png")]) == 0
     assert (tmp_path / "s.png").stat().st_size > 10_000
     assert main(["show-sample", str(data), "--index", "99999", "--out", str(tmp_path / "t.png")]) == 2
+
+
+def _jump(r):
+    r[30:, 1:3] += 1.5  # the robot teleports 1.5 m between 2.9 and 3.0 s
+
+
+def _scrape(r):
+    r[:, 2] += 0.3  # the robot's disk cuts into the door jamb
+
+
+def _tailgate(r):
+    r[:, 3:5] = r[:, 1:3] + [0.4, 0.0]  # the human walks inside the robot
+
+
+def _stays(r):
+    r[:, 3:5] = [2.5, -0.6]  # the human never leaves
+
+
+def _stretch(r):
+    r[:, 0] *= 1e8  # a 1.1e9 s span
+
+
+@pytest.mark.parametrize(
+    "change, field, match",
+    [
+        (_jump, "robot_x/robot_y", "m/s between t = 2.9 and 3.0"),
+        (_scrape, "robot_x/robot_y", "inside an obstacle"),
+        (_tailgate, "human_x/human_y", "overlap"),
+        (_stays, "human_x/human_y", "ends 5.00 m from"),
+        (_stretch, "time", "spans 1.1e"),
+    ],
+)
+def test_import_rejects_unphysical_or_foreign_recordings(scene, tmp_path, change, field, match):
+    rows = _free_rows(0.1)
+    change(rows)
+    path = _csv(tmp_path / "bad.csv", rows)
+    with pytest.raises(InputError, match=match) as err:
+        import_csv(path, scene, FREE)
+    assert err.value.field == field and str(err.value).startswith(str(path))
+
+
+def test_import_rejects_a_recording_of_another_episode(scene, tmp_path):
+    import dataclasses
+
+    other = dataclasses.replace(FREE, id="other", robot_start=np.array([-2.5, 1.6]))
+    with pytest.raises(InputError, match="starts 0.60 m from episode other's robot start") as err:
+        import_csv(_csv(tmp_path / "free.csv", _free_rows()), scene, other)
+    assert err.value.field == "robot_x/robot_y"
+
+
+def test_import_rejects_a_demo_outside_the_irl_window(scene, tmp_path):
+    far = Episode("far", [-4.2, 3.0], [-4.2, 2.0], [4.2, -3.0], [4.2, -2.0], 0.0, 1.0, False)
+    t = np.linspace(0, 2, 5)
+    rows = np.column_stack([t, -4.2 + 0 * t, 3.0 - t / 2, 4.2 + 0 * t, -3.0 + t / 2])
+    with pytest.raises(InputError, match="never enters a free cell of the IRL window"):
+        import_csv(_csv(tmp_path / "far.csv", rows), scene, far)
+
+
+@pytest.mark.parametrize(
+    "data, field, match",
+    [
+        (b"time,robot_x,robot_y,human_x,human_y\n0,\xff,1,2,3\n", None, "not UTF-8"),
+        (b"time,time,robot_x,robot_y,human_x,human_y\n", "time", "given twice"),
+        (b"", "time", "missing column"),
+        (b"time,robot_x,robot_y,human_x,human_y\n0,1,2\n1,1,2\n", None, "row is short"),
+        (b'time,robot_x,robot_y,human_x,human_y\n"0,1,2,3,4\n', None, "not a number|two rows|malformed CSV"),
+    ],
+)
+def test_import_rejects_unreadable_csv(scene, tmp_path, data, field, match):
+    path = tmp_path / "bad.csv"
+    path.write_bytes(data)
+    with pytest.raises(InputError, match=match) as err:
+        import_csv(path, scene, FREE)
+    assert err.value.field == field
+
+
+def test_import_caps_rows(scene, tmp_path, monkeypatch):
+    import smedirl.demos as demos
+
+    monkeypatch.setattr(demos, "MAX_CSV_ROWS", 10)
+    with pytest.raises(InputError, match="more than 10 rows"):
+        import_csv(_csv(tmp_path / "long.csv", _free_rows()), scene, FREE)
+
+
+@pytest.mark.parametrize(
+    "edit, field",
+    [
+        (lambda d: d["demos"][0].update(file="../../elsewhere.npz"), "demos[0].file"),
+        (lambda d: d["demos"][0].update(run=-1), "demos[0].run"),
+        (lambda d: d["demos"][0].update(seed=2**40), "demos[0].seed"),
+        (lambda d: d["demos"][0].update(label_from=3.0, label_until=1.0), "demos[0].label_until"),
+        (lambda d: d.update(demos=[]), "demos"),
+    ],
+)
+def test_bad_manifest_entries_are_named(demo_dir, tmp_path, edit, field):
+    import shutil
+
+    folder = tmp_path / "d"
+    shutil.copytree(demo_dir, folder)
+    doc = json.loads((folder / "manifest.json").read_text())
+    edit(doc)
+    (folder / "manifest.json").write_text(json.dumps(doc))
+    with pytest.raises(InputError) as err:
+        read_demos(folder)
+    assert err.value.field == field
+
+
+def test_dataset_with_a_corrupt_or_missing_samples_file_is_rebuilt(demo_dir, tmp_path):
+    out = tmp_path / "data"
+    assert build_dataset(demo_dir, out) is True
+    samples = out / "samples.safetensors"
+    samples.write_bytes(samples.read_bytes()[:1000])  # dataset.json still intact
+    assert build_dataset(demo_dir, out) is True
+    samples.unlink()
+    assert build_dataset(demo_dir, out) is True
+    assert len(read_dataset(out).samples) > 40 and build_dataset(demo_dir, out) is False
+
+
+def test_dataset_without_any_window_frame_is_an_error(demo_dir, scene, tmp_path):
+    import dataclasses
+    import shutil
+
+    folder = tmp_path / "late"
+    shutil.copytree(demo_dir, folder)
+    demos = [dataclasses.replace(d, label_from=500.0) for d, _ in read_demos(folder)]  # after the run
+    write_manifest(folder, scene, demos)
+    with pytest.raises(InputError, match="no demonstration has a frame") as err:
+        build_dataset(folder, tmp_path / "data")
+    assert err.value.source == str(folder / "manifest.json")

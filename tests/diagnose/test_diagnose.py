@@ -5,7 +5,7 @@ import pytest
 from PIL import Image
 
 from smedirl.agents import OrcaPolicy
-from smedirl.corrections import CorrectionConfig, record_corrections, takeover_times
+from smedirl.corrections import CorrectionConfig, record_corrections, stall_times, takeover_times
 from smedirl.demos import Demo
 from smedirl.diagnose import KEEP, diagnose_run, replay
 from smedirl.episodes import load_suite
@@ -63,6 +63,19 @@ def test_takeover_times_span_the_approach():
     assert takeover_times(np.full(10, 2.5), 0.1, 0.2, cfg) == []
     few = takeover_times(gap, 0.1, 0.2, CorrectionConfig(near=2.0, every=0.6, max_takeovers=2))
     assert few == times[-2:]
+
+
+def test_stall_times_find_the_learner_standing_after_its_closest_approach():
+    cfg = CorrectionConfig(stall_seconds=1.0, max_stall_takeovers=3)
+    walk = np.stack([np.linspace(0, 3, 31), np.zeros(31)], axis=1)  # 3 s at 1 m/s
+    frozen = np.concatenate([walk, np.repeat(walk[-1:], 60, axis=0)])  # then stands for 6 s
+    goal = np.array([6.0, 0.0])
+    times = stall_times(frozen, goal, 10, 0.1, 0.2, cfg)
+    assert len(times) == 3 and 3.8 <= times[0] <= 4.0  # once it moved < 0.1 m in 1 s, at most 3
+    assert np.allclose(np.diff(times), 1.0)  # one per second
+    assert stall_times(frozen, goal, 80, 0.1, 0.2, cfg) == [8.0, 9.0]  # only after the closest approach, to the end
+    assert stall_times(frozen, walk[-1] + 0.3, 10, 0.1, 0.2, cfg) == []  # standing at its goal: arriving
+    assert stall_times(walk, goal, 0, 0.1, 0.2, cfg) == []  # never still
 
 
 def test_corrections_are_expert_runs_labelled_after_their_takeover(scene, close_call, tmp_path):

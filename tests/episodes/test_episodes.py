@@ -3,7 +3,16 @@
 import numpy as np
 import pytest
 
-from smedirl.episodes import Episode, jittered, load_suite, run_rng, sample_episode, validate_episode, write_suite
+from smedirl.episodes import (
+    Episode,
+    EpisodeDistribution,
+    jittered,
+    load_suite,
+    run_rng,
+    sample_episode,
+    validate_episode,
+    write_suite,
+)
 from smedirl.errors import InputError
 from smedirl.scene import load_scene, path_field
 
@@ -114,3 +123,65 @@ def test_sampled_episodes_are_valid_and_seeded(scene):
     for x, y in zip(a, b):
         assert np.array_equal(x.robot_start, y.robot_start) and x.human_delay == y.human_delay
         validate_episode(x, scene)
+
+
+def test_suite_ids_and_scene_are_checked(scene, tmp_path):
+    path = tmp_path / "suite.yaml"
+    write_suite(path, scene, [_episode(id="a"), _episode(id="b", human_start=[2.5, -0.6], human_goal=[-2.5, -0.6])])
+    text = path.read_text()
+    for change, field, match in [
+        (("scene: doorway", "scene: other"), "scene", "not 'doorway'"),
+        (("id: b", "id: A_"), "episodes.id", "name the same log"),  # safe_name, ignoring case
+        (("id: b", "id: ../b"), "episodes[1].id", "letters, digits"),
+        (("id: b", "id: " + "b" * 65), "episodes[1].id", "1-64"),
+        (("id: b", "id: 7"), "episodes[1].id", "expected a string"),
+        (("speed: 1.0", "speed: 1.0e+300"), "episodes[0].human.speed", "<= 10"),
+        (("delay: 0.0", "delay: 1.0e+9"), "episodes[0].human.delay", "<= 3600"),
+        (("- id: a", "- id: a\n  id: c"), None, "duplicate key 'id'"),
+    ]:
+        path.write_text(text.replace(*change, 1))
+        with pytest.raises(InputError, match=match) as err:
+            load_suite(path, scene)
+        assert err.value.field == field and "\n" not in str(err.value), change
+
+
+def test_write_suite_refuses_what_load_suite_would_reject(scene, tmp_path):
+    with pytest.raises(InputError, match="same log"):
+        write_suite(tmp_path / "s.yaml", scene, [_episode(id="x"), _episode(id="X")])
+    assert not (tmp_path / "s.yaml").exists()
+
+
+def test_sampling_gives_up_on_a_scene_without_room(tmp_path):
+    (tmp_path / "tight.yaml").write_text(
+        "format: smedirl-scene\nversion: 1\nname: tight\nresolution: 0.1\n"
+        "bounds: [-1, 1, -1, 1]\nrobot_radius: 0.3\nhuman_radius: 0.3\n"
+        "door: {center: [0, 0], width: 1.0, wall_direction: [0, 1]}\nobstacles:\n"
+        "  - {name: post, polygon: [[0.9, 0.9], [1, 0.9], [1, 1]]}\n"
+    )
+    tight = load_scene(tmp_path / "tight.yaml")
+    with pytest.raises(InputError, match="no valid conflict crossing in 10000 random draws") as err:
+        sample_episode(tight, np.random.default_rng(0), "x", True)
+    assert err.value.source == str(tmp_path / "tight.yaml")
+
+
+@pytest.mark.parametrize(
+    "change, field",
+    [
+        (dict(start_lateral=float("nan")), "start_lateral"),
+        (dict(start_along=(2.0, 1.0)), "start_along"),
+        (dict(start_along=(-3.0, 1.0)), "start_along"),  # would put both agents on one side
+        (dict(human_speed=(0.0, 1.0)), "human_speed"),
+        (dict(margin=-1.0), "margin"),
+    ],
+)
+def test_bad_episode_distribution_is_named(change, field):
+    with pytest.raises(InputError) as err:
+        EpisodeDistribution(**change)
+    assert err.value.field == field
+    EpisodeDistribution(conflict_lag=(-1.0, -0.5))  # lags may be negative
+
+
+def test_a_zero_lateral_spread_samples(scene):
+    dist = EpisodeDistribution(start_lateral=-0.0, goal_lateral=0)  # -0.0: numpy's uniform refused (0, -0)
+    ep = sample_episode(scene, np.random.default_rng(1), "x", True, dist=dist)
+    assert abs(float(np.dot(ep.robot_start - scene.door.center, scene.door.wall_direction))) < 1e-9

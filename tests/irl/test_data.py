@@ -163,3 +163,19 @@ def test_optional_stop_and_goal_tensors_round_trip(stop_dataset_dir, samples):
 def test_optional_tensor_errors_name_the_field(stop_dataset_dir, change, field, match):
     _rewrite(stop_dataset_dir, **change)
     _expect(stop_dataset_dir, SAMPLES_FILE, field, match)
+
+
+@pytest.mark.parametrize(
+    "data, match",
+    [
+        (b"[" * 100_000 + b"]" * 100_000, "nested too deeply|not valid JSON"),
+        (b'{"version": ' + b"9" * 5000 + b"}", "cannot be read"),
+        (b'{"format": "\xff"}', "not UTF-8"),
+        (b"[1, 2]", "must hold a JSON object"),
+    ],
+)
+def test_hostile_meta_file_is_one_error(dataset_dir, data, match):
+    (dataset_dir / META_FILE).write_bytes(data)
+    with pytest.raises(InputError, match=match) as err:
+        read_dataset(dataset_dir)
+    assert err.value.source == str(dataset_dir / META_FILE) and "\n" not in str(err.value)

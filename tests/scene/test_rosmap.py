@@ -183,3 +183,54 @@ def test_rgb_image_with_wrong_aspect_is_rejected(tmp_path, doorway):
     Image.fromarray(np.zeros((50, 50, 3), np.uint8)).save(tmp_path / "top.png")
     with pytest.raises(InputError, match="top.png.*rgb_image.*aspect"):
         load_scene(path)
+
+
+def _bomb_png(width: int, height: int) -> bytes:
+    """A valid PNG header claiming width x height pixels, with a tiny (truncated) body."""
+    import struct
+    import zlib
+
+    def chunk(kind: bytes, data: bytes) -> bytes:
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+
+    header = struct.pack(">IIBBBBB", width, height, 8, 0, 0, 0, 0)
+    return (
+        b"\x89PNG\r\n\x1a\n"
+        + chunk(b"IHDR", header)
+        + chunk(b"IDAT", zlib.compress(b"\0" * 1000))
+        + chunk(b"IEND", b"")
+    )
+
+
+@pytest.mark.parametrize(
+    "image, match",
+    [
+        (b"P5\n100000 100000\n255\n" + b"\0" * 100, "more than 16777216 pixels"),  # header checked first
+        (_bomb_png(60000, 60000), "more than 16777216 pixels"),  # a decompression bomb
+        (_bomb_png(5000, 5000), "more than 16777216 pixels"),  # past the cap, below PIL's default
+        (b"P5\n10 10\n65535\n" + b"\0" * 200, "expected an 8-bit image"),  # 16-bit: would be clipped
+        (b"\x89PNG\r\n\x1a\n" + b"\xff" * 50, "not a readable PGM or PNG"),
+    ],
+)
+def test_hostile_map_images_are_rejected_before_decoding(tmp_path, doorway, image, match):
+    path = write_map(tmp_path, doorway, 0.1)
+    (tmp_path / "map.pgm").write_bytes(image)
+    with pytest.raises(InputError, match=match) as err:
+        load_scene(path)
+    assert err.value.field == "image" and "\n" not in str(err.value)
+
+
+def test_map_with_too_many_contour_vertices_is_rejected(tmp_path, doorway):
+    path = write_map(tmp_path, doorway, 0.1)
+    noise = np.random.default_rng(0).uniform(size=(80, 100)) < 0.3
+    Image.fromarray(np.where(noise, 0, 254).astype(np.uint8)).save(tmp_path / "map.pgm")
+    with pytest.raises(InputError, match="more than 4096 vertices") as err:
+        load_scene(path)
+    assert err.value.field == "image"
+
+
+def test_map_image_that_is_a_folder_is_named(tmp_path, doorway):
+    path = write_map(tmp_path, doorway, 0.1, overrides={"image": "."})
+    with pytest.raises(InputError, match="not a regular file") as err:
+        load_scene(path)
+    assert err.value.field == "image"

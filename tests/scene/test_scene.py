@@ -101,6 +101,18 @@ obstacles:
         (("door: {center: [2, 2]", "door: {center: [9, 9]"), "door.center"),
         (("name: box", "name: box\nwindoww: 3"), "windoww"),
         (("wall_direction: [0, 1]", "wall_direction: [0, 0]"), "door.wall_direction"),
+        (("[[0, 0], [1, 0], [1, 1]]", "[[0, 0], [1, 1], [1, 0], [0, 1]]"), "obstacles[0].polygon"),  # bow-tie
+        (("[[0, 0], [1, 0], [1, 1]]", "[[0, 0], [1, 0], [2, 0]]"), "obstacles[0].polygon"),  # no area
+        (("[[0, 0], [1, 0], [1, 1]]", "[[0, 0], [1, 0], [1, 1], [0, 0]]"), "obstacles[0].polygon"),  # closed
+        (("[[0, 0], [1, 0], [1, 1]]", "[[0, 0], [9, 0], [1, 1]]"), "obstacles[0].polygon"),  # out of bounds
+        (("[[0, 0], [1, 0], [1, 1]]", str([[i % 2, i] for i in range(300)])), "obstacles[0].polygon"),
+        (("width: 1.0", "width: 5.0"), "door.width"),  # wider than its wall
+        (("resolution: 0.1", "resolution: 0.0001"), "resolution"),  # 1.6e9 cells
+        (("bounds: [0, 4, 0, 4]", "bounds: [0, 200, 0, 200]"), "bounds"),  # 1e8 cells of 2 cm
+        (("bounds: [0, 4, 0, 4]", "bounds: [1e7, 10000004, 0, 4]"), "bounds"),  # beyond +-1e6 m
+        (("resolution: 0.1", "resolution: " + "9" * 400), "resolution"),  # beyond float range
+        (("name: box", "name: ../box"), "name"),
+        (("name: box", "name: box\nwindow_cells: 100000"), "window_cells"),
     ],
 )
 def test_bad_scene_names_file_and_field(tmp_path, change, field):
@@ -119,3 +131,56 @@ def test_malformed_yaml_names_the_line(tmp_path):
 def test_good_scene_loads(tmp_path):
     s = load_scene(_write(tmp_path, GOOD))
     assert s.name == "box" and s.grid.shape == (40, 40) and s.occupancy.sum() > 0
+
+
+@pytest.mark.parametrize(
+    "data, match",
+    [
+        (GOOD.encode() + b"\xff\xfe", "not UTF-8"),
+        (bytes(range(256)), "not UTF-8"),
+        (b"\x00" * 64, "NUL byte"),
+        ((GOOD + "resolution: 0.2\n").encode(), "duplicate key 'resolution'"),
+        (GOOD.replace("0.1", "9" * 5000, 1).encode(), "cannot be read"),
+        (GOOD.replace("[0, 4, 0, 4]", "[" * 3000 + "]" * 3000).encode(), "malformed YAML"),
+    ],
+)
+def test_unreadable_scene_file_is_one_error_naming_it(tmp_path, data, match):
+    path = tmp_path / "scene.yaml"
+    path.write_bytes(data)
+    with pytest.raises(InputError, match=match) as err:
+        load_scene(path)
+    assert str(err.value).startswith(str(path)) and "\n" not in str(err.value)
+
+
+def test_oversized_scene_file_is_refused_unread(tmp_path):
+    path = tmp_path / "scene.yaml"
+    path.write_bytes(GOOD.encode() + b"#" * (5 * 2**20))
+    with pytest.raises(InputError, match="larger than 4 MiB"):
+        load_scene(path)
+
+
+def test_polygon_rasteriser_matches_the_point_test(rng):
+    from smedirl.scene.model import points_in_polygon, polygon_mask
+
+    for _ in range(50):
+        g = Grid(rng.uniform(-3, 0), rng.uniform(-3, 0), 0.1, int(rng.integers(1, 40)), int(rng.integers(1, 40)))
+        v = np.round(rng.uniform(-4, 4, (int(rng.integers(3, 9)), 2)) * 2) / 2  # on cell edges too
+        expected = points_in_polygon(g.cell_centers().reshape(-1, 2), v).reshape(g.shape)
+        assert np.array_equal(polygon_mask(g, v), expected)
+
+
+def test_reachable_agrees_with_path_fields(scene, rng):
+    from smedirl.scene import reachable
+
+    for _ in range(30):
+        a, b = rng.uniform([-5, -4], [5, 4], (2, 2))
+        assert reachable(scene, 0.3, a, b) == np.isfinite(path_field(scene, 0.3, b).distance_at(a))
+
+
+def test_path_field_cache_is_bounded(scene, monkeypatch):
+    import smedirl.scene.paths as paths
+
+    monkeypatch.setattr(paths, "PATH_CACHE_CELLS", 3 * scene.grid.rows * scene.grid.cols)
+    fields = [path_field(scene, 0.3, (2.0 + 0.1 * k, 0.0)) for k in range(6)]
+    cached = [key for key in scene.cache if key[0] == "path"]
+    assert len(cached) == 3 and path_field(scene, 0.3, (2.5, 0.0)) is fields[-1]

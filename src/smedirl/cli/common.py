@@ -3,9 +3,12 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
+from pathlib import Path
 
 from smedirl.cli.config_flags import add_config_flags, bounded, config_from_args
 from smedirl.episodes import Episode, load_suite
+from smedirl.io_utils import staged_output
 from smedirl.scene import Scene, load_scene
 from smedirl.sim import SimConfig
 
@@ -18,6 +21,26 @@ def add_world_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--seed", type=bounded(int, "[0, 4294967295]"), default=0)
     p.add_argument("--workers", type=bounded(int, "[1, 256]"), default=None, help="worker processes (default: cores)")
     add_config_flags(p, SimConfig())
+
+
+def add_out_args(p: argparse.ArgumentParser, required: bool = True) -> None:
+    """--out (an output folder that smedirl marks as its own) and --overwrite."""
+    p.add_argument(
+        "--out",
+        type=Path,
+        required=required,
+        help="output folder; one that is not empty and was not written by smedirl is refused (see --overwrite)",
+    )
+    p.add_argument(
+        "--overwrite",
+        action="store_true",
+        help="write into a non-empty folder smedirl did not write: same-named entries are replaced, others kept",
+    )
+
+
+def staged(args: argparse.Namespace, command: str, merge: bool = False) -> contextlib.AbstractContextManager[Path]:
+    """The staged output (`smedirl.io_utils.staged_output`) of the command's --out and --overwrite."""
+    return staged_output(args.out, command, overwrite=args.overwrite, merge=merge)
 
 
 def load_world(args: argparse.Namespace) -> tuple[Scene, list[Episode], SimConfig]:

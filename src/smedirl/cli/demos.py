@@ -12,11 +12,11 @@ from pathlib import Path
 
 from tqdm import tqdm
 
+from smedirl.cli.common import add_out_args, staged
 from smedirl.cli.config_flags import bounded
 from smedirl.demos import Demo, demo_episodes, import_csv, read_demos, record_demos, write_manifest
 from smedirl.episodes import load_suite
 from smedirl.errors import InputError
-from smedirl.io_utils import staged_output
 from smedirl.scene import load_scene
 from smedirl.sim import save_log
 
@@ -29,7 +29,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--count", type=bounded(int, "[1, 100000]"), default=15)
     p.add_argument("--seed", type=bounded(int, "[0, 4294967295]"), default=0)
     p.add_argument("--policy", default="expert", help="the demonstrator (default: expert)")
-    p.add_argument("--out", type=Path)
+    add_out_args(p, required=False)
     p.set_defaults(func=run_record)
     nested = p.add_subparsers(dest="demos_command")
     imp = nested.add_parser("import", help="import a CSV demonstration into a demo folder")
@@ -37,7 +37,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     imp.add_argument("--scene", default="doorway")
     imp.add_argument("--episodes", default="train", help="the suite holding the episode")
     imp.add_argument("--episode", required=True, help="the id of the demonstrated episode")
-    imp.add_argument("--out", type=Path, required=True)
+    add_out_args(imp)
     imp.set_defaults(func=run_import)
 
 
@@ -47,7 +47,7 @@ def run_record(args: argparse.Namespace) -> int:
         raise InputError(None, "--out", "required")
     scene = load_scene(args.scene)
     episodes = demo_episodes(scene, args.episodes, args.count, args.seed)
-    with staged_output(args.out) as tmp, tqdm(total=args.count, desc="demos", unit="demo") as bar:
+    with staged(args, "demos") as tmp, tqdm(total=args.count, desc="demos", unit="demo") as bar:
         demos = record_demos(scene, episodes, args.count, args.seed, tmp, args.policy, progress=bar)
         write_manifest(tmp, scene, demos)
     print(f"wrote {len(demos)} demonstrations over {len({d.episode for d in demos})} episodes to {args.out}")
@@ -61,9 +61,9 @@ def run_import(args: argparse.Namespace) -> int:
     if args.episode not in episodes:
         raise InputError(None, "--episode", f"no episode {args.episode!r} in {args.episodes}")
     log = import_csv(args.csv, scene, episodes[args.episode])
-    existing = [d for d, _ in read_demos(args.out)] if (args.out / "manifest.json").exists() else []
-    name = f"demo_{len(existing):03d}.npz"
-    with staged_output(args.out) as tmp:
+    with staged(args, "demos import", merge=True) as tmp:
+        existing = [d for d, _ in read_demos(args.out)] if (args.out / "manifest.json").exists() else []
+        name = f"demo_{len(existing):03d}.npz"
         save_log(log, tmp / name)
         demo = Demo(name, args.episode, 0, 0, log.meta["policy"], log.status)
         write_manifest(tmp, scene, existing + [demo])

@@ -16,10 +16,10 @@ import argparse
 from collections import Counter
 from pathlib import Path
 
-from smedirl.cli.common import add_world_args, load_world
+from smedirl.cli.common import add_out_args, add_world_args, load_world, staged
 from smedirl.cli.config_flags import bounded
 from smedirl.evaluation import evaluate, policy_label
-from smedirl.io_utils import atomic_write_text, staged_output, write_csv
+from smedirl.io_utils import atomic_write_text, write_csv
 from smedirl.report import diagnosis_table
 
 
@@ -32,7 +32,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         "--worst", type=bounded(int, "[1, 10000]"), default=10, help="runs to diagnose (smallest min distance)"
     )
     p.add_argument("--figure", type=bounded(int, "[0, 20]"), default=3, help="of those, runs drawn in the figure")
-    p.add_argument("--out", required=True, type=Path)
+    add_out_args(p)
     p.set_defaults(func=run)
 
 
@@ -43,7 +43,7 @@ def run(args: argparse.Namespace) -> int:
 
     scene, episodes, config = load_world(args)
     by_id = {e.id: e for e in episodes}
-    with staged_output(args.out) as tmp:
+    with staged(args, "diagnose") as tmp:
         metrics = evaluate(scene, episodes, [args.policy], args.runs, args.seed, tmp, config, args.workers)
         rows: list[dict] = []
         drawn: list[tuple[str, Diagnosis]] = []

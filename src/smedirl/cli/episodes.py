@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from smedirl.cli.config_flags import bounded
-from smedirl.episodes import Episode, EpisodeDistribution, load_suite, sample_episode, write_suite
+from smedirl.episodes import MAX_DRAWS, Episode, EpisodeDistribution, load_suite, sample_episode, write_suite
 from smedirl.errors import InputError
 from smedirl.scene import load_scene
 
@@ -74,10 +74,12 @@ def run(args: argparse.Namespace) -> int:
     rng.shuffle(flags)
     episodes: list[Episode] = []
     for k, conflict in enumerate(flags):
-        while True:
+        for _ in range(MAX_DRAWS):
             ep = sample_episode(scene, rng, f"{args.prefix}-{k + 1:02d}", bool(conflict), dist=dist)
             if not any(np.allclose(ep.robot_start, t.robot_start) for t in taken + episodes):
                 break
+        else:
+            raise InputError(None, "--count", f"only {k} episodes with distinct robot starts fit the distribution")
         episodes.append(ep)
     write_suite(args.out, scene, episodes)
     print(f"wrote {len(episodes)} episodes ({conflicts} conflicts) to {args.out}")

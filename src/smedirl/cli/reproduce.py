@@ -16,9 +16,10 @@ import time
 from dataclasses import asdict
 from pathlib import Path
 
+from smedirl.cli.common import add_out_args, staged
 from smedirl.cli.config_flags import add_config_flags, config_from_args
 from smedirl.errors import InputError
-from smedirl.io_utils import atomic_write_text, staged_output
+from smedirl.io_utils import atomic_write_text
 from smedirl.report import study_report
 from smedirl.sim import SimConfig
 from smedirl.study import STUDY_FLAGS_SKIP, StudyConfig, irl_spec, model_name, run_study
@@ -27,7 +28,7 @@ from smedirl.study import STUDY_FLAGS_SKIP, StudyConfig, irl_spec, model_name, r
 def register(sub: argparse._SubParsersAction) -> None:
     """Add the `reproduce` sub-command."""
     p = sub.add_parser("reproduce", help="run the whole study and write report.md")
-    p.add_argument("--out", required=True, type=Path)
+    add_out_args(p)
     add_config_flags(p, StudyConfig(), skip=STUDY_FLAGS_SKIP)
     p.set_defaults(func=run)
 
@@ -44,7 +45,7 @@ def run(args: argparse.Namespace) -> int:
     """Run the study, then write the report."""
     cfg = study_config(args, StudyConfig())
     start = time.perf_counter()
-    with staged_output(args.out) as tmp:
+    with staged(args, "reproduce") as tmp:
         result = run_study(tmp, cfg)
         t0 = time.perf_counter()
         figures = _figures(tmp, result, cfg)

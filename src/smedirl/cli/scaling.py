@@ -13,11 +13,11 @@ from __future__ import annotations
 
 import argparse
 from dataclasses import replace
-from pathlib import Path
 
+from smedirl.cli.common import add_out_args, staged
 from smedirl.cli.config_flags import add_config_flags, bounded
 from smedirl.cli.reproduce import study_config
-from smedirl.io_utils import atomic_write_text, staged_output, write_csv
+from smedirl.io_utils import atomic_write_text, write_csv
 from smedirl.report import scaling_table
 from smedirl.study import STUDY_FLAGS_SKIP, StudyConfig, run_scaling
 
@@ -28,7 +28,7 @@ SCALING_BASE = replace(StudyConfig(), methods=("s-medirl",), demo_episodes="rand
 def register(sub: argparse._SubParsersAction) -> None:
     """Add the `scaling` sub-command."""
     p = sub.add_parser("scaling", help="the data-scaling study (one study per demo count)")
-    p.add_argument("--out", required=True, type=Path)
+    add_out_args(p)
     p.add_argument(
         "--sizes",
         type=bounded(int, "[1, 100000]", many=True),
@@ -43,7 +43,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     """Run every size, then write the table and the curve."""
     cfg = study_config(args, SCALING_BASE)
-    with staged_output(args.out) as tmp:
+    with staged(args, "scaling") as tmp:
         rows = run_scaling(tmp, args.sizes, cfg)
         write_csv(tmp / "scaling.csv", rows)
         atomic_write_text(tmp / "scaling.md", scaling_table(rows))

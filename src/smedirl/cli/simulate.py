@@ -8,12 +8,10 @@ side by side, and one animation per policy.
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 
-from smedirl.cli.common import add_world_args, load_world
+from smedirl.cli.common import add_out_args, add_world_args, load_world, staged
 from smedirl.errors import InputError
 from smedirl.evaluation import evaluate
-from smedirl.io_utils import staged_output
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -30,7 +28,7 @@ def register(sub: argparse._SubParsersAction) -> None:
             required=True,
             help="policy spec (repeatable): orca, orca-backoff, expert, irl:RUN, ...",
         )
-        p.add_argument("--out", required=True, type=Path)
+        add_out_args(p)
         p.set_defaults(func=run, figures=name == "evaluate")
 
 
@@ -39,7 +37,7 @@ def run(args: argparse.Namespace) -> int:
     if args.runs < 1:
         raise InputError(None, "--runs", "must be at least 1")
     scene, episodes, config = load_world(args)
-    with staged_output(args.out) as tmp:
+    with staged(args, "evaluate" if args.figures else "simulate") as tmp:
         metrics = evaluate(scene, episodes, args.policy, args.runs, args.seed, tmp, config, args.workers)
         if args.figures:
             from smedirl.viz.figures import draw_evaluation_figures

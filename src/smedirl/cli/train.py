@@ -9,7 +9,7 @@ piece at a time, for an ablation. RUN receives model.safetensors + config.json (
 every epoch), epochs/epoch_XXX/ (the weights after each epoch, for model selection),
 metrics.csv (held-out metrics, including the reward's local maxima and total variation) and
 curves.png. `--resume` continues RUN's checkpoint with its own settings; only --epochs and
---device may be given anew.
+--device may be given anew. RUN is locked for the whole run: a second `train` on it is refused.
 """
 
 from __future__ import annotations
@@ -22,6 +22,7 @@ import torch
 from smedirl.cli.config_flags import add_config_flags, bounded, config_from_args
 from smedirl.configs import updated
 from smedirl.errors import InputError
+from smedirl.io_utils import folder_lock
 from smedirl.irl.data import read_dataset
 from smedirl.irl.trainer import TrainConfig, Trainer, resume_config
 from smedirl.viz.curves import plot_curves
@@ -58,8 +59,13 @@ def build_config(args: argparse.Namespace, in_channels: int) -> TrainConfig:
 
 
 def run(args: argparse.Namespace) -> int:
-    """Train, writing the checkpoint, metrics.csv and curves.png into --out."""
+    """Train, writing the checkpoint, metrics.csv and curves.png into --out (locked meanwhile)."""
     torch.set_num_threads(args.threads)
+    with folder_lock(args.out):
+        return _train(args)
+
+
+def _train(args: argparse.Namespace) -> int:
     dataset = read_dataset(args.data)
     config = build_config(args, dataset.samples.features.shape[1])
     if config.device.startswith("cuda") and not torch.cuda.is_available():

@@ -11,20 +11,39 @@ from safetensors import SafetensorError
 from safetensors.torch import load as load_tensors
 from safetensors.torch import save as save_tensors
 
+from smedirl import fields
 from smedirl.errors import InputError
 from smedirl.io_utils import atomic_write_text, write_atomic
+
+#: The reason given when a file does not match the sha256 recorded of it.
+HASH_MISMATCH = "content does not match the sha256 recorded beside it (corrupt, truncated, or replaced)"
+
+
+def tensor_bytes(tensors: dict[str, torch.Tensor]) -> bytes:
+    """Tensors as the bytes of a safetensors file."""
+    return save_tensors({k: v.detach().cpu().contiguous() for k, v in tensors.items()})
+
+
+def sha256_hex(data: bytes) -> str:
+    """The sha256 hex digest that files record of each other."""
+    return hashlib.sha256(data).hexdigest()
 
 
 def save_tensors_atomic(path: Path, tensors: dict[str, torch.Tensor]) -> str:
     """Save tensors as safetensors atomically; returns the file's sha256 hex digest."""
-    data = save_tensors({k: v.detach().cpu().contiguous() for k, v in tensors.items()})
+    data = tensor_bytes(tensors)
     write_atomic(path, data)
-    return hashlib.sha256(data).hexdigest()
+    return sha256_hex(data)
+
+
+def json_text(obj: dict) -> str:
+    """A dict as the indented JSON text smedirl writes."""
+    return json.dumps(obj, indent=2, sort_keys=False) + "\n"
 
 
 def save_json_atomic(path: Path, obj: dict) -> None:
     """Save a dict as indented JSON atomically."""
-    atomic_write_text(path, json.dumps(obj, indent=2, sort_keys=False) + "\n")
+    atomic_write_text(path, json_text(obj))
 
 
 def read_bytes(path: Path) -> bytes:
@@ -40,10 +59,13 @@ def read_bytes(path: Path) -> bytes:
 def read_tensors(path: Path, sha256: str | None = None) -> dict[str, torch.Tensor]:
     """Load a safetensors file; checks its sha256 when given. Errors name the file."""
     data = read_bytes(path)
-    if sha256 is not None and hashlib.sha256(data).hexdigest() != sha256:
-        raise InputError(
-            path, None, "content does not match the sha256 recorded beside it (corrupt, truncated, or replaced)"
-        )
+    if sha256 is not None and sha256_hex(data) != sha256:
+        raise InputError(path, None, HASH_MISMATCH)
+    return parse_tensors(data, path)
+
+
+def parse_tensors(data: bytes, path: Path) -> dict[str, torch.Tensor]:
+    """The tensors in the bytes of the safetensors file `path`. Errors name the file."""
     try:
         return load_tensors(data)
     except (SafetensorError, ValueError, RuntimeError) as err:
@@ -51,11 +73,9 @@ def read_tensors(path: Path, sha256: str | None = None) -> dict[str, torch.Tenso
 
 
 def read_json(path: Path) -> dict:
-    """Load a JSON object. Errors name the file."""
-    try:
-        obj = json.loads(read_bytes(path).decode())
-    except (UnicodeDecodeError, json.JSONDecodeError) as err:
-        raise InputError(path, None, f"not valid JSON ({err})") from None
+    """Load a JSON object (`smedirl.fields.read_json`: size, encoding, depth and values checked).
+    Errors name the file."""
+    obj = fields.read_json(path)
     if not isinstance(obj, dict):
         raise InputError(path, None, "must hold a JSON object")
     return obj

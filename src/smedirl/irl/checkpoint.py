@@ -7,6 +7,13 @@
 `RewardNetConfig`), ``epoch``, ``model_sha256`` (so a corrupt or mismatched weights file is
 caught) and whatever the trainer adds (method, data hash, train config, split, history).
 Loading checks all of it; every error names the file and the field or tensor.
+
+The pair is written as one unit, by a roll-forward journal: both new files are written in full
+(``.model.safetensors.pending``, then ``.config.json.pending``: the commit point), then renamed
+over the weights, then over config.json. A reader that finds a complete pending config whose
+sha256 matches the pending or the renamed weights reads that pair, else the old one; the next
+writer completes the commit or discards an incomplete one (`recover_checkpoint`). A kill at any
+point leaves the old checkpoint or the new one, never a pair that does not match.
 """
 
 from __future__ import annotations
@@ -17,7 +24,18 @@ from pathlib import Path
 import torch
 
 from smedirl.errors import InputError
-from smedirl.irl._io import read_json, read_tensors, require, require_format, save_json_atomic, save_tensors_atomic
+from smedirl.io_utils import commit_pending, pending_path, remove_temporaries, write_atomic
+from smedirl.irl._io import (
+    HASH_MISMATCH,
+    json_text,
+    parse_tensors,
+    read_bytes,
+    read_json,
+    require,
+    require_format,
+    sha256_hex,
+    tensor_bytes,
+)
 from smedirl.irl.net import RewardNet, RewardNetConfig
 
 FORMAT = "smedirl-irl-checkpoint"
@@ -51,8 +69,9 @@ def save_checkpoint(
 ) -> None:
     """Write `net` (and optionally optimizer and generator state) into `run_dir`.
 
-    `config` must hold an integer ``epoch``; the weights file is written first and
-    config.json, which records its sha256, last, each atomically.
+    `config` must hold an integer ``epoch``. The weights and config.json (which records their
+    sha256) replace the previous pair as one unit (see the module's notes); the caller must be
+    the folder's only writer.
     """
     run_dir = Path(run_dir)
     if not isinstance(config.get("epoch"), int):
@@ -64,17 +83,85 @@ def save_checkpoint(
                 tensors[f"optim.{index}.{key}"] = torch.as_tensor(value)
     if generator is not None:
         tensors["rng.train"] = generator.get_state()
-    sha = save_tensors_atomic(run_dir / MODEL_FILE, tensors)
-    save_json_atomic(
-        run_dir / CONFIG_FILE,
-        {
-            "format": FORMAT,
-            "version": VERSION,
-            **config,
-            "net": net.config.to_dict(),
-            "model_sha256": sha,
-        },
-    )
+    recover_checkpoint(run_dir)
+    data = tensor_bytes(tensors)
+    doc = {
+        "format": FORMAT,
+        "version": VERSION,
+        **config,
+        "net": net.config.to_dict(),
+        "model_sha256": sha256_hex(data),
+    }
+    write_atomic(pending_path(run_dir / MODEL_FILE), data)
+    write_atomic(pending_path(run_dir / CONFIG_FILE), json_text(doc).encode())
+    commit_pending(run_dir / MODEL_FILE)
+    commit_pending(run_dir / CONFIG_FILE)
+
+
+def has_checkpoint(run_dir: str | Path) -> bool:
+    """Whether `run_dir` holds a checkpoint, committed or pending (readable or not)."""
+    config = Path(run_dir) / CONFIG_FILE
+    return config.exists() or pending_path(config).exists()
+
+
+def recover_checkpoint(run_dir: str | Path) -> None:
+    """Complete the commit that a kill interrupted in `run_dir`, or discard one that never
+    reached its commit point, and remove the temporaries of killed writes. Only for the
+    folder's one writer (who holds its lock)."""
+    run_dir = Path(run_dir)
+    remove_temporaries(run_dir)
+    pair = _pending_pair(run_dir)
+    if pair is None:
+        for name in (MODEL_FILE, CONFIG_FILE):
+            pending_path(run_dir / name).unlink(missing_ok=True)
+        return
+    if pair.weights == pending_path(run_dir / MODEL_FILE):
+        commit_pending(run_dir / MODEL_FILE)
+    commit_pending(run_dir / CONFIG_FILE)
+
+
+@dataclass(frozen=True)
+class _Pair:
+    """A config and the weights file whose bytes match its sha256."""
+
+    config: dict
+    net_config: RewardNetConfig
+    weights: Path
+    data: bytes
+
+
+def _pending_pair(run_dir: Path) -> _Pair | None:
+    """The pending commit, if complete: the pending config and the weights (pending or already
+    renamed) that it records."""
+    path = pending_path(run_dir / CONFIG_FILE)
+    if not path.exists():
+        return None
+    try:
+        config, net_config = _read_config(path)
+    except InputError:
+        return None
+    for weights in (pending_path(run_dir / MODEL_FILE), run_dir / MODEL_FILE):
+        try:
+            data = weights.read_bytes()
+        except OSError:
+            continue
+        if sha256_hex(data) == config["model_sha256"]:
+            return _Pair(config, net_config, weights, data)
+    return None
+
+
+def _current_pair(run_dir: Path, attempts: int = 3) -> _Pair:
+    """The checkpoint's config and matching weights: a complete pending commit, else the
+    committed pair (tried again if a writer renamed one file of it as it was read)."""
+    for _ in range(attempts):
+        pair = _pending_pair(run_dir)
+        if pair is not None:
+            return pair
+        config, net_config = _read_config(run_dir / CONFIG_FILE)
+        data = read_bytes(run_dir / MODEL_FILE)
+        if sha256_hex(data) == config["model_sha256"]:
+            return _Pair(config, net_config, run_dir / MODEL_FILE, data)
+    raise InputError(run_dir / MODEL_FILE, None, HASH_MISMATCH)
 
 
 def _read_config(path: Path) -> tuple[dict, RewardNetConfig]:
@@ -121,17 +208,17 @@ def _optimizer_state(tensors: dict[str, torch.Tensor], path: Path) -> dict[int, 
 def load_checkpoint(run_dir: str | Path, device: str | torch.device = "cpu") -> Checkpoint:
     """Load the checkpoint in `run_dir`; the net comes back in eval mode on `device`."""
     run_dir = Path(run_dir)
-    config, net_config = _read_config(run_dir / CONFIG_FILE)
-    model_path = run_dir / MODEL_FILE
-    tensors = read_tensors(model_path, sha256=config["model_sha256"])
-    net = RewardNet(net_config)
+    pair = _current_pair(run_dir)
+    model_path = pair.weights
+    tensors = parse_tensors(pair.data, model_path)
+    net = RewardNet(pair.net_config)
     _load_weights(net, tensors, model_path)
     rng = tensors.get("rng.train")
     if rng is not None and rng.dtype != torch.uint8:
         raise InputError(model_path, "rng.train", f"must be uint8, got {rng.dtype}")
     return Checkpoint(
         net=net.to(device).eval(),
-        config=config,
+        config=pair.config,
         optimizer_state=_optimizer_state(tensors, model_path),
         generator_state=rng,
         path=run_dir,

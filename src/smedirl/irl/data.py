@@ -43,7 +43,8 @@ from pathlib import Path
 import torch
 
 from smedirl.errors import InputError
-from smedirl.irl._io import read_json, read_tensors, require, require_format, save_json_atomic, save_tensors_atomic
+from smedirl.fields import read_json
+from smedirl.irl._io import read_tensors, require, require_format, save_json_atomic, save_tensors_atomic
 
 FORMAT = "smedirl-irl-dataset"
 VERSION = 1
@@ -278,6 +279,8 @@ def write_dataset(directory: str | Path, samples: Samples, meta: DatasetMeta) ->
 
 def _read_meta(path: Path) -> tuple[DatasetMeta, dict]:
     obj = read_json(path)
+    if not isinstance(obj, dict):
+        raise InputError(path, None, "must hold a JSON object")
     require_format(obj, path, FORMAT, VERSION)
     channels = require(obj, path, "channels", list)
     if not channels or not all(isinstance(c, str) for c in channels) or len(set(channels)) < len(channels):

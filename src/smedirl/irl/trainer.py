@@ -34,7 +34,15 @@ from smedirl.configs import check_settings, setting
 from smedirl.errors import InputError
 from smedirl.io_utils import atomic_write_text
 from smedirl.irl.augment import augment_samples
-from smedirl.irl.checkpoint import CONFIG_FILE, load_checkpoint, restore_optimizer, save_checkpoint
+from smedirl.irl.checkpoint import (
+    CONFIG_FILE,
+    Checkpoint,
+    has_checkpoint,
+    load_checkpoint,
+    recover_checkpoint,
+    restore_optimizer,
+    save_checkpoint,
+)
 from smedirl.irl.data import SAMPLES_FILE, STOP_TENSORS, Dataset, Samples
 from smedirl.irl.evaluate import evaluate
 from smedirl.irl.mdp import Action, SoftPolicy, expected_visitation, maxent_loss, soft_value_iteration
@@ -252,7 +260,7 @@ class Trainer:
                 f"{self.samples.features.shape[1]} channels but the net takes {config.net.in_channels}",
             )
         self.dataset, self.config, self.run_dir = dataset, config, Path(run_dir)
-        if not resume and (self.run_dir / CONFIG_FILE).exists():  # refuse before any heavy setup
+        if not resume and has_checkpoint(self.run_dir):  # refuse before any heavy setup
             raise InputError(
                 self.run_dir / CONFIG_FILE,
                 None,
@@ -279,7 +287,8 @@ class Trainer:
         return len(self.history)
 
     def _resume(self) -> None:
-        ckpt = load_checkpoint(self.run_dir, self.device)
+        recover_checkpoint(self.run_dir)
+        ckpt = load_resumable(self.run_dir, self.device)
         path = self.run_dir / CONFIG_FILE
         saved = ckpt.config.get("train")
         if not isinstance(saved, dict):
@@ -410,8 +419,32 @@ class Trainer:
 
 def resume_config(run_dir: str | Path, **changes) -> TrainConfig:
     """The TrainConfig of the checkpoint in `run_dir`, with `changes` (e.g. epochs) applied."""
-    ckpt_config = load_checkpoint(run_dir).config
+    ckpt_config = load_resumable(run_dir).config
     try:
         return replace(TrainConfig.from_dict(ckpt_config["train"]), **changes)
     except (KeyError, TypeError, ValueError) as err:
         raise InputError(Path(run_dir) / CONFIG_FILE, "train", f"not a valid train config ({err})") from None
+
+
+def load_resumable(run_dir: str | Path, device: str | torch.device = "cpu") -> Checkpoint:
+    """The checkpoint in `run_dir`, to resume; if it cannot be read, the error says what is left."""
+    try:
+        return load_checkpoint(run_dir, device)
+    except InputError as err:
+        raise InputError(err.source, err.field, f"{err.reason}; {_what_is_left(Path(run_dir))}") from None
+
+
+def _what_is_left(run_dir: Path) -> str:
+    """What a run whose checkpoint is unreadable still holds: its last intact epoch copy, which
+    cannot be resumed exactly (it has no optimizer or generator state)."""
+    for folder in sorted((run_dir / EPOCHS_DIR).glob("epoch_*"), key=lambda p: (len(p.name), p.name), reverse=True):
+        try:
+            epoch = load_checkpoint(folder).epoch
+        except InputError:
+            continue
+        return (
+            f"the run cannot be resumed exactly: its last intact copy, {folder} (epoch {epoch}), holds "
+            f"weights only, without the optimizer and generator state; use it as a model (irl:{folder}) "
+            "or train anew into another folder"
+        )
+    return f"no intact epoch copy in {run_dir / EPOCHS_DIR} either"

@@ -62,9 +62,16 @@ class Grid:
         return (c[..., 0] >= 0) & (c[..., 0] < self.rows) & (c[..., 1] >= 0) & (c[..., 1] < self.cols)
 
     def resample_to(self, target: Grid, values: np.ndarray, fill: float = 0.0) -> np.ndarray:
-        """Nearest-cell lookup of `values` ([rows, cols, ...] on this grid) at `target`'s cells."""
-        src = self.to_cell(target.cell_centers())
-        ok = self.contains(src)
+        """Nearest-cell lookup of `values` ([rows, cols, ...] on this grid) at `target`'s cells.
+
+        Both grids are axis-aligned, so rows and columns are looked up apart (no [rows, cols, 2]
+        table of centres): the same cells as `to_cell(target.cell_centers())`.
+        """
+        xs = target.x0 + (np.arange(target.cols) + 0.5) * target.resolution
+        ys = target.y0 + (np.arange(target.rows) + 0.5) * target.resolution
+        col = np.floor((xs - self.x0) / self.resolution).astype(np.int64)
+        row = np.floor((ys - self.y0) / self.resolution).astype(np.int64)
+        ok_row, ok_col = (row >= 0) & (row < self.rows), (col >= 0) & (col < self.cols)
         out = np.full(target.shape + values.shape[2:], fill, dtype=values.dtype)
-        out[ok] = values[src[ok][:, 0], src[ok][:, 1]]
+        out[np.ix_(ok_row, ok_col)] = values[np.ix_(row[ok_row], col[ok_col])]
         return out

@@ -19,6 +19,18 @@ from smedirl.scene.grid import Grid
 FINE_RESOLUTION = 0.02
 #: Inflation beyond the robot radius over which the costmap decays to zero (m).
 INFLATION_DECAY = 0.5
+#: Most cells of the scene grid: its 8-connected shortest-path graph takes about 200 B a cell.
+MAX_GRID_CELLS = 2**22
+#: Most cells of the fine raster (FINE_RESOLUTION): its clearance field takes about 40 B a cell.
+MAX_FINE_CELLS = 2**25
+#: Most vertices of one obstacle, and of all a scene's obstacles: RVO2 builds its obstacle tree
+#: for every run, in time that grows with the cube of a convex polygon's vertex count (256: 0.2 s).
+MAX_POLYGON_VERTICES = 256
+MAX_SCENE_VERTICES = 4096
+#: Largest coordinate (m) a scene may use: float64 keeps sub-nanometre precision below it.
+MAX_COORDINATE = 1e6
+#: Elements of the temporary arrays `polygon_mask` builds at once.
+_CHUNK = 2**22
 
 
 @dataclass(frozen=True)
@@ -53,6 +65,88 @@ def points_in_polygon(points: np.ndarray, vertices: np.ndarray) -> np.ndarray:
     with np.errstate(divide="ignore", invalid="ignore"):
         x_at = a[:, 0] + (y - a[:, 1]) * (b[:, 0] - a[:, 0]) / (b[:, 1] - a[:, 1])
     return np.count_nonzero(crosses & (x < x_at), axis=1) % 2 == 1
+
+
+def polygon_mask(grid: Grid, vertices: np.ndarray) -> np.ndarray:
+    """[rows, cols] bool: the cells whose centre lies inside the polygon [V, 2].
+
+    The even-odd test of `points_in_polygon`, with the same arithmetic, done a row at a time:
+    only the rows the polygon spans are visited, each in O(V + cols), so large grids stay cheap.
+    """
+    mask = np.zeros(grid.shape, dtype=bool)
+    xs = grid.x0 + (np.arange(grid.cols) + 0.5) * grid.resolution
+    ys = grid.y0 + (np.arange(grid.rows) + 0.5) * grid.resolution
+    rows = np.flatnonzero((ys >= vertices[:, 1].min()) & (ys < vertices[:, 1].max()))
+    a, b = vertices, np.roll(vertices, -1, axis=0)
+    for chunk in np.array_split(rows, 1 + len(rows) * (len(a) + grid.cols) // _CHUNK):
+        y = ys[chunk][:, None]
+        crosses = (a[:, 1] > y) != (b[:, 1] > y)  # [R, V]: edges that cross the row's line
+        with np.errstate(divide="ignore", invalid="ignore"):
+            x_at = a[:, 0] + (y - a[:, 1]) * (b[:, 0] - a[:, 0]) / (b[:, 1] - a[:, 1])
+        row, _ = np.nonzero(crosses)
+        left = np.searchsorted(xs, x_at[crosses], side="left")  # cells j < left lie left of it
+        counts = np.bincount(row * (grid.cols + 1) + left, minlength=len(chunk) * (grid.cols + 1))
+        right = np.cumsum(counts.reshape(len(chunk), grid.cols + 1)[:, ::-1], axis=1)[:, ::-1]
+        mask[chunk] = right[:, 1:] % 2 == 1  # an odd number of crossings right of the centre
+    return mask
+
+
+def polygon_problem(vertices: np.ndarray) -> str | None:
+    """Why `vertices` [V, 2] is not a simple polygon with area (None when it is one).
+
+    Rejected: a vertex that repeats the one before it, edges that cross, touch or overlap
+    (the even-odd rasteriser and RVO2 read a bow-tie differently, and neither as its author
+    meant), and zero area.
+    """
+    n = len(vertices)
+    same = np.flatnonzero(np.all(vertices == np.roll(vertices, -1, axis=0), axis=1))
+    if len(same):
+        k = int(same[0])
+        hint = " (the ring closes by itself: do not repeat the first vertex)" if k == n - 1 else ""
+        return f"vertices {k} and {(k + 1) % n} coincide{hint}"
+    crossing = _crossing_edges(vertices)
+    if crossing is not None:
+        return f"is not simple: edges {crossing[0]} and {crossing[1]} cross or touch (edge k joins vertices k, k + 1)"
+    if abs(signed_area(vertices)) < 1e-9:
+        return "has zero area"
+    return None
+
+
+def _crossing_edges(vertices: np.ndarray) -> tuple[int, int] | None:
+    """The first pair of edges (i, j), i < j, of the ring (edge k runs from vertex k to k + 1)
+    that meet where they should not: neighbours folding back onto each other, or
+    non-neighbours sharing any point."""
+    n = len(vertices)
+    back, ahead = np.roll(vertices, 1, axis=0) - vertices, np.roll(vertices, -1, axis=0) - vertices
+    fold = (_cross(back, ahead) == 0) & (np.sum(back * ahead, axis=1) > 0)
+    if fold.any():
+        k = int(np.argmax(fold))
+        return (k - 1, k) if k else (0, n - 1)
+    i, j = np.triu_indices(n, 2)
+    keep = ~((i == 0) & (j == n - 1))
+    i, j = i[keep], j[keep]
+    a, b = vertices[i], vertices[(i + 1) % n]
+    c, d = vertices[j], vertices[(j + 1) % n]
+    o1, o2 = np.sign(_cross(b - a, c - a)), np.sign(_cross(b - a, d - a))
+    o3, o4 = np.sign(_cross(d - c, a - c)), np.sign(_cross(d - c, b - c))
+    meet = ((o1 * o2 < 0) & (o3 * o4 < 0)) | (
+        ((o1 == 0) & _within(a, b, c))
+        | ((o2 == 0) & _within(a, b, d))
+        | ((o3 == 0) & _within(c, d, a))
+        | ((o4 == 0) & _within(c, d, b))
+    )
+    bad = np.flatnonzero(meet)
+    return (int(i[bad[0]]), int(j[bad[0]])) if len(bad) else None
+
+
+def _cross(u: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """z of the cross product of rows of 2-d vectors [N, 2]."""
+    return u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]
+
+
+def _within(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
+    """Whether each point c (collinear with its a-b) lies within the bounding box of a-b."""
+    return np.all((np.minimum(a, b) <= c) & (c <= np.maximum(a, b)), axis=1)
 
 
 def signed_area(vertices: np.ndarray) -> float:
@@ -119,9 +213,8 @@ class Scene:
             src_grid, src_occ = self.raster
             return src_grid.resample_to(grid, src_occ, fill=True)
         occ = np.zeros(grid.shape, dtype=bool)
-        centers = grid.cell_centers().reshape(-1, 2)
         for obstacle in self.obstacles:
-            occ |= points_in_polygon(centers, obstacle.vertices).reshape(grid.shape)
+            occ |= polygon_mask(grid, obstacle.vertices)
         return occ
 
     @cached_property
@@ -166,9 +259,8 @@ class Scene:
         if self.raster is not None:
             img[self.occupancy] = self.obstacles[0].color if self.obstacles else (0.3, 0.3, 0.3)
             return img
-        centers = self.grid.cell_centers().reshape(-1, 2)
         for obstacle in self.obstacles:
-            img[points_in_polygon(centers, obstacle.vertices).reshape(self.grid.shape)] = obstacle.color
+            img[polygon_mask(self.grid, obstacle.vertices)] = obstacle.color
         return img
 
     @cached_property
@@ -190,6 +282,17 @@ class Scene:
         if not (0 <= i < g.rows and 0 <= j < g.cols):
             return -1.0
         return float(self.fine_clearance[i, j])
+
+    def clearance_at(self, points: np.ndarray) -> np.ndarray:
+        """`point_clearance` of many points [N, 2] at once ([N] metres, -1 off the world)."""
+        g = self.fine_grid
+        p = np.asarray(points, dtype=np.float64)
+        j = np.trunc((p[:, 0] - g.x0) / g.resolution).astype(np.int64)
+        i = np.trunc((p[:, 1] - g.y0) / g.resolution).astype(np.int64)
+        on = (0 <= i) & (i < g.rows) & (0 <= j) & (j < g.cols)
+        out = np.full(len(p), -1.0)
+        out[on] = self.fine_clearance[i[on], j[on]]
+        return out
 
 
 def _clearance(occupied: np.ndarray, resolution: float) -> np.ndarray:

@@ -21,6 +21,8 @@ from smedirl.scene.model import Scene
 
 #: Default distance (m) of the look-ahead waypoint along the shortest path.
 LOOKAHEAD = 1.0
+#: Grid cells of path fields a scene keeps cached (about 24 B a cell); the least recently used go.
+PATH_CACHE_CELLS = 2**24
 _OFFSETS = [(-1, -1), (-1, 0), (-1, 1), (0, -1), (0, 1), (1, -1), (1, 0), (1, 1)]
 
 
@@ -63,9 +65,35 @@ def path_field(scene: Scene, radius: float, goal, lookahead: float = LOOKAHEAD) 
     goal = np.asarray(goal, dtype=np.float64)
     key = ("path", round(radius, 6), round(float(goal[0]), 6), round(float(goal[1]), 6), lookahead)
     cache = scene.cache
-    if key not in cache:
+    if key in cache:
+        cache[key] = cache.pop(key)  # now the most recently used
+    else:
         cache[key] = _compute(scene, radius, goal, lookahead)
+        _evict(cache, max(2, PATH_CACHE_CELLS // (scene.grid.rows * scene.grid.cols)))
     return cache[key]
+
+
+def _evict(cache: dict, keep: int) -> None:
+    """Drop the least recently used path fields beyond the newest `keep` (dicts keep order)."""
+    paths = [key for key in cache if isinstance(key, tuple) and key[0] == "path"]
+    for key in paths[: max(0, len(paths) - keep)]:
+        del cache[key]
+
+
+def reachable(scene: Scene, radius: float, start, goal) -> bool:
+    """Whether an agent of `radius` can get from `start` to `goal`: the same answer as a finite
+    `path_field(scene, radius, goal).distance_at(start)`, from one labelling of the free cells
+    per radius instead of a field per goal. A diagonal move needs both cells it cuts past, so
+    the 8-connected moves connect exactly the 4-connected cells."""
+    key = ("components", round(radius, 6))
+    if key not in scene.cache:
+        scene.cache[key] = ndimage.label(scene.free(radius))[0]
+    labels = scene.cache[key]
+    cells = scene.grid.to_cell(np.array([start, goal], dtype=np.float64))
+    if not scene.grid.contains(cells).all():
+        return False
+    (a, b) = (labels[i, j] for i, j in cells)
+    return bool(a != 0 and a == b)
 
 
 def _moves(free: np.ndarray):

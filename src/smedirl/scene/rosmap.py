@@ -9,21 +9,36 @@ p = (255 - v) / 255 (p = v / 255 with negate: 1); p < free_thresh is free, anyth
 
 from __future__ import annotations
 
+import io
+import struct
+import warnings
+import zlib
 from pathlib import Path
 from typing import cast
 
 import contourpy
 import numpy as np
-from PIL import Image, UnidentifiedImageError
+from PIL import Image
 
 from smedirl.errors import InputError
-from smedirl.fields import Fields, read_yaml
+from smedirl.fields import Fields, read_bytes, read_yaml
 from smedirl.scene.grid import Grid
-from smedirl.scene.model import Obstacle, points_in_polygon, signed_area
+from smedirl.scene.model import MAX_COORDINATE, MAX_SCENE_VERTICES, Obstacle, points_in_polygon, signed_area
 
 WALL_COLOR = (0.3, 0.3, 0.3)
 #: Relative mismatch tolerated between the RGB image's aspect ratio and the map's.
 ASPECT_TOLERANCE = 0.02
+#: Most pixels of a map or RGB image (4096 x 4096), read from its header before it is decoded.
+MAX_IMAGE_PIXELS = 2**24
+#: Largest image file (bytes): an uncompressed 4096 x 4096 RGB image is 48 MiB.
+MAX_IMAGE_BYTES = 64 * 2**20
+#: Most occupied/free boundary crossings a map may have before its contours are traced.
+MAX_MAP_CROSSINGS = 2**22
+#: Image modes read as they are: 8 bits a channel (16-bit or float pixels would be clipped).
+IMAGE_MODES = ("1", "L", "LA", "P", "PA", "RGB", "RGBA")
+#: What PIL's decoders raise on a corrupt or hostile file.
+IMAGE_ERRORS = (OSError, ValueError, SyntaxError, EOFError, struct.error, zlib.error)
+Image.MAX_IMAGE_PIXELS = MAX_IMAGE_PIXELS  # PIL's own bomb guard, at the same size
 
 
 def load_ros_map(
@@ -31,10 +46,12 @@ def load_ros_map(
 ) -> tuple[tuple[float, float, float, float], tuple[Obstacle, ...], tuple[Grid, np.ndarray]]:
     """Read a map_server yaml + image: (bounds, contour obstacles, (grid, occupied [rows, cols]))."""
     f = Fields(read_yaml(path), path)
-    resolution = f.number("resolution", positive=True)
+    resolution = f.number("resolution", positive=True, maximum=MAX_COORDINATE)
     origin = f.array("origin", (3,))
     if abs(origin[2]) > 1e-9:
         raise f.error("origin", "a rotated map (yaw != 0) is not supported")
+    if np.abs(origin[:2]).max() > MAX_COORDINATE:
+        raise f.error("origin", f"must lie within +-{MAX_COORDINATE:g} m, got {origin.tolist()}")
     negate = f.integer("negate", 0)
     if negate not in (0, 1):
         raise f.error("negate", f"must be 0 or 1, got {negate}")
@@ -47,13 +64,20 @@ def load_ros_map(
         raise f.error("mode", f"only 'trinary' maps are supported, got {mode!r}")
     image_path = path.parent / f.text("image")
     f.done()
-    pixels = _read_gray(image_path, f)
+    try:
+        pixels = read_image(image_path, "L").astype(np.float64)
+    except InputError as err:
+        raise f.error("image", f"cannot read the map image {image_path} ({err.reason})") from None
     p = pixels / 255.0 if negate else (255.0 - pixels) / 255.0
     occupied = ~(p < free_t)  # occupied and unknown both block
     occupied = np.ascontiguousarray(occupied[::-1])  # image row 0 is the map's top edge
     grid = Grid(float(origin[0]), float(origin[1]), resolution, *occupied.shape)
     bounds = (grid.x0, grid.x0 + grid.cols * resolution, grid.y0, grid.y0 + grid.rows * resolution)
-    return bounds, contour_obstacles(grid, occupied), (grid, occupied)
+    try:
+        obstacles = contour_obstacles(grid, occupied, MAX_SCENE_VERTICES)
+    except ValueError as err:
+        raise f.error("image", f"{err}: simplify the map") from None
+    return bounds, obstacles, (grid, occupied)
 
 
 def _threshold(f: Fields, key: str) -> float:
@@ -63,18 +87,24 @@ def _threshold(f: Fields, key: str) -> float:
     return value
 
 
-def contour_obstacles(grid: Grid, occupied: np.ndarray) -> tuple[Obstacle, ...]:
+def contour_obstacles(grid: Grid, occupied: np.ndarray, max_vertices: int | None = None) -> tuple[Obstacle, ...]:
     """Obstacle loops along the occupied/free boundary, each with the occupied side on its left.
 
     Loops around occupied blobs come out counter-clockwise (solids); loops around free pockets
     come out clockwise, which RVO2 reads as an enclosing boundary. Everything outside the grid
-    counts as occupied, so the map's edge is always a wall.
+    counts as occupied, so the map's edge is always a wall. With `max_vertices`, a map whose
+    loops have more vertices in all raises ValueError, as does one with more than
+    `MAX_MAP_CROSSINGS` boundary crossings (checked before any tracing).
     """
     padded = np.pad(occupied.astype(np.float64), 1, constant_values=1.0)
+    if max_vertices is not None:  # each crossing becomes a traced vertex before collinear ones go
+        crossings = np.count_nonzero(padded[1:] != padded[:-1]) + np.count_nonzero(padded[:, 1:] != padded[:, :-1])
+        if crossings > MAX_MAP_CROSSINGS:
+            raise ValueError(f"its occupied/free boundary crosses {crossings} pixel edges, at most {MAX_MAP_CROSSINGS}")
     # The default line type, LineType.Separate: one [n, 2] array per line. The stubs type
     # `lines` as the union over every line type, so name the one this generator returns.
     lines = cast("list[np.ndarray]", contourpy.contour_generator(z=padded).lines(0.5))
-    obstacles = []
+    obstacles, vertices = [], 0
     for k, loop in enumerate(lines):
         loop = _drop_collinear(loop[:-1] if np.allclose(loop[0], loop[-1]) else loop)
         if len(loop) < 3 or abs(signed_area(loop)) < 0.5:
@@ -85,6 +115,9 @@ def contour_obstacles(grid: Grid, occupied: np.ndarray) -> tuple[Obstacle, ...]:
             [grid.x0 + (loop[:, 0] - 0.5) * grid.resolution, grid.y0 + (loop[:, 1] - 0.5) * grid.resolution], axis=1
         )
         obstacles.append(Obstacle(f"contour{k}", "wall", WALL_COLOR, world))
+        vertices += len(world)
+        if max_vertices is not None and vertices > max_vertices:
+            raise ValueError(f"its obstacle contours have more than {max_vertices} vertices")
     return tuple(obstacles)
 
 
@@ -113,12 +146,27 @@ def _occupied_on_left(loop: np.ndarray, padded: np.ndarray) -> bool:
     return interior_occupied == counter_clockwise
 
 
-def _read_gray(path: Path, f: Fields) -> np.ndarray:
+def read_image(path: Path, mode: str) -> np.ndarray:
+    """An 8-bit image file's pixels converted to PIL `mode` ("L" or "RGB"), top row first.
+
+    The file's size and the header's pixel count are checked before anything is decoded (a
+    decompression bomb stops there); any problem raises an `InputError` naming the file.
+    """
+    data = read_bytes(path, MAX_IMAGE_BYTES)
     try:
-        with Image.open(path) as img:
-            return np.asarray(img.convert("L"), dtype=np.float64)
-    except (OSError, UnidentifiedImageError, ValueError):
-        raise f.error("image", f"cannot read the map image {path} (expected a PGM or PNG)") from None
+        with warnings.catch_warnings():
+            warnings.simplefilter("error", Image.DecompressionBombWarning)
+            with Image.open(io.BytesIO(data)) as img:
+                width, height = img.size
+                if width * height > MAX_IMAGE_PIXELS:
+                    raise InputError(path, None, f"{width}x{height} pixels, at most {MAX_IMAGE_PIXELS}")
+                if img.mode not in IMAGE_MODES:
+                    raise InputError(path, None, f"{img.mode} pixels: expected an 8-bit image (PGM or PNG)")
+                return np.asarray(img.convert(mode))
+    except (Image.DecompressionBombError, Image.DecompressionBombWarning):  # PIL's header check
+        raise InputError(path, None, f"more than {MAX_IMAGE_PIXELS} pixels") from None
+    except IMAGE_ERRORS as err:
+        raise InputError(path, None, f"not a readable PGM or PNG image ({type(err).__name__})") from None
 
 
 def read_rgb_image(path: Path, grid: Grid, bounds, resolution: float) -> np.ndarray:
@@ -128,10 +176,9 @@ def read_rgb_image(path: Path, grid: Grid, bounds, resolution: float) -> np.ndar
     the map's aspect ratio (any pixel size).
     """
     try:
-        with Image.open(path) as img:
-            rgb = np.asarray(img.convert("RGB"), dtype=np.float32)[::-1] / 255.0
-    except (OSError, UnidentifiedImageError, ValueError):
-        raise InputError(path, "rgb_image", "cannot read the RGB image") from None
+        rgb = read_image(path, "RGB").astype(np.float32)[::-1] / 255.0
+    except InputError as err:
+        raise InputError(path, "rgb_image", f"cannot read the RGB image ({err.reason})") from None
     width, height = bounds[1] - bounds[0], bounds[3] - bounds[2]
     aspect_map, aspect_img = height / width, rgb.shape[0] / rgb.shape[1]
     if abs(aspect_img / aspect_map - 1) > ASPECT_TOLERANCE:

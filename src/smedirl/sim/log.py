@@ -17,6 +17,7 @@ from __future__ import annotations
 import io
 import json
 import zipfile
+import zlib
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -117,7 +118,7 @@ def load_log(path: str | Path) -> TrajectoryLog:
     try:
         with open(path, "rb") as fh, np.load(fh, allow_pickle=False) as data:
             meta, arrays = _read_npz(path, data)
-    except (OSError, ValueError, EOFError, zipfile.BadZipFile):
+    except (OSError, ValueError, EOFError, NotImplementedError, zipfile.BadZipFile, zlib.error):
         raise InputError(path, None, "not a readable trajectory log (.npz)") from None
     try:
         return TrajectoryLog(meta=meta, **arrays)
