@@ -32,7 +32,7 @@ from smedirl.dataset import DatasetOptions, build_dataset
 from smedirl.demos import demo_episodes, read_demos, record_demos, write_manifest
 from smedirl.episodes import Episode, load_suite
 from smedirl.evaluation import evaluate, policy_label
-from smedirl.irl.trainer import METHODS, TrainConfig
+from smedirl.irl.config import METHODS, TrainConfig
 from smedirl.metrics import EpisodeMetrics
 from smedirl.parallel import parallel_map
 from smedirl.scene import Scene, load_scene

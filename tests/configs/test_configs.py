@@ -10,7 +10,7 @@ import pytest
 
 from smedirl.cli.config_flags import add_config_flags, bounded, config_from_args
 from smedirl.configs import Interval, check_settings, config_from_text, read_value, setting, updated
-from smedirl.irl.trainer import TrainConfig
+from smedirl.irl.config import TrainConfig
 from smedirl.study import STUDY_FLAGS_SKIP, StudyConfig
 
 

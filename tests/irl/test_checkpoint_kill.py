@@ -14,9 +14,10 @@ import torch
 from smedirl import io_utils
 from smedirl.errors import InputError
 from smedirl.irl.checkpoint import CONFIG_FILE, MODEL_FILE, load_checkpoint
+from smedirl.irl.config import TrainConfig
 from smedirl.irl.data import read_dataset
 from smedirl.irl.net import RewardNetConfig
-from smedirl.irl.trainer import EPOCHS_DIR, TrainConfig, Trainer
+from smedirl.irl.trainer import EPOCHS_DIR, Trainer
 
 TINY = TrainConfig(epochs=2, batch_size=8, lr=1e-2, seed=5, net=RewardNetConfig(channels=(4, 8)))
 

@@ -14,10 +14,11 @@ import torch
 from smedirl.cli import COMMAND_MODULES
 from smedirl.cli import plot as plot_cli
 from smedirl.errors import InputError
+from smedirl.irl.config import TrainConfig
 from smedirl.irl.data import read_dataset
 from smedirl.irl.inference import load_reward_model, predict_reward
 from smedirl.irl.net import RewardNetConfig
-from smedirl.irl.trainer import TrainConfig, Trainer
+from smedirl.irl.trainer import Trainer
 from smedirl.viz.rewards import reward_figure
 
 TINY = TrainConfig(epochs=1, batch_size=8, lr=1e-2, net=RewardNetConfig(channels=(4, 8)))

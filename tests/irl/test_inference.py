@@ -6,11 +6,12 @@ import pytest
 import torch
 
 from smedirl.irl.checkpoint import load_checkpoint
+from smedirl.irl.config import TrainConfig
 from smedirl.irl.data import read_dataset
 from smedirl.irl.inference import load_reward_model, predict_reward, soft_policy
 from smedirl.irl.net import RewardNetConfig
 from smedirl.irl.paths import most_likely_path, path_actions, sample_path
-from smedirl.irl.trainer import TrainConfig, Trainer
+from smedirl.irl.trainer import Trainer
 
 
 def test_load_predict_and_plan(dataset_dir, tmp_path):

@@ -12,9 +12,10 @@ import torch
 
 from smedirl.errors import InputError
 from smedirl.irl.checkpoint import load_checkpoint
+from smedirl.irl.config import TrainConfig
 from smedirl.irl.data import DatasetMeta, read_dataset, write_dataset
 from smedirl.irl.net import RewardNetConfig
-from smedirl.irl.trainer import EPOCHS_DIR, TrainConfig, Trainer, resume_config, split_by_demo
+from smedirl.irl.trainer import EPOCHS_DIR, Trainer, resume_config, split_by_demo
 
 TINY = TrainConfig(epochs=3, batch_size=4, lr=1e-2, seed=5, net=RewardNetConfig(channels=(4, 8, 8)))
 

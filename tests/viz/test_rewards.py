@@ -13,9 +13,10 @@ from smedirl.agents import ExpertPolicy
 from smedirl.dataset import DatasetOptions, build_dataset, demo_samples
 from smedirl.demos import record_demos, write_manifest
 from smedirl.episodes import load_suite
+from smedirl.irl.config import TrainConfig
 from smedirl.irl.data import Samples, read_dataset
 from smedirl.irl.net import RewardNetConfig
-from smedirl.irl.trainer import TrainConfig, Trainer
+from smedirl.irl.trainer import Trainer
 from smedirl.scene import load_scene
 from smedirl.sim import run_episode
 from smedirl.viz.rewards import plot_reward_maps_from_log, reward_figure, window_image

@@ -23,8 +23,9 @@ from smedirl.cli.config_flags import add_config_flags, bounded, config_from_args
 from smedirl.configs import updated
 from smedirl.errors import InputError
 from smedirl.io_utils import folder_lock
+from smedirl.irl.config import TrainConfig
 from smedirl.irl.data import read_dataset
-from smedirl.irl.trainer import TrainConfig, Trainer, resume_config
+from smedirl.irl.trainer import Trainer, resume_config
 from smedirl.viz.curves import plot_curves
 
 CURVES_FILE = "curves.png"

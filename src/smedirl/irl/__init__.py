@@ -15,6 +15,7 @@ from smedirl.irl.augment import (
     next_stops,
 )
 from smedirl.irl.checkpoint import Checkpoint, load_checkpoint, save_checkpoint
+from smedirl.irl.config import METHODS, Pieces, TrainConfig
 from smedirl.irl.data import Dataset, DatasetMeta, Samples, read_dataset, write_dataset
 from smedirl.irl.evaluate import evaluate
 from smedirl.irl.inference import load_reward_model, predict_reward, soft_policy
@@ -38,7 +39,7 @@ from smedirl.irl.paths import (
     step_policy,
 )
 from smedirl.irl.smoothing import bilateral_loss, count_local_maxima, total_variation
-from smedirl.irl.trainer import METHODS, LossTerm, Pieces, TrainConfig, Trainer, resume_config
+from smedirl.irl.trainer import LossTerm, Trainer, resume_config
 
 __all__ = [
     "Action",
