@@ -60,12 +60,20 @@ def setting(
     *,
     within: str | None = None,
     choices: tuple[str, ...] | None = None,
+    pattern: tuple[str, str] | None = None,
     flag: bool = True,
     default_factory: Any = MISSING,
 ) -> Any:
     """A dataclass field with its help text, bounds (`within`, an `Interval`; every element of a
-    tuple value), allowed values (`choices`) and whether the command line offers it (`flag`)."""
-    meta = {"help": help, "within": Interval.parse(within) if within else None, "choices": choices, "flag": flag}
+    tuple value), allowed values (`choices`, or `pattern`: (regular expression a text must
+    match whole, how to say it)) and whether the command line offers it (`flag`)."""
+    meta = {
+        "help": help,
+        "within": Interval.parse(within) if within else None,
+        "choices": choices,
+        "pattern": pattern,
+        "flag": flag,
+    }
     return field(default=default, default_factory=default_factory, metadata=meta)
 
 
@@ -84,6 +92,9 @@ def problem(meta: Mapping[str, Any], value: Any) -> str | None:
         return f"must be in {within}, got {_show(value)}"
     if choices is not None and any(v not in choices for v in values):
         return f"must be one of {', '.join(map(str, choices))}, got {_show(value)}"
+    pattern = meta.get("pattern")
+    if pattern is not None and any(not re.fullmatch(pattern[0], str(v)) for v in values):
+        return f"must be {pattern[1]}, got {_show(value)}"
     return None
 
 

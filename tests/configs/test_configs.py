@@ -87,6 +87,14 @@ def test_flags_are_generated_typed_checked_and_applied_over_a_base():
     assert "--rate" not in _parser(Outer(), skip=("rate",)).format_help()
 
 
+def test_text_settings_can_be_held_to_a_pattern():
+    with pytest.raises(ValueError, match="device must be cpu, cuda, cuda:N or mps, got foo"):
+        TrainConfig(device="foo")
+    assert TrainConfig(device="cuda:1").device == "cuda:1"
+    with pytest.raises(ValueError, match="device must be"):
+        TrainConfig(device="cuda:x")
+
+
 def test_bounded_numbers_for_plain_flags():
     convert = bounded(int, "[1, 256]")
     assert convert("3") == 3

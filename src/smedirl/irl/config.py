@@ -35,7 +35,11 @@ class TrainConfig:
     lr: float = setting(5e-4, "Adam learning rate", within="(0, 1]")
     weight_decay: float = setting(1e-4, "Adam's L2 term: the prior log P(theta)", within="[0, 1]")
     seed: int = setting(0, "seeds the net's initial weights, the shuffling and the split", within="[0, 4294967295]")
-    device: str = setting("cpu", "torch device for the net and the math (cpu, cuda, cuda:N)")
+    device: str = setting(
+        "cpu",
+        "torch device for the net and the math",
+        pattern=(r"cpu|mps|cuda(:[0-9]{1,2})?", "cpu, cuda, cuda:N or mps"),
+    )
     val_fraction: float = setting(
         0.2, "share of demonstrations held out (at least one if >= 2 demos; 0: none)", within="[0, 1)"
     )
