@@ -5,6 +5,7 @@ import json
 import numpy as np
 import pytest
 
+from recordings import FREE, free_recording
 from smedirl.agents import OrcaPolicy
 from smedirl.cli import main
 from smedirl.dataset import DatasetOptions, build_dataset, demo_samples
@@ -15,8 +16,6 @@ from smedirl.features import FeatureSet, rasterize
 from smedirl.irl.data import read_dataset
 from smedirl.scene import load_scene
 from smedirl.sim import SimConfig, Simulation
-
-FREE = Episode("free", [-2.5, 1.0], [2.5, 0.5], [2.5, -0.6], [-2.5, -0.6], 6.0, 1.0, False)
 
 
 @pytest.fixture(scope="module")
@@ -51,21 +50,8 @@ def _csv(path, rows, header="time,robot_x,robot_y,human_x,human_y"):
     return path
 
 
-def _free_rows(step: float = 0.5) -> np.ndarray:
-    """A physical recording of FREE every `step` s: the robot crosses the door first (0-5 s),
-    the human waits 6 s and follows it the other way (6-11 s)."""
-    t = np.arange(0.0, 11.0 + 1e-9, step)
-
-    def along(times, points):
-        return np.stack([np.interp(t, times, [p[i] for p in points]) for i in range(2)], 1)
-
-    robot = along([0, 2, 3, 5], [(-2.5, 1.0), (-0.5, 0.0), (0.5, 0.0), (2.5, 0.5)])
-    human = along([6, 8, 9, 11], [(2.5, -0.6), (0.5, 0.0), (-0.5, 0.0), (-2.5, -0.6)])
-    return np.column_stack([t, robot, human])
-
-
 def test_import_csv_resamples_to_the_sim_step(scene, tmp_path):
-    log = import_csv(_csv(tmp_path / "ok.csv", _free_rows()), scene, FREE)  # every 0.5 s
+    log = import_csv(_csv(tmp_path / "ok.csv", free_recording()), scene, FREE)  # every 0.5 s
     assert np.allclose(np.diff(log.time), 0.1) and len(log.time) == 111
     assert np.allclose(log.robot_position[10], [-1.5, 0.5])
     assert log.meta["policy"] == "import:ok.csv" and log.meta["human_solo_time"] > 0
@@ -97,7 +83,7 @@ def test_import_rejects_non_numbers(scene, tmp_path):
 def test_cli_import_appends_to_a_demo_folder(scene, tmp_path, capsys):
     suite = tmp_path / "s.yaml"
     write_suite(suite, scene, [FREE])
-    csv_path = _csv(tmp_path / "rec.csv", _free_rows())
+    csv_path = _csv(tmp_path / "rec.csv", free_recording())
     out = tmp_path / "demos"
     for _ in range(2):
         assert (
@@ -206,7 +192,7 @@ def _stretch(r):
     ],
 )
 def test_import_rejects_unphysical_or_foreign_recordings(scene, tmp_path, change, field, match):
-    rows = _free_rows(0.1)
+    rows = free_recording(0.1)
     change(rows)
     path = _csv(tmp_path / "bad.csv", rows)
     with pytest.raises(InputError, match=match) as err:
@@ -219,7 +205,7 @@ def test_import_rejects_a_recording_of_another_episode(scene, tmp_path):
 
     other = dataclasses.replace(FREE, id="other", robot_start=np.array([-2.5, 1.6]))
     with pytest.raises(InputError, match="starts 0.60 m from episode other's robot start") as err:
-        import_csv(_csv(tmp_path / "free.csv", _free_rows()), scene, other)
+        import_csv(_csv(tmp_path / "free.csv", free_recording()), scene, other)
     assert err.value.field == "robot_x/robot_y"
 
 
@@ -254,7 +240,7 @@ def test_import_caps_rows(scene, tmp_path, monkeypatch):
 
     monkeypatch.setattr(demos, "MAX_CSV_ROWS", 10)
     with pytest.raises(InputError, match="more than 10 rows"):
-        import_csv(_csv(tmp_path / "long.csv", _free_rows()), scene, FREE)
+        import_csv(_csv(tmp_path / "long.csv", free_recording()), scene, FREE)
 
 
 @pytest.mark.parametrize(

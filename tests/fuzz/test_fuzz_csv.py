@@ -7,28 +7,15 @@ from fuzzkit import assert_one_error, byte_mutations, fuzz, only_touching
 from hypothesis import event, given
 from hypothesis import strategies as st
 
+from recordings import FREE, free_recording
 from smedirl.demos import MATCH_TOLERANCE, MAX_DEMO_SECONDS, SPEED_SLACK, import_csv
-from smedirl.episodes import Episode
 from smedirl.errors import InputError
 from smedirl.features import irl_free
 from smedirl.scene import load_scene
 from smedirl.sim import SimConfig
 
 SCENE = load_scene("doorway")
-FREE = Episode("free", [-2.5, 1.0], [2.5, 0.5], [2.5, -0.6], [-2.5, -0.6], 6.0, 1.0, False)
 COLUMNS = ["time", "robot_x", "robot_y", "human_x", "human_y"]
-
-
-def recording(step: float = 0.5) -> np.ndarray:
-    """FREE as a physical recording: the robot crosses first, the human follows after 6 s."""
-    t = np.arange(0.0, 11.0 + 1e-9, step)
-
-    def along(times, points):
-        return np.stack([np.interp(t, times, [p[i] for p in points]) for i in range(2)], 1)
-
-    robot = along([0, 2, 3, 5], [(-2.5, 1.0), (-0.5, 0.0), (0.5, 0.0), (2.5, 0.5)])
-    human = along([6, 8, 9, 11], [(2.5, -0.6), (0.5, 0.0), (-0.5, 0.0), (-2.5, -0.6)])
-    return np.column_stack([t, robot, human])
 
 
 def to_csv(header: list[str], rows) -> bytes:
@@ -39,7 +26,7 @@ def to_csv(header: list[str], rows) -> bytes:
 def perturbed(draw) -> np.ndarray:
     """The recording with some of: noise, a jump, a shift, a time stretch, rows dropped,
     non-finite cells."""
-    rows = recording(draw(st.sampled_from([0.1, 0.5, 1.0])))
+    rows = free_recording(draw(st.sampled_from([0.1, 0.5, 1.0])))
     with np.errstate(over="ignore", invalid="ignore"):  # 1e300 cells, stretched: the test's own data
         return _perturbations(draw, rows)
 
@@ -121,7 +108,7 @@ def test_structured_csv(tmp_path, rows, header):
 
 
 @fuzz(120)
-@given(data=byte_mutations(to_csv(COLUMNS, recording(1.0))))
+@given(data=byte_mutations(to_csv(COLUMNS, free_recording(1.0))))
 def test_mutated_csv_bytes(tmp_path, data):
     path = tmp_path / "demo.csv"
     path.write_bytes(data)

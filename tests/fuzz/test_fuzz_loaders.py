@@ -11,8 +11,9 @@ import pytest
 from fuzzkit import assert_one_error, byte_mutations, fuzz, junk, only_touching
 from hypothesis import event, given
 from hypothesis import strategies as st
-from test_fuzz_csv import FREE, SCENE, recording, to_csv
+from test_fuzz_csv import SCENE, to_csv
 
+from recordings import FREE, free_recording
 from smedirl.dataset import DatasetOptions, build_dataset, cached_hash, input_hash
 from smedirl.demos import MAX_FILE_NAME, import_csv, read_demos
 from smedirl.errors import InputError
@@ -45,7 +46,7 @@ ENTRY_FIELDS = {
 def demo_folder(tmp_path_factory):
     """A folder holding one imported demonstration log (no manifest yet)."""
     folder = tmp_path_factory.mktemp("demo")
-    (folder / "rec.csv").write_bytes(to_csv(["time", "robot_x", "robot_y", "human_x", "human_y"], recording()))
+    (folder / "rec.csv").write_bytes(to_csv(["time", "robot_x", "robot_y", "human_x", "human_y"], free_recording()))
     save_log(import_csv(folder / "rec.csv", SCENE, FREE), folder / "demo_000.npz")
     return folder
 

@@ -11,7 +11,8 @@ from matplotlib.figure import Figure
 
 from smedirl.agents.registry import LEARNED
 from smedirl.agents.spec import PolicySpec
-from smedirl.evaluation import log_path, policy_label, safe_name
+from smedirl.evaluation import log_path, policy_label
+from smedirl.fields import safe_name
 from smedirl.io_utils import save_figure
 from smedirl.metrics import EpisodeMetrics
 from smedirl.report import conflict_runs
