@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import json
 import shutil
+import struct
+import zipfile
 
 import numpy as np
 import pytest
@@ -112,13 +114,25 @@ def test_mutated_log_bytes(demo_folder, tmp_path, data):
         read_or_error(folder)
 
 
-@pytest.mark.parametrize("at", [137, 4059])  # a byte of compressed data; a compression method
-def test_corrupt_log_is_one_error(demo_folder, tmp_path, at):
+def member_offsets(path) -> dict[str, int]:
+    """Byte offsets in the .npz archive at path: its first member's compression method field (in
+    the central directory, which the reader trusts) and the middle of that member's compressed data."""
+    with zipfile.ZipFile(path) as archive:
+        info = archive.infolist()[0]
+    raw = path.read_bytes()
+    name_length, extra_length = struct.unpack_from("<HH", raw, info.header_offset + 26)
+    data_start = info.header_offset + 30 + name_length + extra_length
+    return {"method": raw.index(b"PK\x01\x02") + 10, "data": data_start + info.compress_size // 2}
+
+
+@pytest.mark.parametrize("part", ["data", "method"])
+def test_corrupt_log_is_one_error(demo_folder, tmp_path, part):
     folder = tmp_path / "demos"
     shutil.copytree(demo_folder, folder)
-    data = bytearray((folder / "demo_000.npz").read_bytes())
-    data[at] ^= 0xFF
-    (folder / "demo_000.npz").write_bytes(bytes(data))
+    log = folder / "demo_000.npz"
+    data = bytearray(log.read_bytes())
+    data[member_offsets(log)[part]] ^= 0xFF
+    log.write_bytes(bytes(data))
     (folder / "manifest.json").write_text(json.dumps(MANIFEST))
     with pytest.raises(InputError):
         read_demos(folder)
