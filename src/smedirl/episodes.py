@@ -217,10 +217,16 @@ def jittered(ep: Episode, scene: Scene, rng: np.random.Generator, scale: float =
 class EpisodeDistribution:
     """Where random crossings start and end, and how their timing is drawn.
 
-    Positions are drawn in the door's frame: `along` is the distance from the door across
-    the wall (m), `lateral` the offset along the wall (m). Conflicts are near head-on with
-    the human reaching the door `conflict_lag` seconds after the robot would (the robot is
-    faster and otherwise wins the race); non-conflicts let the robot through well before.
+    In a scene with regions, the robot travels one of the scene's routes (from a point of one
+    region to a point of another, at least `min_travel` apart) and the human the same route the
+    other way. In a scene without regions but with a passage, positions are drawn in the
+    door's frame: `along` is the distance from the door across the wall (m), `lateral` the
+    offset along the wall (m). In a scene with neither, the robot goes from a free point to
+    another `min_travel` or more away and the human from within `goal_lateral` of the robot's
+    goal to within `goal_lateral` of its start. Conflicts have the human reaching the meeting
+    point (`meeting_point`: a passage on the robot's way, else its path's midpoint) `conflict_lag`
+    seconds after the robot would (the robot is faster and otherwise wins the race);
+    non-conflicts let the robot through well before.
     """
 
     start_along: tuple[float, float] = (1.4, 2.8)
@@ -231,6 +237,7 @@ class EpisodeDistribution:
     conflict_lag: tuple[float, float] = (-0.2, 0.5)  # s, human arrival minus robot arrival
     free_lag: tuple[float, float] = (4.0, 6.0)  # s, for non-conflict episodes
     margin: float = 0.1  # m of clearance beyond the agent's radius at starts and goals
+    min_travel: float = 3.0  # m between the robot's start and goal (scenes with regions, or none)
 
     def __post_init__(self) -> None:
         for f in fields(self):
@@ -290,6 +297,41 @@ def _draw(
     dist: EpisodeDistribution,
 ) -> Episode | None:
     """One random crossing (`sample_episode`), or None when this draw does not give a valid one."""
+    if scene.regions:
+        ends = _route_ends(scene, rng, dist)
+    elif scene.passages:
+        ends = _door_ends(scene, rng, dist)
+    else:
+        ends = _free_ends(scene, rng, dist)
+    if ends is None:
+        return None
+    rs, hs, rg, hg = ends
+    radii = (scene.robot_radius, scene.human_radius, scene.robot_radius, scene.human_radius)
+    if any(scene.point_clearance(*p) < r + dist.margin for p, r in zip((rs, hs, rg, hg), radii)):
+        return None
+    speed = float(rng.uniform(*dist.human_speed))
+    meet = scene.door.center if not scene.regions and scene.passages else meeting_point(scene, rs, rg)
+    if meet is None:
+        return None
+    to_door_r = path_field(scene, scene.robot_radius, meet).distance_at(rs)
+    to_door_h = path_field(scene, scene.human_radius, meet).distance_at(hs)
+    lag = float(rng.uniform(*(dist.conflict_lag if conflict else dist.free_lag)))
+    delay = to_door_r / robot_speed + lag - to_door_h / speed
+    if not 0 <= delay <= MAX_DELAY:  # too close to arrive that late, or cut off from the door
+        return None
+    ep = Episode(episode_id, rs, rg, hs, hg, round(delay, 2), round(speed, 3), conflict)
+    try:
+        validate_episode(ep, scene)
+    except InputError:
+        return None
+    return ep
+
+
+Ends = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]  # robot start, human start, robot goal, human goal
+
+
+def _door_ends(scene: Scene, rng: np.random.Generator, dist: EpisodeDistribution) -> Ends:
+    """Starts and goals in the door's frame, on opposite sides (see `EpisodeDistribution`)."""
     door = scene.door
     side = 1 if rng.uniform() < 0.5 else -1
 
@@ -302,22 +344,58 @@ def _draw(
 
     rs, hs = draw(side, dist.start_along, dist.start_lateral), draw(-side, dist.start_along, dist.start_lateral)
     rg, hg = draw(-side, dist.goal_along, dist.goal_lateral), draw(side, dist.goal_along, dist.goal_lateral)
-    radii = (scene.robot_radius, scene.human_radius, scene.robot_radius, scene.human_radius)
-    if any(scene.point_clearance(*p) < r + dist.margin for p, r in zip((rs, hs, rg, hg), radii)):
+    return rs, hs, rg, hg
+
+
+def _route_ends(scene: Scene, rng: np.random.Generator, dist: EpisodeDistribution) -> Ends | None:
+    """The robot on one of the scene's routes, the human on it the other way."""
+    source, target = scene.routes[int(rng.integers(len(scene.routes)))]
+    regions = {r.name: r for r in scene.regions}
+    rs, hg = regions[source].sample(rng), regions[source].sample(rng)
+    rg, hs = regions[target].sample(rng), regions[target].sample(rng)
+    if rs is None or hg is None or rg is None or hs is None or np.linalg.norm(rg - rs) < dist.min_travel:
         return None
-    speed = float(rng.uniform(*dist.human_speed))
-    to_door_r = path_field(scene, scene.robot_radius, door.center).distance_at(rs)
-    to_door_h = path_field(scene, scene.human_radius, door.center).distance_at(hs)
-    lag = float(rng.uniform(*(dist.conflict_lag if conflict else dist.free_lag)))
-    delay = to_door_r / robot_speed + lag - to_door_h / speed
-    if not 0 <= delay <= MAX_DELAY:  # too close to arrive that late, or cut off from the door
+    return rs, hs, rg, hg
+
+
+def _free_ends(scene: Scene, rng: np.random.Generator, dist: EpisodeDistribution) -> Ends | None:
+    """Anywhere free: the robot min_travel or more, the human from near its goal to near its start."""
+    xmin, xmax, ymin, ymax = scene.bounds
+    rs, rg = rng.uniform((xmin, ymin), (xmax, ymax)), rng.uniform((xmin, ymin), (xmax, ymax))
+    if np.linalg.norm(rg - rs) < dist.min_travel:
         return None
-    ep = Episode(episode_id, rs, rg, hs, hg, round(delay, 2), round(speed, 3), conflict)
-    try:
-        validate_episode(ep, scene)
-    except InputError:
+
+    def near(p: np.ndarray) -> np.ndarray:
+        r, a = dist.goal_lateral * np.sqrt(rng.uniform()), rng.uniform(0, 2 * np.pi)
+        return p + r * np.array([np.cos(a), np.sin(a)])
+
+    return rs, near(rg), rg, near(rs)
+
+
+def meeting_point(scene: Scene, start: np.ndarray, goal: np.ndarray) -> np.ndarray | None:
+    """Where a crossing is timed to meet: of the passages on the robot's way from start to goal
+    (going through its centre is at most the passage's width longer than the shortest path),
+    the one nearest the goal, which the human (walking the route the other way) reaches first;
+    else the shortest path's midpoint. None if the goal cannot be reached."""
+    r = scene.robot_radius
+    to_goal, to_start = path_field(scene, r, goal).distance, path_field(scene, r, start).distance
+    total = float(path_field(scene, r, goal).distance_at(start))
+    if not np.isfinite(total):
         return None
-    return ep
+    detour = to_goal + to_start - total  # inf off the reachable cells
+    passing = []
+    for door in scene.passages:
+        cell = scene.grid.to_cell(door.center)
+        i, j = int(cell[0]), int(cell[1])
+        if scene.grid.contains(cell) and detour[i, j] <= door.width:
+            passing.append((to_goal[i, j], door.center))
+    if passing:
+        return min(passing, key=lambda pair: pair[0])[1]
+    on_path = detour <= 1.5 * scene.grid.resolution
+    score = np.full(on_path.shape, np.inf)
+    score[on_path] = np.abs(to_goal[on_path] - to_start[on_path]) + 2 * detour[on_path]
+    best = np.array(np.unravel_index(int(np.argmin(score)), score.shape))
+    return scene.grid.to_world(best)
 
 
 def write_suite(path: str | Path, scene: Scene, episodes: list[Episode]) -> None:

@@ -101,13 +101,16 @@ def check_valid(scene: Scene) -> None:
         assert (v[:, 1] <= ymax).all()
         if scene.raster is None:  # drawn polygons (a map's contours may run clockwise: rooms)
             assert 3 <= len(v) <= MAX_POLYGON_VERTICES and polygon_problem(v) is None and signed_area(v) > 0
-    door = scene.door
-    for jamb in (
-        door.center + door.width / 2 * door.wall_direction,
-        door.center - door.width / 2 * door.wall_direction,
-    ):
-        assert xmin - 1e-9 <= jamb[0] <= xmax + 1e-9 and ymin - 1e-9 <= jamb[1] <= ymax + 1e-9
-    assert scene.point_clearance(*door.center) > 0 and scene.occupancy.shape == scene.grid.shape
+    for door in scene.passages:
+        for jamb in (
+            door.center + door.width / 2 * door.wall_direction,
+            door.center - door.width / 2 * door.wall_direction,
+        ):
+            assert xmin - 1e-9 <= jamb[0] <= xmax + 1e-9 and ymin - 1e-9 <= jamb[1] <= ymax + 1e-9
+        assert scene.point_clearance(*door.center) > 0
+    for region in scene.regions:
+        assert polygon_problem(region.vertices) is None and region.name in {n for route in scene.routes for n in route}
+    assert scene.occupancy.shape == scene.grid.shape
 
 
 def load_or_error(path, *sources):

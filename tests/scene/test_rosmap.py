@@ -124,6 +124,41 @@ def test_negate_reads_inverted_pixels(tmp_path, doorway):
     assert 0.05 < plain.mean() < 0.5
 
 
+def test_a_rotated_map_turns_about_its_origin(tmp_path, doorway):
+    """yaw = 90 degrees: a map point p lands at origin + R(yaw) (p - origin)."""
+    write_map(tmp_path, doorway, 0.1, overrides={"origin": [-5.0, -4.0, np.pi / 2]})
+    scene = load_scene(tmp_path / "map.yaml")
+    origin = np.array([-5.0, -4.0])
+    assert scene.bounds == pytest.approx((-13.0, -5.0, -4.0, 6.0))
+
+    def turned(p):
+        d = np.asarray(p) - origin
+        return origin + [-d[1], d[0]]
+
+    for p in ([0.0, 0.0], [-2.5, 1.5], [3.0, -2.0]):  # the door's centre and two room points: free
+        assert scene.point_clearance(*turned(p)) == pytest.approx(doorway.point_clearance(*p), abs=0.1)
+    for p in ([0.0, 2.0], [0.0, -2.0]):  # inside the wall
+        assert scene.point_clearance(*turned(p)) == 0.0
+
+
+@pytest.mark.parametrize("mode", ["scale", "raw"])
+def test_scale_and_raw_modes_read_the_same_walls(tmp_path, doorway, mode):
+    plain = load_scene(write_map(tmp_path, doorway, 0.1)).occupancy
+    path = write_map(tmp_path, doorway, 0.1, overrides={"mode": mode})
+    if mode == "raw":  # occupancy in percent: 0 free, 100 occupied
+        pixels = np.asarray(Image.open(tmp_path / "map.pgm"))
+        Image.fromarray(np.where(pixels == 0, 100, 0).astype(np.uint8)).save(tmp_path / "map.pgm")
+    np.testing.assert_array_equal(load_scene(path).occupancy, plain)
+
+
+def test_a_plain_map_server_yaml_is_a_scene(tmp_path, doorway):
+    write_map(tmp_path, doorway, 0.1)
+    scene = load_scene(tmp_path / "map.yaml")
+    assert scene.name == "map" and scene.passages == () and scene.regions == ()
+    assert scene.robot_radius == 0.3 and scene.bounds == pytest.approx(doorway.bounds)
+    assert np.mean(scene.occupancy == doorway.occupancy) >= 0.97
+
+
 def test_unknown_pixels_block(tmp_path, doorway):
     path = write_map(tmp_path, doorway, 0.1)
     pixels = np.asarray(Image.open(tmp_path / "map.pgm")).copy()
@@ -141,7 +176,7 @@ def test_unknown_pixels_block(tmp_path, doorway):
         ({"free_thresh": 0.7}, "free_thresh"),
         ({"negate": 2}, "negate"),
         ({"resolution": 0}, "resolution"),
-        ({"origin": [0.0, 0.0, 0.5]}, "origin"),
+        ({"mode": "fancy"}, "mode"),
         ({"image": "nothere.pgm"}, "image"),
     ],
 )

@@ -29,7 +29,11 @@ from smedirl.agents.spacetime import (
     make_moves,
 )
 from smedirl.scene import Grid, PathField, Scene, path_field
+from smedirl.scene.paths import shortest_route
 from smedirl.sim import Observation, Task
+
+#: m around the robot's shortest route that the planning grid covers (its radius and 2 cells).
+ROUTE_PAD = 0.5
 
 
 @dataclass(frozen=True)
@@ -38,7 +42,7 @@ class ExpertConfig:
 
     cell: float = 0.1  # m, planning grid cell (a cell centre sits on the door's centre)
     horizon: float = 20.0  # s of look-ahead
-    margin: float = 1.5  # m around the robot's start, goal and the door that the grid covers
+    margin: float = 1.5  # m around the robot's start, goal and the passages on its way that the grid covers
     distance_weight: float = 0.1  # s per metre moved
     motion_weight: float = 0.05  # s per period spent moving
     personal_weight: float = 1.0  # s per period at contact (see PersonalSpace)
@@ -88,20 +92,33 @@ def _walk(field: PathField, x: float, y: float, gx: float, gy: float, speed: flo
     return x + (wx - x) * s, y + (wy - y) * s
 
 
-def planning_grid(scene: Scene, points: np.ndarray, cell: float, margin: float) -> Grid:
-    """The grid covering `points` [N, 2] and the door, plus `margin`, inside the scene's bounds.
+def planning_grid(scene: Scene, points: np.ndarray, cell: float, margin: float, route: np.ndarray) -> Grid:
+    """The grid covering `points` [N, 2] and the passages the robot's `route` [M, 2] goes
+    through, plus `margin`, and the route itself plus ROUTE_PAD, inside the scene's bounds.
 
-    It is aligned so that a cell centre sits on the door's centre: after inflation by the
-    robot's radius a door is only a few cells wide, and a misaligned grid can lose it.
+    It is aligned so that a cell centre sits on the first of those passages' centres: after
+    inflation by the robot's radius a door is only a few cells wide, and a misaligned grid can
+    lose it.
     """
-    pts = np.vstack([points, scene.door.center])
+    doors = [d.center for d in scene.passages if _distance_to_route(d.center, route) <= d.width / 2]
+    pts = np.vstack([points, *doors])
     xmin, xmax, ymin, ymax = scene.bounds
-    lo = np.maximum(pts.min(axis=0) - margin, (xmin, ymin))
-    hi = np.minimum(pts.max(axis=0) + margin, (xmax, ymax))
-    anchor = scene.door.center - cell / 2
+    lo = np.maximum(np.minimum(pts.min(axis=0) - margin, route.min(axis=0) - ROUTE_PAD), (xmin, ymin))
+    hi = np.minimum(np.maximum(pts.max(axis=0) + margin, route.max(axis=0) + ROUTE_PAD), (xmax, ymax))
+    anchor = (doors[0] if doors else lo + cell / 2) - cell / 2
     origin = anchor - cell * np.ceil((anchor - lo) / cell - 1e-9)
     cols, rows = np.ceil((hi - origin) / cell - 1e-9).astype(int)
     return Grid(float(origin[0]), float(origin[1]), cell, int(rows), int(cols))
+
+
+def _distance_to_route(point: np.ndarray, route: np.ndarray) -> float:
+    """Distance (m) from a point to the polyline `route` [M, 2]."""
+    if len(route) == 1:
+        return float(np.linalg.norm(route[0] - point))
+    a, b = route[:-1], route[1:]
+    ab = b - a
+    t = np.clip(np.einsum("ij,ij->i", point - a, ab) / np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-12), 0, 1)
+    return float(np.linalg.norm(a + t[:, None] * ab - point, axis=1).min())
 
 
 def clearance_at(scene: Scene, points: np.ndarray) -> np.ndarray:
@@ -128,7 +145,8 @@ class ExpertPolicy:
         c, scene = self.config, task.scene
         self.task = task
         self.reach = task.max_speed * task.policy_period
-        grid = planning_grid(scene, np.stack([task.robot_start, task.robot_goal]), c.cell, c.margin)
+        route = shortest_route(scene, task.robot_radius, task.robot_start, task.robot_goal)
+        grid = planning_grid(scene, np.stack([task.robot_start, task.robot_goal]), c.cell, c.margin, route)
         self.centres = grid.cell_centers()
         free = clearance_at(scene, self.centres) >= task.robot_radius
         gap = np.linalg.norm(self.centres - task.robot_goal, axis=-1)
@@ -203,7 +221,8 @@ class ExpertPolicy:
             + personal.cost(points, human[None])[0]
             + interpolate(self.st.grid, next_values, points)
         )
-        blocked = clearance_at(self.task.scene, points) < self.task.robot_radius
+        off_grid = ~self.st.grid.contains(self.st.grid.to_cell(points))  # where the plan has no values
+        blocked = (clearance_at(self.task.scene, points) < self.task.robot_radius) | off_grid
         if blocked.all():
             return float(here[0]), float(here[1])
         best = int(np.argmin(np.where(blocked, np.inf, score)))

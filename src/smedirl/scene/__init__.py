@@ -2,7 +2,7 @@
 
 from smedirl.scene.grid import Grid
 from smedirl.scene.io import load_scene
-from smedirl.scene.model import Door, Obstacle, Scene
+from smedirl.scene.model import Door, Obstacle, Region, Scene
 from smedirl.scene.paths import PathField, path_field, reachable
 
-__all__ = ["Door", "Grid", "Obstacle", "PathField", "Scene", "load_scene", "path_field", "reachable"]
+__all__ = ["Door", "Grid", "Obstacle", "PathField", "Region", "Scene", "load_scene", "path_field", "reachable"]

@@ -8,7 +8,12 @@ bounds: [xmin, xmax, ymin, ymax] # m; omitted when `ros_map` gives the extent
 floor_color: [r, g, b]          # in [0, 1]
 robot_radius: 0.3               # m
 human_radius: 0.3               # m
-door: {center: [x, y], width: 1.0, wall_direction: [0, 1]}
+door: {center: [x, y], width: 1.0, wall_direction: [0, 1]}   # one passage, or:
+passages:                       # zero or more (not with `door`); the first is "the door"
+  - {name: waist, center: [x, y], width: 1.4, wall_direction: [0, 1]}
+regions:                        # optional: where episodes start and end
+  - {name: west, polygon: [[x, y], ...]}
+routes: [[west, east], ...]     # optional: (from, to) regions; default every ordered pair of two
 obstacles:                      # omitted when `ros_map` is given
   - {name: wall_w, kind: wall, color: [r, g, b], polygon: [[x, y], ...]}
 ros_map: map.yaml               # optional: a ROS map_server map (relative to this file)
@@ -24,7 +29,7 @@ from pathlib import Path
 import numpy as np
 
 from smedirl.errors import InputError
-from smedirl.fields import Fields, is_file, read_yaml
+from smedirl.fields import Fields, brief, is_file, read_yaml
 from smedirl.scene.grid import Grid
 from smedirl.scene.model import (
     FINE_RESOLUTION,
@@ -35,7 +40,9 @@ from smedirl.scene.model import (
     MAX_SCENE_VERTICES,
     Door,
     Obstacle,
+    Region,
     Scene,
+    polygon_mask,
     polygon_problem,
 )
 from smedirl.scene.rosmap import load_ros_map, read_rgb_image
@@ -43,6 +50,12 @@ from smedirl.scene.rosmap import load_ros_map, read_rgb_image
 SCENE_FORMAT = "smedirl-scene"
 #: Largest IRL window side (cells): every training sample holds channels x this squared floats.
 MAX_WINDOW_CELLS = 256
+#: A plain map_server yaml loaded as a scene: its grid's cell (m) and both agents' radius (m).
+MAP_RESOLUTION = 0.1
+MAP_RADIUS = 0.3
+#: Most passages and regions a scene may declare.
+MAX_PASSAGES = 64
+MAX_REGIONS = 64
 
 
 def builtin_scene_path(name: str) -> Path:
@@ -57,7 +70,10 @@ def load_scene(name_or_path: str | Path) -> Scene:
         path = builtin_scene_path(str(name_or_path))
         if not is_file(path):
             raise InputError(name_or_path, None, "no such scene file or shipped scene")
-    doc = Fields(read_yaml(path), path)
+    data = read_yaml(path)
+    if isinstance(data, dict) and "format" not in data and "image" in data:
+        return _map_scene(path, data)
+    doc = Fields(data, path)
     doc.check_format(SCENE_FORMAT, (1,))
     resolution = doc.number("resolution", positive=True)
     name = doc.identifier("name")
@@ -65,16 +81,20 @@ def load_scene(name_or_path: str | Path) -> Scene:
     robot_radius = doc.number("robot_radius", positive=True)
     human_radius = doc.number("human_radius", positive=True)
     window_cells = doc.integer("window_cells", 60, minimum=8, maximum=MAX_WINDOW_CELLS)
-    door = _door(doc.sub("door"))
+    passages = _passages(doc)
     bounds, obstacles, raster, image = _geometry(doc, path, resolution)
+    regions = _regions(doc, path, bounds)
+    routes = _routes(doc, regions)
     scene = Scene(
         name=name,
         bounds=bounds,
         resolution=resolution,
         obstacles=obstacles,
-        door=door,
+        passages=passages,
         robot_radius=robot_radius,
         human_radius=human_radius,
+        regions=regions,
+        routes=routes,
         floor_color=(floor[0], floor[1], floor[2]),
         window_cells=window_cells,
         image_override=image,
@@ -82,8 +102,32 @@ def load_scene(name_or_path: str | Path) -> Scene:
         source=str(path),
     )
     doc.done()
-    _check_door(scene, doc)
+    for k, passage in enumerate(scene.passages):
+        _check_door(scene, passage, doc, "door" if "door" in doc.data else f"passages[{k}]")
+    for k, region in enumerate(scene.regions):
+        if not _has_room(scene, region):
+            raise doc.error(f"regions[{k}].polygon", "holds no free space for an agent")
     return scene
+
+
+def _map_scene(path: Path, data: dict) -> Scene:
+    """A plain ROS map_server yaml as a scene: named after the file, agents of MAP_RADIUS, the
+    grid at MAP_RESOLUTION, no passages or regions (episodes are then drawn anywhere free; a
+    scene file with `ros_map:` adds them)."""
+    bounds, obstacles, raster = load_ros_map(path)
+    _check_size(Fields(data, path), "image", bounds, MAP_RESOLUTION)
+    stem = "".join(ch if ch.isalnum() or ch in "-_" else "_" for ch in path.stem) or "map"
+    return Scene(
+        name=stem,
+        bounds=bounds,
+        resolution=MAP_RESOLUTION,
+        obstacles=obstacles,
+        passages=(),
+        robot_radius=MAP_RADIUS,
+        human_radius=MAP_RADIUS,
+        raster=raster,
+        source=str(path),
+    )
 
 
 def _geometry(doc: Fields, path: Path, resolution: float):
@@ -137,17 +181,81 @@ def _color(doc: Fields, key: str, default=...) -> np.ndarray:
     return color
 
 
-def _door(f: Fields) -> Door:
+def _passages(doc: Fields) -> tuple[Door, ...]:
+    """`door` (one passage) or `passages` (a list, maybe empty), not both."""
+    if "door" in doc.data and "passages" in doc.data:
+        raise doc.error("passages", "give either `door` or `passages`, not both")
+    if "door" in doc.data:
+        return (_door(doc.sub("door"), "door"),)
+    entries = doc.raw("passages", [])
+    if not isinstance(entries, list) or len(entries) > MAX_PASSAGES:
+        raise doc.error("passages", f"expected a list of at most {MAX_PASSAGES} passages")
+    passages = tuple(_door(Fields(e, doc.source, f"passages[{k}]"), f"passage{k + 1}") for k, e in enumerate(entries))
+    names = [p.name for p in passages]
+    if len(set(names)) < len(names):
+        raise doc.error("passages", f"passage names repeat: {names}")
+    return passages
+
+
+def _door(f: Fields, default_name: str) -> Door:
     direction = f.array("wall_direction", (2,))
     norm = math.hypot(*direction)  # no overflow, unlike the sum of squares
     if norm == 0:
         raise f.error("wall_direction", "must be a non-zero vector")
-    door = Door(center=f.array("center", (2,)), width=f.number("width", positive=True), wall_direction=direction / norm)
+    door = Door(
+        center=f.array("center", (2,)),
+        width=f.number("width", positive=True),
+        wall_direction=direction / norm,
+        name=f.identifier("name", default_name),
+    )
     f.done()
     return door
 
 
-def _obstacle(f: Fields, bounds: tuple[float, float, float, float]) -> Obstacle:
+def _regions(doc: Fields, path: Path, bounds: tuple[float, float, float, float]) -> tuple[Region, ...]:
+    """The optional `regions`: named simple polygons inside the bounds, names unique."""
+    entries = doc.raw("regions", [])
+    if not isinstance(entries, list) or len(entries) > MAX_REGIONS:
+        raise doc.error("regions", f"expected a list of at most {MAX_REGIONS} regions")
+    regions = []
+    for k, entry in enumerate(entries):
+        f = Fields(entry, path, f"regions[{k}]")
+        polygon = _polygon(f, bounds)
+        regions.append(Region(f.identifier("name"), polygon))
+        f.done()
+    names = [r.name for r in regions]
+    if len(set(names)) < len(names):
+        raise doc.error("regions", f"region names repeat: {names}")
+    return tuple(regions)
+
+
+def _routes(doc: Fields, regions: tuple[Region, ...]) -> tuple[tuple[str, str], ...]:
+    """`routes`: (from, to) pairs of region names (the same twice: within one region); default
+    every ordered pair of different regions, or the one region to itself."""
+    names = [r.name for r in regions]
+    if "routes" not in doc.data:
+        return tuple((a, b) for a in names for b in names if a != b or len(names) == 1)
+    entries = doc.raw("routes")
+    if not regions:
+        raise doc.error("routes", "routes need `regions`")
+    if not isinstance(entries, list) or not entries:
+        raise doc.error("routes", "expected a non-empty list of [from, to] region names")
+    routes = []
+    for k, entry in enumerate(entries):
+        if not (isinstance(entry, list) and len(entry) == 2 and all(e in names for e in entry)):
+            raise doc.error(f"routes[{k}]", f"expected [from, to] with names from {names}, got {brief(entry)}")
+        routes.append((entry[0], entry[1]))
+    return tuple(routes)
+
+
+def _has_room(scene: Scene, region: Region) -> bool:
+    """Whether some grid cell inside the region leaves room for the larger agent."""
+    inside = polygon_mask(scene.grid, region.vertices)
+    return bool(np.any(inside & (scene.clearance >= max(scene.robot_radius, scene.human_radius))))
+
+
+def _polygon(f: Fields, bounds: tuple[float, float, float, float]) -> np.ndarray:
+    """A simple polygon with area whose vertices lie inside the bounds."""
     polygon = f.array("polygon", (None, 2), max_length=MAX_POLYGON_VERTICES)
     if len(polygon) < 3:
         raise f.error("polygon", "needs at least 3 vertices")
@@ -159,6 +267,11 @@ def _obstacle(f: Fields, bounds: tuple[float, float, float, float]) -> Obstacle:
     problem = polygon_problem(polygon)
     if problem is not None:
         raise f.error("polygon", problem)
+    return polygon
+
+
+def _obstacle(f: Fields, bounds: tuple[float, float, float, float]) -> Obstacle:
+    polygon = _polygon(f, bounds)
     obstacle = Obstacle.solid(
         f.text("name"), f.text("kind", "furniture"), _color(f, "color", (0.35, 0.35, 0.35)), polygon
     )
@@ -166,14 +279,14 @@ def _obstacle(f: Fields, bounds: tuple[float, float, float, float]) -> Obstacle:
     return obstacle
 
 
-def _check_door(scene: Scene, doc: Fields) -> None:
+def _check_door(scene: Scene, door: Door, doc: Fields, key: str) -> None:
+    """A passage's centre lies in free space inside the world, and its jambs inside it too."""
     xmin, xmax, ymin, ymax = scene.bounds
-    door = scene.door
     cx, cy = door.center
     if not (xmin < cx < xmax and ymin < cy < ymax):
-        raise doc.error("door.center", "lies outside the world bounds")
+        raise doc.error(f"{key}.center", "lies outside the world bounds")
     if scene.point_clearance(cx, cy) <= 0:
-        raise doc.error("door.center", "lies inside an obstacle")
+        raise doc.error(f"{key}.center", "lies inside an obstacle")
     reach = min(
         min(hi - c, c - lo) / abs(d)
         for c, d, lo, hi in zip(door.center, door.wall_direction, (xmin, ymin), (xmax, ymax))
@@ -181,5 +294,5 @@ def _check_door(scene: Scene, doc: Fields) -> None:
     )  # how far the world reaches from door.center along the wall, the nearer way
     if door.width / 2 > reach:
         raise doc.error(
-            "door.width", f"the door ({door.width:g} m) is wider than its wall: both jambs must lie inside the world"
+            f"{key}.width", f"the door ({door.width:g} m) is wider than its wall: both jambs must lie inside the world"
         )

@@ -1,7 +1,9 @@
 """The `Scene`: static geometry of a world, and everything derived from it.
 
-A scene holds obstacle polygons (walls, furniture) with a colour each, the door, the agents'
-radii and the grid resolution. From those it derives, lazily and once: the occupancy grid,
+A scene holds obstacle polygons (walls, furniture) with a colour each, its passages (the
+narrow cross-sections agents pass through: doors, a corridor's waist), the regions where
+episodes may start and end and the routes between them, the agents' radii and the grid
+resolution. From those it derives, lazily and once: the occupancy grid,
 the clearance field, the inflated costmap, the rendered top-down RGB image and the IRL window.
 """
 
@@ -11,8 +13,8 @@ from dataclasses import dataclass, field
 from functools import cached_property
 
 import numpy as np
-from scipy import ndimage
 
+from smedirl.errors import InputError
 from smedirl.scene.grid import Grid
 
 #: Width of the fine raster used for exact-enough collision checks against obstacles (m).
@@ -157,11 +159,13 @@ def signed_area(vertices: np.ndarray) -> float:
 
 @dataclass(frozen=True)
 class Door:
-    """The narrow crossing: its centre, clear width and the direction the wall runs in."""
+    """A passage: a narrow cross-section that agents pass through (a door, a corridor's waist),
+    given by its centre, clear width and the direction of the wall it cuts through."""
 
     center: np.ndarray  # [2] metres
     width: float  # metres
     wall_direction: np.ndarray  # [2] unit vector along the wall
+    name: str = "door"
 
     @property
     def normal(self) -> np.ndarray:
@@ -175,16 +179,40 @@ class Door:
 
 
 @dataclass(frozen=True)
+class Region:
+    """A named polygon where episodes may start and end (a room, a corridor's end)."""
+
+    name: str
+    vertices: np.ndarray  # [V, 2] metres
+
+    def contains(self, points: np.ndarray) -> np.ndarray:
+        """[N] bool: which points [N, 2] lie inside."""
+        return points_in_polygon(np.asarray(points, dtype=np.float64), self.vertices)
+
+    def sample(self, rng: np.random.Generator) -> np.ndarray | None:
+        """A point drawn uniformly from the polygon (rejection from its bounding box; None after
+        a few misses of a sliver)."""
+        low, high = self.vertices.min(axis=0), self.vertices.max(axis=0)
+        for _ in range(32):
+            p = rng.uniform(low, high)
+            if self.contains(p[None])[0]:
+                return p
+        return None
+
+
+@dataclass(frozen=True)
 class Scene:
-    """Static world: bounds, obstacles, door, agent radii, grid resolution."""
+    """Static world: bounds, obstacles, passages, regions and routes, agent radii, grid resolution."""
 
     name: str
     bounds: tuple[float, float, float, float]  # xmin, xmax, ymin, ymax in metres
     resolution: float  # metres per grid cell
     obstacles: tuple[Obstacle, ...]
-    door: Door
+    passages: tuple[Door, ...]  # zero or more; the first is "the door" (`door`)
     robot_radius: float  # metres
     human_radius: float  # metres
+    regions: tuple[Region, ...] = ()  # where episodes start and end (none: the door's two sides)
+    routes: tuple[tuple[str, str], ...] = ()  # (from, to) region names the robot may travel
     floor_color: tuple[float, float, float] = (0.86, 0.83, 0.76)
     window_cells: int = 60  # side of the square IRL window, in cells
     image_override: np.ndarray | None = field(default=None, repr=False)  # [H, W, 3] in [0, 1]
@@ -192,6 +220,13 @@ class Scene:
     # [rows, cols] bool map. The polygons (its contours) still feed RVO2.
     raster: tuple[Grid, np.ndarray] | None = field(default=None, repr=False)
     source: str = "<memory>"
+
+    @property
+    def door(self) -> Door:
+        """The scene's first passage: what the IRL window centres on and ORCA-backoff watches."""
+        if not self.passages:
+            raise InputError(self.source, "passages", "the scene declares no passage, and this needs one")
+        return self.passages[0]
 
     @cached_property
     def cache(self) -> dict:
@@ -301,6 +336,8 @@ def _clearance(occupied: np.ndarray, resolution: float) -> np.ndarray:
     The Euclidean distance transform measures centre to centre; an obstacle's surface lies
     about half a cell nearer, so half a cell is taken off. Occupied cells get 0.
     """
+    from scipy import ndimage  # here: importing the scene module stays quick (the CLI's --help)
+
     if not occupied.any():
         return np.full(occupied.shape, np.inf)
     d = ndimage.distance_transform_edt(~occupied) * resolution - resolution / 2

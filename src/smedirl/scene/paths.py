@@ -12,9 +12,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import ndimage
-from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import dijkstra
 
 from smedirl.scene.grid import Grid
 from smedirl.scene.model import Scene
@@ -60,6 +57,22 @@ class PathField:
         return -1, -1
 
 
+def shortest_route(scene: Scene, radius: float, start, goal, max_points: int = 10_000) -> np.ndarray:
+    """[M, 2] the shortest path from start to goal as its look-ahead waypoints (start first, the
+    goal last when it is reached; M = 1 when it cannot be)."""
+    field = path_field(scene, radius, goal)
+    points = [np.asarray(start, dtype=np.float64)]
+    for _ in range(max_points):
+        x, y = points[-1]
+        nxt = np.array(field.waypoint(x, y))
+        if np.array_equal(nxt, points[-1]) or not np.isfinite(field.distance_at(points[-1])):
+            break
+        points.append(nxt)
+        if np.array_equal(nxt, field.goal):
+            break
+    return np.array(points)
+
+
 def path_field(scene: Scene, radius: float, goal, lookahead: float = LOOKAHEAD) -> PathField:
     """The (cached) shortest-path field to `goal` for agents of `radius` in `scene`."""
     goal = np.asarray(goal, dtype=np.float64)
@@ -85,6 +98,8 @@ def reachable(scene: Scene, radius: float, start, goal) -> bool:
     `path_field(scene, radius, goal).distance_at(start)`, from one labelling of the free cells
     per radius instead of a field per goal. A diagonal move needs both cells it cuts past, so
     the 8-connected moves connect exactly the 4-connected cells."""
+    from scipy import ndimage  # scipy in the functions: importing the scene module stays quick
+
     key = ("components", round(radius, 6))
     if key not in scene.cache:
         scene.cache[key] = ndimage.label(scene.free(radius))[0]
@@ -115,6 +130,8 @@ def _moves(free: np.ndarray):
 
 
 def _graph(scene: Scene, radius: float):
+    from scipy.sparse import coo_matrix
+
     key = ("graph", round(radius, 6))
     if key not in scene.cache:
         free = scene.free(radius)
@@ -132,6 +149,9 @@ def _graph(scene: Scene, radius: float):
 
 
 def _compute(scene: Scene, radius: float, goal: np.ndarray, lookahead: float) -> PathField:
+    from scipy import ndimage
+    from scipy.sparse.csgraph import dijkstra
+
     grid = scene.grid
     free, graph = _graph(scene, radius)
     gi, gj = grid.to_cell(goal)

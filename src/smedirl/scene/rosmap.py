@@ -1,15 +1,20 @@
 """ROS map_server maps (yaml + pgm) as scenes; obstacle polygons from the grid's contours.
 
 The map yaml's fields follow map_server: image, resolution, origin [x, y, yaw], negate,
-occupied_thresh, free_thresh (mode "trinary"). A pixel's occupancy probability is
-p = (255 - v) / 255 (p = v / 255 with negate: 1); p < free_thresh is free, anything else
-(occupied or unknown) blocks. The image's top row is the map's top edge (largest y) and
-`origin` is the lower-left pixel's corner, so rows are flipped to make grid rows grow with y.
+occupied_thresh, free_thresh, mode. In modes "trinary" (the default) and "scale" a pixel's
+occupancy probability is p = (255 - v) / 255 (p = v / 255 with negate: 1), and p <
+free_thresh is free; anything else (occupied, unknown, or scale's partly occupied) blocks. In
+mode "raw" the pixel value is the occupancy in percent (0 free, 100 occupied, above that
+unknown): v / 100 < free_thresh is free. The image's top row is the map's top edge and
+`origin` is the pose of the lower-left pixel's corner: the map is rotated by `yaw` about it,
+then resampled (nearest pixel, at the map's resolution) onto a world-aligned grid over its
+extent, everything outside the map blocking.
 """
 
 from __future__ import annotations
 
 import io
+import math
 import struct
 import warnings
 import zlib
@@ -26,6 +31,8 @@ from smedirl.scene.grid import Grid
 from smedirl.scene.model import MAX_COORDINATE, MAX_SCENE_VERTICES, Obstacle, points_in_polygon, signed_area
 
 WALL_COLOR = (0.3, 0.3, 0.3)
+#: map_server's image modes (see the module docstring).
+MAP_MODES = ("trinary", "scale", "raw")
 #: Relative mismatch tolerated between the RGB image's aspect ratio and the map's.
 ASPECT_TOLERANCE = 0.02
 #: Most pixels of a map or RGB image (4096 x 4096), read from its header before it is decoded.
@@ -48,8 +55,6 @@ def load_ros_map(
     f = Fields(read_yaml(path), path)
     resolution = f.number("resolution", positive=True, maximum=MAX_COORDINATE)
     origin = f.array("origin", (3,))
-    if abs(origin[2]) > 1e-9:
-        raise f.error("origin", "a rotated map (yaw != 0) is not supported")
     if np.abs(origin[:2]).max() > MAX_COORDINATE:
         raise f.error("origin", f"must lie within +-{MAX_COORDINATE:g} m, got {origin.tolist()}")
     negate = f.integer("negate", 0)
@@ -60,24 +65,60 @@ def load_ros_map(
     if not free_t < occ_t:
         raise f.error("free_thresh", f"must be below occupied_thresh ({free_t} >= {occ_t})")
     mode = f.text("mode", "trinary")
-    if mode != "trinary":
-        raise f.error("mode", f"only 'trinary' maps are supported, got {mode!r}")
+    if mode not in MAP_MODES:
+        raise f.error("mode", f"expected one of {', '.join(MAP_MODES)}, got {mode!r}")
     image_path = path.parent / f.text("image")
     f.done()
     try:
         pixels = read_image(image_path, "L").astype(np.float64)
     except InputError as err:
         raise f.error("image", f"cannot read the map image {image_path} ({err.reason})") from None
-    p = pixels / 255.0 if negate else (255.0 - pixels) / 255.0
-    occupied = ~(p < free_t)  # occupied and unknown both block
-    occupied = np.ascontiguousarray(occupied[::-1])  # image row 0 is the map's top edge
-    grid = Grid(float(origin[0]), float(origin[1]), resolution, *occupied.shape)
+    if mode == "raw":
+        free = pixels / 100.0 < free_t
+    else:
+        p = pixels / 255.0 if negate else (255.0 - pixels) / 255.0
+        free = p < free_t
+    occupied = np.ascontiguousarray(~free[::-1])  # image row 0 is the map's top edge
+    try:
+        grid, occupied = _world_aligned(occupied, float(origin[0]), float(origin[1]), float(origin[2]), resolution)
+    except ValueError as err:
+        raise f.error("origin", str(err)) from None
     bounds = (grid.x0, grid.x0 + grid.cols * resolution, grid.y0, grid.y0 + grid.rows * resolution)
+    if max(abs(b) for b in bounds) > MAX_COORDINATE:
+        raise f.error("origin", f"the map reaches beyond +-{MAX_COORDINATE:g} m")
     try:
         obstacles = contour_obstacles(grid, occupied, MAX_SCENE_VERTICES)
     except ValueError as err:
         raise f.error("image", f"{err}: simplify the map") from None
     return bounds, obstacles, (grid, occupied)
+
+
+def _world_aligned(occupied: np.ndarray, x0: float, y0: float, yaw: float, res: float) -> tuple[Grid, np.ndarray]:
+    """The map's occupancy [rows, cols] (rows growing with its y), whose lower-left corner sits at
+    (x0, y0) and which is rotated by `yaw` about it, on a world-aligned grid of the same
+    resolution covering it (nearest pixel; cells off the map are occupied)."""
+    rows, cols = occupied.shape
+    if abs(math.remainder(yaw, 2 * math.pi)) < 1e-9:
+        return Grid(x0, y0, res, rows, cols), occupied
+    c, s = math.cos(yaw), math.sin(yaw)
+    corners = np.array([[0, 0], [cols, 0], [0, rows], [cols, rows]], dtype=np.float64) * res
+    world = corners @ np.array([[c, s], [-s, c]]) + (x0, y0)  # rows of R(yaw) @ corner
+    low, high = world.min(axis=0), world.max(axis=0)
+    shape = [int(math.ceil(v - 1e-9)) for v in (high - low)[::-1] / res]
+    if shape[0] * shape[1] > MAX_IMAGE_PIXELS:
+        raise ValueError(
+            f"rotated by {yaw:g} rad the map covers {shape[0]} x {shape[1]} cells, at most {MAX_IMAGE_PIXELS}"
+        )
+    grid = Grid(float(low[0]), float(low[1]), res, *shape)
+    xs = grid.x0 + (np.arange(grid.cols) + 0.5) * res - x0
+    out = np.ones(grid.shape, dtype=bool)
+    for r in range(grid.rows):  # a row at a time: no [rows, cols, 2] temporaries
+        y = grid.y0 + (r + 0.5) * res - y0
+        j = np.floor((c * xs + s * y) / res).astype(np.int64)  # R(-yaw): back into the map's frame
+        i = np.floor((-s * xs + c * y) / res).astype(np.int64)
+        on = (i >= 0) & (i < rows) & (j >= 0) & (j < cols)
+        out[r, on] = occupied[i[on], j[on]]
+    return grid, out
 
 
 def _threshold(f: Fields, key: str) -> float:
