@@ -9,7 +9,9 @@ each step the part of its velocity pointing back against its preferred direction
 it stands and waits. (With the first rule alone ORCA's reciprocity lets the human push the
 robot back out of the door, and face-to-face deadlocks almost never form.) A correction that
 would put the human into a wall keeps it in place instead. Human model "invisible": the
-human ignores the robot altogether.
+human ignores the robot altogether. Human model "social-force": Helbing & Molnár's social
+force walker (`smedirl.sim.socialforce`) on the same route, seeing the robot as another
+walker; it stays in the RVO2 world only so that the robot's ORCA sees it.
 """
 
 from __future__ import annotations
@@ -22,10 +24,11 @@ import numpy as np
 from smedirl.configs import check_settings, setting
 from smedirl.episodes import Episode
 from smedirl.scene import Scene, path_field
+from smedirl.sim import socialforce
 from smedirl.sim.interface import Observation, Privileged, Task
 from smedirl.sim.rvo import AgentParams, RVOWorld
 
-HUMAN_MODELS = ("orca", "invisible")
+HUMAN_MODELS = ("orca", "invisible", "social-force")
 #: Columns of the per-step state buffer `Simulation.states`, and the named ranges of them that
 #: the simulator, its logs and the Gymnasium env read: positions (m), velocities (m/s) and the
 #: waypoint the robot headed for during the step.
@@ -194,7 +197,24 @@ class Simulation:
         walking = self.time >= ep.human_delay - 1e-9
         px, py = human_preferred_velocity(self.human_field, hx, hy, ep.human_speed, c.dt) if walking else (0.0, 0.0)
         w.set_pref_velocity(self.human, px, py)
-        w.step()
+        if c.human_model == "social-force":
+            (hx2, hy2), (hvx, hvy) = self._social_force(prev, px, py)
+            w.step()
+            w.set_state(self.human, hx2, hy2, hvx, hvy)
+        else:
+            w.step()
+            hx2, hy2, hvx, hvy = self._orca_human(rx, ry, hx, hy, px, py)
+        self.step_index += 1
+        row = self.states[self.step_index]
+        if self.robot >= 0:
+            row[ROBOT_STATE] = w.state(self.robot)
+        row[HUMAN_POSITION], row[HUMAN_VELOCITY], row[WAYPOINT] = (hx2, hy2), (hvx, hvy), (wx, wy)
+        self._check_end(row)
+
+    def _orca_human(self, rx: float, ry: float, hx: float, hy: float, px: float, py: float) -> tuple[float, ...]:
+        """The human's RVO2 step with the "orca" model's corrections (see the module); returns
+        its new (x, y, vx, vy)."""
+        c, w = self.config, self.world
         hx2, hy2, hvx, hvy = w.state(self.human)
         back = hvx * px + hvy * py
         changed = False
@@ -214,12 +234,18 @@ class Simulation:
             if self._clear(hx2, hy2) < self.scene.human_radius:  # the correction met a wall
                 hx2, hy2, hvx, hvy = hx, hy, 0.0, 0.0
             w.set_state(self.human, hx2, hy2, hvx, hvy)
-        self.step_index += 1
-        row = self.states[self.step_index]
-        if self.robot >= 0:
-            row[ROBOT_STATE] = w.state(self.robot)
-        row[HUMAN_POSITION], row[HUMAN_VELOCITY], row[WAYPOINT] = (hx2, hy2), (hvx, hvy), (wx, wy)
-        self._check_end(row)
+        return hx2, hy2, hvx, hvy
+
+    def _social_force(self, prev: np.ndarray, px: float, py: float) -> tuple[np.ndarray, np.ndarray]:
+        """The "social-force" human's next position and velocity from the state `prev`, with
+        desired velocity (px, py) and the robot (if any) as the other walker."""
+        others = [(prev[ROBOT_POSITION], prev[ROBOT_VELOCITY])] if self.robot >= 0 else []
+        position, velocity = prev[HUMAN_POSITION], prev[HUMAN_VELOCITY]
+        p = socialforce.SocialForceParams()
+        radius = self.scene.human_radius
+        f = socialforce.acceleration(position, velocity, np.array([px, py]), others, self._clear, radius, p)
+        top = p.max_speed_factor * self.episode.human_speed
+        return socialforce.step(position, velocity, f, top, self.config.dt, self._clear, radius)
 
     def _check_end(self, row: np.ndarray) -> None:
         c, ep, t = self.config, self.episode, self.time
