@@ -1,24 +1,7 @@
-"""Social navigation metrics from a trajectory log alone (so they also work on recorded data).
-
-Definitions (d_t = surface distance robot-human at step t: centre distance minus both radii):
-
-| metric | definition |
-|---|---|
-| success | both agents reached their goals before the time limit, no collision |
-| collision | some step with d_t < -tolerance, or an agent inside an obstacle (the run's status) |
-| timeout | the time limit was reached |
-| deadlock_ever | at some step both agents moved < 0.1 m over the last 5 s (50 steps) while neither was at its goal and the human had started walking 5 s before |
-| deadlock_end | that holds at the last step (stuck at the end) |
-| robot_time / human_time | first time each reached its goal (s; NaN if never) |
-| human_delay | human_time minus the same human's time walking alone (s) |
-| robot_path / human_path | sum of step lengths (m) |
-| min_distance | min over t of d_t (m) |
-| contact | min_distance < 0.10 m: the robot came close enough to touch |
-| intrusion | share of steps with d_t < 0.45 m (Hall's intimate zone) |
-| intimate_time / personal_time | seconds with d_t < 0.45 m / d_t < 1.2 m (Hall's intimate and personal zones) |
-| robot_jerk | mean magnitude of the third finite difference of the robot's position / dt^3 (m/s^3) |
-| plan_deviation | mean over policy periods of the distance between where the robot's plan would have put it (its waypoint, approached at up to its max speed for one period) and where ORCA actually took it (m): how much the safety layer had to step in |
-"""
+"""Social navigation metrics from a trajectory log (plus the scene for the terms that need
+walls or the door), so they also work on recorded data. Every column is defined, with its
+formula, in docs/metrics.md; the motion and yielding terms are computed in
+`smedirl.motion_metrics`."""
 
 from __future__ import annotations
 
@@ -27,6 +10,8 @@ from dataclasses import asdict, dataclass, fields
 
 import numpy as np
 
+from smedirl import motion_metrics as mm
+from smedirl.scene import Scene
 from smedirl.sim.log import TrajectoryLog
 
 STILL_DISTANCE = 0.1  # m
@@ -61,6 +46,26 @@ class EpisodeMetrics:
     personal_time: float
     robot_jerk: float
     plan_deviation: float
+    robot_speed_mean: float
+    robot_speed_max: float
+    robot_accel_mean: float
+    robot_accel_max: float
+    robot_jerk_max: float
+    failure_to_progress: bool
+    stalled_time: float
+    spl: float
+    clearing_min: float
+    clearing_mean: float
+    space_compliance: float
+    min_ttc: float
+    aggregated_time: float
+    first_through: str
+    robot_crossing: float
+    human_crossing: float
+    wait_time: float
+    wait_x: float
+    wait_y: float
+    deadlocks: int
 
     def row(self) -> dict:
         """The metrics as a flat dict (one CSV row)."""
@@ -94,8 +99,9 @@ def surface_gap(log: TrajectoryLog) -> np.ndarray:
     return np.linalg.norm(log.robot_position - log.human_position, axis=1) - radii["robot"] - radii["human"]
 
 
-def episode_metrics(log: TrajectoryLog) -> EpisodeMetrics:
-    """All metrics of one run."""
+def episode_metrics(log: TrajectoryLog, scene: Scene | None = None) -> EpisodeMetrics:
+    """All metrics of one run. The terms that need the scene (spl, clearing distance, door
+    crossings, waits) are NaN without one (first_through "")."""
     meta = log.meta
     gap = surface_gap(log)
     stuck = still_mask(log)
@@ -124,7 +130,56 @@ def episode_metrics(log: TrajectoryLog) -> EpisodeMetrics:
         personal_time=float(np.sum(gap < PERSONAL_ZONE) * log.dt),
         robot_jerk=_jerk(log.robot_position, log.dt),
         plan_deviation=plan_deviation(log),
+        **_motion_terms(log, gap),
+        space_compliance=float(np.mean(gap >= mm.COMPLIANCE_DISTANCE)),
+        aggregated_time=robot_time + human_time,
+        deadlocks=mm.count_runs(stuck),
+        **_scene_terms(log, scene),
     )
+
+
+def _motion_terms(log: TrajectoryLog, gap: np.ndarray) -> dict:
+    """Speed, acceleration and jerk statistics, progress, stalls and time to collision."""
+    p, dt, meta = log.robot_position, log.dt, log.meta
+    goal = np.asarray(meta["episode"]["robot"]["goal"], dtype=float)
+    speed = mm.mean_and_max(mm.derivative_norms(p, dt, 1))
+    accel = mm.mean_and_max(mm.derivative_norms(p, dt, 2))
+    reach = meta["radii"]["robot"] + meta["radii"]["human"]
+    ttc = mm.time_to_collision(p, log.robot_velocity, log.human_position, log.human_velocity, reach)
+    return {
+        "robot_speed_mean": speed[0],
+        "robot_speed_max": speed[1],
+        "robot_accel_mean": accel[0],
+        "robot_accel_max": accel[1],
+        "robot_jerk_max": mm.mean_and_max(mm.derivative_norms(p, dt, 3))[1],
+        "failure_to_progress": mm.failure_to_progress(p, goal, meta["outcome"]["status"] == "success", dt),
+        "stalled_time": float(mm.stalled(p, goal, meta["config"]["goal_tolerance"], dt).sum() * dt),
+        "min_ttc": float(ttc.min()),
+    }
+
+
+def _scene_terms(log: TrajectoryLog, scene: Scene | None) -> dict:
+    """SPL, clearing distance, door crossings and the robot's wait (NaN without a scene)."""
+    if scene is None:
+        names = ("spl", "clearing_min", "clearing_mean", "robot_crossing", "human_crossing", "wait_time", "wait_x")
+        return {"first_through": "", "wait_y": math.nan, **dict.fromkeys(names, math.nan)}
+    meta, p = log.meta, log.robot_position
+    radius, goal = meta["radii"]["robot"], meta["episode"]["robot"]["goal"]
+    shortest = mm.shortest_path(scene, radius, p[0], goal)
+    clearing = mm.clearing_distances(scene, p, radius)
+    still = mm.stalled(p, np.asarray(goal, dtype=float), meta["config"]["goal_tolerance"], log.dt)
+    y = mm.yielding(scene, p, log.human_position, log.time, still)
+    return {
+        "spl": mm.spl(meta["outcome"]["status"] == "success", _path_length(p), shortest),
+        "clearing_min": clearing[0],
+        "clearing_mean": clearing[1],
+        "first_through": y.first_through,
+        "robot_crossing": y.robot_crossing,
+        "human_crossing": y.human_crossing,
+        "wait_time": y.wait_time,
+        "wait_x": y.wait_x,
+        "wait_y": y.wait_y,
+    }
 
 
 def plan_deviation(log: TrajectoryLog) -> float:
@@ -172,12 +227,22 @@ SUMMARY_MEDIANS = (
     "personal_time",
     "robot_jerk",
     "plan_deviation",
+    "spl",
+    "stalled_time",
+    "wait_time",
+    "min_ttc",
+    "space_compliance",
+    "clearing_min",
+    "robot_speed_mean",
 )
 SUMMARY_RATES = ("success", "collision", "contact", "timeout", "deadlock_ever", "deadlock_end")
+#: rates in the summary beside SUMMARY_RATES (the second, motion and yielding, table)
+MOTION_RATES = ("failure_to_progress", "robot_first")
 
 
 def summarize(metrics: list[EpisodeMetrics]) -> dict[str, dict]:
-    """Per policy: run count, rates of success/collision/contact/timeout/deadlocks and medians.
+    """Per policy: run count, rates of success/collision/contact/timeout/deadlocks, failure to
+    progress and of runs where the robot went through the door first, and medians.
 
     Times are medians over successful runs only (a failed run has no arrival time); the
     other medians are over all runs. Quartiles and the mean are given beside each median.
@@ -186,8 +251,9 @@ def summarize(metrics: list[EpisodeMetrics]) -> dict[str, dict]:
     for policy in dict.fromkeys(m.policy for m in metrics):
         ms = [m for m in metrics if m.policy == policy]
         s: dict = {"runs": len(ms)}
-        for flag in SUMMARY_RATES:
+        for flag in SUMMARY_RATES + ("failure_to_progress",):
             s[f"{flag}_rate"] = float(np.mean([getattr(m, flag) for m in ms]))
+        s["robot_first_rate"] = float(np.mean([m.first_through == "robot" for m in ms]))
         ok = [m for m in ms if m.success]
         for name in SUMMARY_MEDIANS:
             pool = ok if name in ("robot_time", "human_time", "human_delay") else ms
