@@ -7,6 +7,8 @@ finite-horizon MaxEnt policy by default; a path sampled with a seeded generator 
 and hands ORCA the path's cell `waypoint_step` actions ahead. A plan that stays there holds the
 robot exactly where it is. Within `goal_radius` of its goal it heads straight for it, and
 outside the IRL window (or off its free cells) it falls back to the shortest path to its goal.
+With `log_plans=1` it records every replan (time, path in world metres, reward map) for the
+trajectory log (`logged_plans`, `smedirl.sim.log.Plans`).
 """
 
 from __future__ import annotations
@@ -26,6 +28,7 @@ from smedirl.irl.inference import RewardModel, load_reward_model, predict_reward
 from smedirl.irl.paths import most_likely_path, sample_path
 from smedirl.scene import path_field
 from smedirl.sim import Observation, Task
+from smedirl.sim.log import Plans
 
 
 @dataclass(frozen=True)
@@ -35,6 +38,7 @@ class DeployConfig:
     horizon: int | None = setting(None, "planning steps per replan; none: the training windows'", within="[1, 200]")
     step: int = setting(3, "the waypoint is the plan's cell this many actions ahead", within="[1, 200]")
     goal_radius: float = setting(0.4, "m; within it the robot heads straight for its goal", within="[0, 10]")
+    log_plans: int = setting(0, "1: record every replan's time, path and reward map in the log", within="[0, 1]")
 
     def __post_init__(self) -> None:
         check_settings(self)
@@ -65,6 +69,8 @@ class IRLPolicy:
         self.sample = sample
         self.waypoint_step = deploy.step
         self.goal_radius = deploy.goal_radius
+        self.log_plans = bool(deploy.log_plans)
+        self.recorded: list[tuple[float, np.ndarray, np.ndarray]] = []  # (time, world path, reward) per replan
         self.plan: np.ndarray | None = None  # the last plan's cells [T + 1, 2], for inspection
         self.reward: np.ndarray | None = None  # the last reward map [H, W], for inspection
 
@@ -94,6 +100,7 @@ class IRLPolicy:
         self.free = torch.from_numpy(free)[None]
         self.fallback = path_field(task.scene, task.robot_radius, task.robot_goal)
         self.generator = torch.Generator().manual_seed(task.seed)
+        self.recorded = []
 
     def act(self, obs: Observation) -> tuple[float, float]:
         """The waypoint from the plan on the predicted reward."""
@@ -106,6 +113,8 @@ class IRLPolicy:
             return self.fallback.waypoint(x, y)
         path = self.plan_path(obs, cell)
         self.plan = path
+        if self.log_plans:
+            self.recorded.append((obs.time, self.window.to_world(path), np.asarray(self.reward, dtype=np.float32)))
         target = path[min(self.waypoint_step, len(path) - 1)]
         if (target == cell).all():
             return float(x), float(y)  # a stay plan holds the robot where it is
@@ -127,3 +136,15 @@ class IRLPolicy:
             else:
                 path = most_likely_path(reward, self.free, start, self.horizon)
         return path[0].numpy()
+
+    def logged_plans(self) -> Plans | None:
+        """The replans of the episode so far (`log_plans=1`), else None: for the trajectory log."""
+        if not self.log_plans:
+            return None
+        w = self.window
+        return Plans(
+            time=np.array([t for t, _, _ in self.recorded], dtype=np.float64),
+            path=np.array([p for _, p, _ in self.recorded], dtype=np.float64).reshape(-1, self.horizon + 1, 2),
+            reward=np.array([r for _, _, r in self.recorded], dtype=np.float32).reshape(-1, w.rows, w.cols),
+            grid=w,
+        )

@@ -10,6 +10,12 @@ column below and `meta`, a JSON document. Version 1 arrays, S = steps + 1 rows a
 `meta` holds: episode (the run's jittered episode), seed, run, scene (name, source), policy,
 human_model, config (the SimConfig), radii, outcome (status, steps, duration), robot_goal_time
 and human_goal_time (first arrival, null if never) and human_solo_time (the same human alone).
+
+Optional (a planning policy's replans, `Plans`; written only when the policy logged them, all
+four or none), P replans of K-cell paths on an H x W reward grid:
+
+    plan_time [P] s; plan_path [P, K, 2] m (world); plan_reward [P, H, W] float32;
+    plan_grid [3] (x0, y0, resolution) m: the reward map's grid (row i covers y0 + i*res ...).
 """
 
 from __future__ import annotations
@@ -25,6 +31,7 @@ import numpy as np
 
 from smedirl.errors import InputError
 from smedirl.io_utils import write_atomic
+from smedirl.scene.grid import Grid
 
 LOG_FORMAT = "smedirl-trajectory"
 LOG_VERSION = 1
@@ -38,6 +45,7 @@ ARRAYS = {
     "human_heading": (None,),
     "waypoint": (None, 2),
 }
+PLAN_ARRAYS = ("plan_time", "plan_path", "plan_reward", "plan_grid")
 META_KEYS = (
     "episode",
     "seed",
@@ -55,8 +63,50 @@ META_KEYS = (
 
 
 @dataclass(frozen=True)
+class Plans:
+    """A planning policy's replans (P of them): when, the path it chose, the reward it planned on.
+
+    `time` [P] s (the observation time of each replan, non-decreasing); `path` [P, K, 2] world
+    metres, the K = T + 1 cell centres of the plan from the robot's cell; `reward` [P, H, W]
+    float32, the reward map of the plan's first step on `grid` (rows grow with y).
+    """
+
+    time: np.ndarray
+    path: np.ndarray
+    reward: np.ndarray
+    grid: Grid
+
+    def __post_init__(self) -> None:
+        why = plans_problem(self.time, self.path, self.reward, self.grid)
+        if why:
+            raise ValueError(f"{why[0]}: {why[1]}")
+
+
+def plans_problem(time: np.ndarray, path: np.ndarray, reward: np.ndarray, grid: Grid) -> tuple[str, str] | None:
+    """(array name, why) for the first bad plan array, or None when they form a `Plans`."""
+    arrays = {"plan_time": time, "plan_path": path, "plan_reward": reward}
+    if time.ndim != 1:
+        return "plan_time", f"expected shape [P], got {list(time.shape)}"
+    p = len(time)
+    shapes = {
+        "plan_path": (f"[{p}, K, 2]", path.ndim == 3 and path.shape[0] == p and path.shape[2] == 2),
+        "plan_reward": (f"[{p}, {grid.rows}, {grid.cols}]", reward.shape == (p, grid.rows, grid.cols)),
+    }
+    for name, (expected, ok) in shapes.items():
+        if not ok:
+            return name, f"expected shape {expected}, got {list(arrays[name].shape)}"
+    for name, arr in arrays.items():
+        if not np.all(np.isfinite(arr)):
+            return name, "holds NaN or inf"
+    if np.any(np.diff(time) < 0):
+        return "plan_time", "must not decrease"
+    return None
+
+
+@dataclass(frozen=True)
 class TrajectoryLog:
-    """A run's trajectory; arrays documented in the module docstring."""
+    """A run's trajectory; arrays documented in the module docstring. `plans`: the policy's
+    replans where it logged them (`Plans`), else None."""
 
     time: np.ndarray
     robot_position: np.ndarray
@@ -67,6 +117,7 @@ class TrajectoryLog:
     human_heading: np.ndarray
     waypoint: np.ndarray
     meta: dict
+    plans: Plans | None = None
 
     def __post_init__(self) -> None:
         n = len(self.time)
@@ -100,6 +151,8 @@ def headings(velocity: np.ndarray, initial: float, min_speed: float = 0.05) -> n
 def save_log(log: TrajectoryLog, path: str | Path) -> None:
     """Write a log atomically (a temporary file renamed into place)."""
     arrays = {name: np.asarray(getattr(log, name)) for name in ARRAYS}
+    if log.plans is not None:
+        arrays |= plan_arrays(log.plans)
     buffer = io.BytesIO()
     np.savez_compressed(
         buffer,
@@ -110,6 +163,17 @@ def save_log(log: TrajectoryLog, path: str | Path) -> None:
         **arrays,
     )
     write_atomic(path, buffer.getvalue())
+
+
+def plan_arrays(plans: Plans) -> dict[str, np.ndarray]:
+    """The on-disk arrays of `plans` (names in PLAN_ARRAYS)."""
+    g = plans.grid
+    return {
+        "plan_time": np.asarray(plans.time, dtype=np.float64),
+        "plan_path": np.asarray(plans.path, dtype=np.float64),
+        "plan_reward": np.asarray(plans.reward, dtype=np.float32),
+        "plan_grid": np.array([g.x0, g.y0, g.resolution], dtype=np.float64),
+    }
 
 
 def load_log(path: str | Path) -> TrajectoryLog:
@@ -141,4 +205,31 @@ def _read_npz(path: Path, data) -> tuple[dict, dict]:
     missing = [k for k in META_KEYS if k not in meta]
     if missing:
         raise InputError(path, f"meta.{missing[0]}", "missing")
-    return meta, {name: data[name].astype(np.float64) for name in ARRAYS}
+    arrays = {name: data[name].astype(np.float64) for name in ARRAYS}
+    arrays["plans"] = _read_plans(path, data)
+    return meta, arrays
+
+
+def _read_plans(path: Path, data) -> Plans | None:
+    """The optional plan arrays (all four or none); a bad one is an InputError naming it."""
+    present = [k for k in PLAN_ARRAYS if k in data.files]
+    if not present:
+        return None
+    missing = [k for k in PLAN_ARRAYS if k not in present]
+    if missing:
+        raise InputError(path, missing[0], f"missing (the log has {present[0]}: the plan arrays come together)")
+    raw = {k: data[k] for k in PLAN_ARRAYS}
+    for k, arr in raw.items():
+        if arr.dtype.kind not in "fiu":
+            raise InputError(path, k, f"expected numbers, got dtype {arr.dtype}")
+    g = raw["plan_grid"].astype(np.float64)
+    if g.shape != (3,) or not np.all(np.isfinite(g)) or g[2] <= 0:
+        raise InputError(path, "plan_grid", "expected [x0, y0, resolution] finite with resolution > 0")
+    time, plan, reward = (raw[k] for k in ("plan_time", "plan_path", "plan_reward"))
+    rows, cols = reward.shape[1:3] if reward.ndim == 3 else (0, 0)
+    grid = Grid(float(g[0]), float(g[1]), float(g[2]), int(rows), int(cols))
+    time, plan, reward = time.astype(np.float64), plan.astype(np.float64), reward.astype(np.float32)
+    why = plans_problem(time, plan, reward, grid)
+    if why:
+        raise InputError(path, *why)
+    return Plans(time, plan, reward, grid)

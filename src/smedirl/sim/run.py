@@ -22,7 +22,7 @@ from smedirl.sim.core import (
     human_solo_time,
 )
 from smedirl.sim.interface import Observation, Policy
-from smedirl.sim.log import TrajectoryLog, headings
+from smedirl.sim.log import Plans, TrajectoryLog, headings
 
 
 @dataclass(frozen=True)
@@ -51,7 +51,8 @@ def run_episode(
     """Simulate `policy` on `episode` as run `run` of seed `seed`; deterministic in both.
 
     With `takeover`, its policy (reset with the same task) drives from its time on, and the
-    log's meta records it; `watch` sees every policy call.
+    log's meta records it; `watch` sees every policy call. A policy with a `logged_plans()`
+    method (the IRL policy) gives the log its replans (`TrajectoryLog.plans`) when that is not None.
     """
     ep = jittered(episode, scene, run_rng(seed, run, episode.id), jitter)
     sim = Simulation(scene, ep, config)
@@ -68,14 +69,15 @@ def run_episode(
         if watch is not None:
             watch(obs, driver, waypoint)
         sim.advance(waypoint)
-    log = make_log(sim, policy.name, seed, run)
+    logged = getattr(policy, "logged_plans", None)
+    log = make_log(sim, policy.name, seed, run, logged() if logged is not None else None)
     if takeover is not None:
         log.meta["takeover"] = {"policy": takeover.policy.name, "time": takeover.time}
     return log
 
 
-def make_log(sim: Simulation, policy_name: str, seed: int, run: int) -> TrajectoryLog:
-    """Package a finished simulation's state buffer and outcome as a log."""
+def make_log(sim: Simulation, policy_name: str, seed: int, run: int, plans: Plans | None = None) -> TrajectoryLog:
+    """Package a finished simulation's state buffer and outcome (and the policy's `plans`) as a log."""
     s = sim.states[: sim.step_index + 1]
     ep, scene = sim.episode, sim.scene
     dt = sim.config.dt
@@ -104,6 +106,7 @@ def make_log(sim: Simulation, policy_name: str, seed: int, run: int) -> Trajecto
         human_heading=headings(s[:, HUMAN_VELOCITY], goal_dir(ep.human_start, ep.human_goal)),
         waypoint=s[:, WAYPOINT].copy(),
         meta=meta,
+        plans=plans,
     )
 
 
