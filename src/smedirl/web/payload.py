@@ -1,0 +1,49 @@
+"""What the pages are told as JSON: a scene's geometry and a log's arrays."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from smedirl.scene import Scene
+from smedirl.sim import TrajectoryLog
+
+#: Decimal places of positions sent to a page (0.1 mm).
+DIGITS = 4
+
+
+def rounded(values: np.ndarray) -> list:
+    """An array as nested lists of floats rounded to `DIGITS` (NaN and inf become None)."""
+    out = np.round(np.asarray(values, dtype=np.float64), DIGITS)
+    if np.all(np.isfinite(out)):
+        return out.tolist()
+    shown = out.astype(object)
+    shown[~np.isfinite(out)] = None
+    return shown.tolist()
+
+
+def scene_payload(scene: Scene) -> dict:
+    """The scene as a page draws it from above: bounds, obstacle polygons, door and radii."""
+    door = scene.door
+    return {
+        "name": scene.name,
+        "bounds": list(scene.bounds),
+        "floor_color": list(scene.floor_color),
+        "robot_radius": scene.robot_radius,
+        "human_radius": scene.human_radius,
+        "door": {"center": rounded(door.center), "width": door.width, "wall_direction": rounded(door.wall_direction)},
+        "obstacles": [
+            {"name": o.name, "kind": o.kind, "color": list(o.color), "polygon": rounded(o.vertices)}
+            for o in scene.obstacles
+        ],
+    }
+
+
+def log_payload(log: TrajectoryLog) -> dict:
+    """A log's rows (time, both agents' positions, the waypoint) and its meta, for replay."""
+    return {
+        "time": rounded(log.time),
+        "robot": rounded(log.robot_position),
+        "human": rounded(log.human_position),
+        "waypoint": rounded(log.waypoint),
+        "meta": log.meta,
+    }
