@@ -92,3 +92,50 @@ def test_an_interrupt_terminates_the_pool_promptly_without_worker_tracebacks():
         proc.kill()
     assert out == "interrupted\n" and time.monotonic() - start < 20
     assert "Traceback" not in err, err
+
+
+def test_the_ray_backend_without_ray_installed_is_one_clear_line(tmp_path, monkeypatch, capsys):
+    from smedirl.cli import main
+    from smedirl.errors import InputError
+    from smedirl.parallel import Backend
+
+    monkeypatch.setitem(sys.modules, "ray", None)  # `import ray` now fails as if it were absent
+    sys.path.insert(0, str(HERE))
+    from workers import square
+
+    with pytest.raises(InputError, match=r"install smedirl\[ray\]"):
+        parallel_map(square, [1, 2], backend=Backend("ray"))
+    space = tmp_path / "space.yaml"
+    space.write_text("plan_horizon: {choice: [10, 20]}\n")
+    for argv in (
+        ["simulate", "--episodes", "val", "--policy", "orca", "--backend", "ray", "--out", str(tmp_path / "s")],
+        ["tune", "--space", str(space), "--out", str(tmp_path / "t")],
+    ):
+        assert main(argv) == 2
+        err = capsys.readouterr().err
+        assert err == "smedirl: error: <input>: field '--backend': ray is not installed: install smedirl[ray]\n"
+    assert not (tmp_path / "s").exists() and not (tmp_path / "t").exists()
+
+
+def test_no_command_imports_ray_unless_asked_for():
+    script = (
+        "import sys; from smedirl.cli import build_parser; import smedirl.tune, smedirl.study;"
+        " build_parser(); print('ray' in sys.modules)"
+    )
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120)
+    assert done.stdout == "False\n", done.stderr
+
+
+def test_a_ray_address_needs_the_ray_backend(tmp_path, capsys):
+    from smedirl.cli import main
+
+    assert main(["simulate", "--policy", "orca", "--ray-address", "auto", "--out", str(tmp_path / "x")]) == 2
+    assert "field '--ray-address': needs --backend ray" in capsys.readouterr().err
+
+
+def test_pool_workers_compute_on_one_thread(monkeypatch):
+    """Two workers with two threads each would oversubscribe two cores."""
+    from workers import torch_threads
+
+    monkeypatch.delenv("OMP_NUM_THREADS", raising=False)
+    assert parallel_map(torch_threads, [0, 1, 2, 3], workers=2) == [1, 1, 1, 1]

@@ -48,3 +48,10 @@ def slow(x: int) -> int:
     """x, after a while."""
     time.sleep(60)
     return x
+
+
+def torch_threads(_: int) -> int:
+    """How many threads torch computes with in this process."""
+    import torch
+
+    return torch.get_num_threads()
