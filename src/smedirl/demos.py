@@ -31,7 +31,8 @@ from pathlib import Path
 
 import numpy as np
 
-from smedirl.agents import make_policy
+from smedirl.agents.registry import as_policy
+from smedirl.agents.spec import PolicySpec
 from smedirl.episodes import MAX_DRAWS, Episode, episode_from_dict, load_suite, sample_episode
 from smedirl.errors import InputError
 from smedirl.features import irl_free
@@ -39,7 +40,7 @@ from smedirl.fields import Fields, is_file, read_json, read_text
 from smedirl.io_utils import atomic_write_text
 from smedirl.scene import Scene
 from smedirl.scene.model import FINE_RESOLUTION, MAX_COORDINATE
-from smedirl.sim import SimConfig, TrajectoryLog, human_solo_time, load_log, run_episode, save_log
+from smedirl.sim import Policy, SimConfig, TrajectoryLog, human_solo_time, load_log, run_episode, save_log
 from smedirl.sim.log import ARRAYS, headings
 from smedirl.sim.run import finite_or_none
 
@@ -119,14 +120,19 @@ def record_demos(
     count: int,
     seed: int,
     out: Path,
-    policy: str = "expert",
+    policy: str | PolicySpec | Policy = "expert",
     config: SimConfig = SimConfig(),
     progress=None,
 ) -> list[Demo]:
-    """Record `count` demos spread over `episodes` (demo i: episode i mod E, run i div E).
+    """Record `count` demos spread over `episodes` (demo i: episode i mod E, run i div E) into
+    the folder `out` (created), with its manifest, so that `build_dataset` reads it.
 
     Only successful runs are kept; a failed run is replaced by the next run of the same episode.
+    The demonstrator is a policy spec (a fresh policy per run) or a policy object (reset
+    before each run, in this process).
     """
+    label = str(policy) if isinstance(policy, (str, PolicySpec)) else as_policy(policy).name
+    Path(out).mkdir(parents=True, exist_ok=True)
     demos: list[Demo] = []
     runs_used = {e.id: 0 for e in episodes}
     k = 0
@@ -136,16 +142,17 @@ def record_demos(
         for _ in range(5):
             run = runs_used[ep.id]
             runs_used[ep.id] += 1
-            log = run_episode(scene, ep, make_policy(policy), config, seed=seed, run=run)
+            log = run_episode(scene, ep, as_policy(policy), config, seed=seed, run=run)
             if log.status == "success":
                 break
         else:
-            raise InputError(None, "episodes", f"the {policy} failed 5 runs of {ep.id}")
+            raise InputError(None, "episodes", f"the {label} failed 5 runs of {ep.id}")
         name = f"demo_{len(demos):03d}.npz"
-        save_log(log, out / name)
-        demos.append(Demo(name, ep.id, run, seed, policy, log.status))
+        save_log(log, Path(out) / name)
+        demos.append(Demo(name, ep.id, run, seed, label, log.status))
         if progress is not None:
             progress.update()
+    write_manifest(Path(out), scene, demos)
     return demos
 
 

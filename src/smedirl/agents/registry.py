@@ -1,4 +1,4 @@
-"""Policies by name, so that a spec ("orca", "irl-sample:RUN?horizon=20") travels to workers."""
+"""Policies by name, so that a spec ("orca", "irl-sample:RUN?horizon=20", "my_rules:wait") travels to workers."""
 
 from __future__ import annotations
 
@@ -6,6 +6,7 @@ from collections.abc import Callable
 
 from smedirl.agents.baselines import OrcaBackoffPolicy, OrcaPolicy
 from smedirl.agents.expert import ExpertPolicy
+from smedirl.agents.plugins import entry_point_names, make_plugin, plugin_factory
 from smedirl.agents.spec import PolicySpec
 from smedirl.errors import InputError
 from smedirl.sim import Policy
@@ -47,8 +48,30 @@ LEARNED = ("irl", "irl-sample")
 
 
 def make_policy(spec: str | PolicySpec) -> Policy:
-    """A fresh policy from its spec: a name, optionally ":target" and "?key=value&..." options."""
+    """A fresh policy from its spec: a name, optionally ":target" and "?key=value&..." options.
+
+    A registry name wins; else an entry point of the group `smedirl.policies` or a
+    `module.path:factory` spec (see `smedirl.agents.plugins`).
+    """
     parsed = PolicySpec.parse(spec)
-    if parsed.name not in POLICIES:
-        raise InputError(None, "policy", f"unknown policy {str(spec)!r} (known: {', '.join(sorted(POLICIES))})")
-    return POLICIES[parsed.name](parsed)
+    if parsed.name in POLICIES:
+        return POLICIES[parsed.name](parsed)
+    factory = plugin_factory(parsed)
+    if factory is None:
+        known = ", ".join(sorted({*POLICIES, *entry_point_names()}))
+        raise InputError(None, "policy", f"unknown policy {str(spec)!r} (known: {known}; or module.path:factory)")
+    return make_plugin(parsed, factory)
+
+
+def as_policy(policy: str | PolicySpec | Policy) -> Policy:
+    """A policy object as it is, else a fresh policy from its spec (`make_policy`)."""
+    if isinstance(policy, (str, PolicySpec)):
+        return make_policy(policy)
+    if not isinstance(policy, Policy):
+        raise InputError(None, "policy", f"a {type(policy).__qualname__} is neither a policy spec nor a policy")
+    return policy
+
+
+def policy_name(policy: str | PolicySpec | Policy) -> str:
+    """How tables and log folders name a policy: a spec's label, or a policy object's `name`."""
+    return PolicySpec.parse(policy).label if isinstance(policy, (str, PolicySpec)) else as_policy(policy).name
