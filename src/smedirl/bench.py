@@ -3,6 +3,8 @@
 - `sim`: simulated steps per second of the `orca` policy on `doorway`.
 - `replan`: latency of one IRL replan (features + network + planning) at the study's
   deployment horizon and features.
+- `teleop`: the teleop server's ms per tick (simulation step + websocket broadcast; the web
+  extra), goal < 5 ms.
 - `irl`: the IRL core on synthetic inputs of the paper's size (60 x 60 grid, 8 channels,
   T = 10), each figure the median of repeated timings after warm-up. Targets: <= 1 ms per
   sample for the gradient signal at batch 64, <= 3 ms for one reward-net forward at batch 1.
@@ -195,8 +197,23 @@ def bench_irl() -> dict[str, float]:
     }
 
 
+def bench_teleop() -> dict[str, float]:
+    """The teleop server's ms per tick, step + broadcast (`smedirl.web.bench`; needs the web extra)."""
+    from smedirl.web import require_aiohttp
+
+    require_aiohttp()
+    from smedirl.web.bench import bench_teleop as measure
+
+    return measure()
+
+
 #: bench target -> function returning {figure name: value}
-BENCHMARKS: dict[str, Callable[[], dict[str, float]]] = {"sim": bench_sim, "replan": bench_replan, "irl": bench_irl}
+BENCHMARKS: dict[str, Callable[[], dict[str, float]]] = {
+    "sim": bench_sim,
+    "replan": bench_replan,
+    "irl": bench_irl,
+    "teleop": bench_teleop,
+}
 
 
 def format_figures(figures: dict[str, float]) -> str:

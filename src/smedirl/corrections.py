@@ -28,7 +28,7 @@ from smedirl.agents import make_policy
 from smedirl.demos import Demo
 from smedirl.episodes import Episode
 from smedirl.metrics import surface_gap
-from smedirl.parallel import parallel_map
+from smedirl.parallel import LOCAL, Backend, parallel_map
 from smedirl.scene import Scene, load_scene
 from smedirl.sim import SimConfig, Takeover, TrajectoryLog, run_episode, save_log
 
@@ -139,8 +139,10 @@ def record_corrections(
     cfg: CorrectionConfig = CorrectionConfig(),
     config: SimConfig = SimConfig(),
     workers: int | None = None,
+    backend: Backend = LOCAL,
 ) -> list[Demo]:
-    """Correct `learner` (a policy spec) on `cfg.runs` runs of each episode; logs go into `out`.
+    """Correct `learner` (a policy spec) on `cfg.runs` runs of each episode (on `backend`); logs
+    go into `out`.
 
     Runs are numbered from 1000 on, so that they are not the runs the demonstrations came from.
     """
@@ -151,4 +153,8 @@ def record_corrections(
         for ep in episodes
         for r in range(cfg.runs)
     ]
-    return [Demo(name, **fields) for part in parallel_map(_correct_one, jobs, workers) for name, fields in part]
+    return [
+        Demo(name, **fields)
+        for part in parallel_map(_correct_one, jobs, workers, backend=backend)
+        for name, fields in part
+    ]

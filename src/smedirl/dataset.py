@@ -7,7 +7,8 @@ the IRL grid's free mask and the frame's demo index; plus what S-MEDIRL's augmen
 at training time: the robot's next stop (detected from the log, lasting at least
 `STOP_DETECT_SECONDS`; the trainer's `--stop-threshold` selects the longer ones), a fallback
 goal cell `horizon` ticks ahead and the human's path over the same `horizon` ticks.
-The on-disk format is `smedirl.irl.data`'s.
+The on-disk format is `smedirl.irl.data`'s. Torch is imported by the functions that build
+tensors, so that `DatasetOptions` (which parsing the command line needs) comes without it.
 """
 
 from __future__ import annotations
@@ -18,15 +19,12 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-import torch
 
 from smedirl.configs import check_settings, setting
 from smedirl.demos import MANIFEST, read_demos
 from smedirl.errors import InputError
 from smedirl.features import FeatureSet, irl_free, rasterize
 from smedirl.fields import is_file
-from smedirl.irl.augment import detect_stops, next_stops
-from smedirl.irl.data import DatasetMeta, Samples, read_dataset, write_dataset
 from smedirl.scene import Scene, load_scene
 from smedirl.sim import TrajectoryLog
 from smedirl.targets import TARGET_MODES, demo_targets
@@ -68,6 +66,8 @@ def input_hash(demos_dir: Path, options: DatasetOptions) -> str:
 def cached_hash(out: Path) -> str | None:
     """The input hash of the dataset already in `out`, if there is one that reads back intact
     (`read_dataset`: its samples file present and matching the sha256 recorded beside it)."""
+    from smedirl.irl.data import read_dataset
+
     try:
         return read_dataset(out).meta.input_hash
     except InputError:
@@ -79,6 +79,10 @@ def build_dataset(demos_dir: Path, out: Path, options: DatasetOptions = DatasetO
 
     Returns True when it (re)built, False when the cached dataset was up to date.
     """
+    import torch
+
+    from smedirl.irl.data import DatasetMeta, Samples, write_dataset
+
     demos_dir, out = Path(demos_dir), Path(out)
     demos = read_demos(demos_dir)  # validates the folder before hashing it
     digest = input_hash(demos_dir, options)
@@ -125,6 +129,8 @@ def demo_samples(
 ) -> dict:
     """The tensors of one demo's samples (dict of Samples' fields); with `labelled` ([S] bool
     over the log's steps) only the frames it marks."""
+    import torch
+
     free = irl_free(scene)
     frames, paths = demo_targets(log.robot_position, scene.window, free, options.horizon, options.targets)
     if labelled is not None:
@@ -158,6 +164,10 @@ def demo_samples(
 def augmentation_tensors(scene: Scene, log: TrajectoryLog, frames: np.ndarray, horizon: int) -> dict:
     """stop_cell, stop_step, stop_duration, goal_cell and human_path of the given frames (see
     smedirl.irl.data)."""
+    import torch
+
+    from smedirl.irl.augment import detect_stops, next_stops
+
     positions = log.robot_position
     stops = detect_stops(positions, log.dt, min_duration=STOP_DETECT_SECONDS)
     ticks, start, duration = next_stops(stops, len(positions), log.dt)

@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from smedirl.metrics import SUMMARY_RATES, EpisodeMetrics
+from smedirl.metrics import MOTION_RATES, SUMMARY_RATES, EpisodeMetrics
 from smedirl.sim import SimConfig
 
 if TYPE_CHECKING:
@@ -158,6 +158,19 @@ def summary_table(summary: dict[str, dict]) -> str:
     return markdown_table(head, rows)
 
 
+def motion_table(summary: dict[str, dict]) -> str:
+    """The summary's motion and yielding terms (docs/metrics.md) as Markdown, one row per policy:
+    medians over runs, rates as shares of runs."""
+    head = ["policy", "failure to progress", "robot through first", "robot wait (s)", "stalled (s)", "SPL"]
+    head += ["min time to collision (s)", "space compliance", "clearing distance (m)", "mean speed (m/s)"]
+    medians = ("wait_time", "stalled_time", "spl", "min_ttc", "space_compliance", "clearing_min", "robot_speed_mean")
+    rows = []
+    for policy, s in summary.items():
+        cells = [policy] + [f"{100 * s[f'{k}_rate']:.0f} %" for k in MOTION_RATES]
+        rows.append(cells + [_fmt(s[k]["median"]) for k in medians])
+    return markdown_table(head, rows)
+
+
 def selection_table(selection: list[dict]) -> str:
     """The study's checkpoint candidates on val and which was selected."""
     head = ["model", "checkpoint", "val polite", "val success", "val contact", "held-out stay accuracy", "selected"]
@@ -297,3 +310,43 @@ def _pct(x) -> str:
 
 def _seconds(x: float | None) -> str:
     return "none" if x is None else f"{x:.1f}"
+
+
+def tune_table(rows: list[dict], names: list[str], seeds: int, best: str | None) -> str:
+    """`smedirl tune`'s ranking: one row per trial (best first) with its settings, the score
+    (the worst seed's val success) and each seed's val success / contact / median min distance."""
+    head = ["rank", "trial", *names, "seeds", "score (worst seed)"] + [f"seed {k}" for k in range(seeds)]
+    lines = []
+    for i, r in enumerate(rows, 1):
+        per_seed = [
+            "-"
+            if r[f"s{k}_success"] is None
+            else f"{_pct(r[f's{k}_success'])} / {_pct(r[f's{k}_contact'])} / {r[f's{k}_min_distance']:.2f} m"
+            for k in range(seeds)
+        ]
+        done = r["seeds_done"] or 0
+        state = f"{done}" + ("" if done == seeds else " (stopped)" if not r["error"] else " (failed)")
+        score = "-" if r["worst_success"] is None else _pct(r["worst_success"])
+        lines.append([i, r["trial"], *(_setting(r[n]) for n in names), state, score, *per_seed])
+    note = (
+        f"The best complete trial's settings: `{best}` (`smedirl reproduce --config {best}`)."
+        if best
+        else ("No trial finished every seed.")
+    )
+    return (
+        "# smedirl tune: trials ranked on val\n\n"
+        "Each seed's cell: val success / contact rate / median minimum distance to the human. A trial\n"
+        "scores its worst seed's success (ties: its lower contact); `stopped`: cut by successive\n"
+        "halving over seeds (ASHA) after scoring below its peers.\n\n"
+        + markdown_table(head, lines)
+        + "\n"
+        + note
+        + "\n"
+    )
+
+
+def _setting(x) -> str:
+    """A searched setting's value: floats to 4 significant digits, lists comma-separated."""
+    if isinstance(x, (list, tuple)):
+        return ",".join(map(str, x))
+    return f"{x:.4g}" if isinstance(x, float) else str(x)

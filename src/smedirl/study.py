@@ -34,7 +34,7 @@ from smedirl.episodes import Episode, load_suite
 from smedirl.evaluation import evaluate, policy_label
 from smedirl.irl.config import METHODS, TrainConfig
 from smedirl.metrics import EpisodeMetrics
-from smedirl.parallel import parallel_map
+from smedirl.parallel import LOCAL, Backend, parallel_map
 from smedirl.scene import Scene, load_scene
 from smedirl.sim import SimConfig
 
@@ -129,19 +129,26 @@ def model_runs(cfg: StudyConfig) -> dict[str, tuple[str, int]]:
     return {model_name(m, k): (m, k) for m in cfg.methods for k in cfg.seeds}
 
 
-def train_models(data: dict[str, Path], runs_dir: Path, cfg: StudyConfig) -> dict[str, Path]:
-    """Train every model on its dataset (name -> dataset folder) in parallel worker processes;
-    returns name -> run folder."""
+def train_models(data: dict[str, Path], runs_dir: Path, cfg: StudyConfig, backend: Backend = LOCAL) -> dict[str, Path]:
+    """Train every model named in `data` (name -> its dataset folder; names of `model_runs`) in
+    parallel (on `backend`); returns name -> run folder."""
+    runs = model_runs(cfg)
     jobs = [
-        (str(data[name]), str(runs_dir / name), replace(cfg.train, method=method, seed=seed).to_dict())
-        for name, (method, seed) in model_runs(cfg).items()
+        (str(folder), str(runs_dir / name), replace(cfg.train, method=runs[name][0], seed=runs[name][1]).to_dict())
+        for name, folder in data.items()
     ]
-    done = parallel_map(_train_job, jobs, cfg.workers)
-    return dict(zip(model_runs(cfg), map(Path, done)))
+    done = parallel_map(_train_job, jobs, cfg.workers, backend=backend)
+    return dict(zip(data, map(Path, done)))
 
 
 def correction_round(
-    scene: Scene, episodes: list[Episode], runs: dict[str, Path], demos: dict[str, Path], out: Path, cfg: StudyConfig
+    scene: Scene,
+    episodes: list[Episode],
+    runs: dict[str, Path],
+    demos: dict[str, Path],
+    out: Path,
+    cfg: StudyConfig,
+    backend: Backend = LOCAL,
 ) -> tuple[dict[str, Path], dict]:
     """One DAgger round (`smedirl.corrections`): the expert corrects each model's final epoch,
     deployed as the study deploys it, on `episodes`; the model's demonstrations plus these
@@ -152,11 +159,13 @@ def correction_round(
     for name, run in runs.items():
         folder = out / "demos" / name
         shutil.copytree(demos[name], folder)
-        fixes = record_corrections(scene, episodes, irl_spec(run, cfg), cfg.seed, folder, workers=cfg.workers)
+        fixes = record_corrections(
+            scene, episodes, irl_spec(run, cfg), cfg.seed, folder, workers=cfg.workers, backend=backend
+        )
         write_manifest(folder, scene, [d for d, _ in read_demos(demos[name])] + fixes)
         build_dataset(folder, out / "data" / name, cfg.dataset)
         new_demos[name], data[name] = folder, out / "data" / name
-    return train_models(data, out / "runs", cfg), new_demos
+    return train_models(data, out / "runs", cfg, backend), new_demos
 
 
 def _candidates(run: Path) -> list[tuple[Path, float]]:
@@ -167,7 +176,7 @@ def _candidates(run: Path) -> list[tuple[Path, float]]:
 
 
 def select_models(
-    scene: Scene, runs: dict[str, Path], models_dir: Path, out: Path, cfg: StudyConfig
+    scene: Scene, runs: dict[str, Path], models_dir: Path, out: Path, cfg: StudyConfig, backend: Backend = LOCAL
 ) -> tuple[dict[str, Path], list[dict]]:
     """Pick each run's checkpoint on `val` (see the module docstring); copy it to models_dir."""
     val = load_suite(cfg.val_episodes, scene)
@@ -178,7 +187,7 @@ def select_models(
             shutil.copytree(ckpt, tmp)
             candidates.append((name, ckpt, stay, tmp, irl_spec(tmp, cfg)))
     metrics = evaluate(
-        scene, val, [c[4] for c in candidates], cfg.val_runs, cfg.seed, out, SimConfig(), cfg.workers, progress=True
+        scene, val, [c[4] for c in candidates], cfg.val_runs, cfg.seed, out, SimConfig(), cfg.workers, True, backend
     )
     table, chosen = [], {}
     for name in runs:
@@ -207,8 +216,10 @@ def select_models(
     return chosen, table
 
 
-def run_study(out: Path, cfg: StudyConfig = StudyConfig(), say: Callable[[str], None] = print) -> dict:
-    """Run every stage into `out`.
+def run_study(
+    out: Path, cfg: StudyConfig = StudyConfig(), say: Callable[[str], None] = print, backend: Backend = LOCAL
+) -> dict:
+    """Run every stage into `out`, its jobs on `backend`.
 
     Returns {"timings", "selection", "metrics", "models" (name -> folder), "method_policies"
     (method -> its policies' labels, one per seed), "policies", "scene", "episodes" (the
@@ -224,13 +235,13 @@ def run_study(out: Path, cfg: StudyConfig = StudyConfig(), say: Callable[[str], 
     t0 = time.perf_counter()
     demo_eps = demo_episodes(scene, cfg.demo_episodes, cfg.demos, cfg.seed)
     (out / "demos").mkdir(parents=True)
-    write_manifest(out / "demos", scene, record_demos(scene, demo_eps, cfg.demos, cfg.seed, out / "demos"))
+    record_demos(scene, demo_eps, cfg.demos, cfg.seed, out / "demos")  # logs and their manifest
     stage("expert demonstrations", t0)
     t0 = time.perf_counter()
     build_dataset(out / "demos", out / "data", cfg.dataset)
     stage("dataset", t0)
     t0 = time.perf_counter()
-    runs = train_models({name: out / "data" for name in model_runs(cfg)}, out / "runs", cfg)
+    runs = train_models({name: out / "data" for name in model_runs(cfg)}, out / "runs", cfg, backend)
     stage(f"training ({len(runs)} runs)", t0)
     demos = {name: out / "demos" for name in runs}
     shown = {d.episode for d, _ in read_demos(out / "demos")}
@@ -238,16 +249,16 @@ def run_study(out: Path, cfg: StudyConfig = StudyConfig(), say: Callable[[str], 
     for k in range(cfg.corrections):
         t0 = time.perf_counter()
         corrected = [e for e in demo_eps if e.id in shown] + fresh
-        runs, demos = correction_round(scene, corrected, runs, demos, out / f"corrections_{k + 1}", cfg)
+        runs, demos = correction_round(scene, corrected, runs, demos, out / f"corrections_{k + 1}", cfg, backend)
         stage(f"correction round {k + 1}", t0)
     t0 = time.perf_counter()
-    models, selection = select_models(scene, runs, out / "models", out / "selection", cfg)
+    models, selection = select_models(scene, runs, out / "models", out / "selection", cfg, backend)
     stage("checkpoint selection on val", t0)
     t0 = time.perf_counter()
     policies = list(cfg.baselines) + [irl_spec(p, cfg) for p in models.values()]
     episodes = load_suite(cfg.episodes, scene)
     metrics: list[EpisodeMetrics] = evaluate(
-        scene, episodes, policies, cfg.runs, cfg.seed, out / "evaluation", SimConfig(), cfg.workers
+        scene, episodes, policies, cfg.runs, cfg.seed, out / "evaluation", SimConfig(), cfg.workers, True, backend
     )
     stage(f"evaluation on {cfg.episodes}", t0)
     by_method = {m: [policy_label(irl_spec(models[model_name(m, k)], cfg)) for k in cfg.seeds] for m in cfg.methods}
@@ -263,8 +274,15 @@ def run_study(out: Path, cfg: StudyConfig = StudyConfig(), say: Callable[[str], 
     }
 
 
-def run_scaling(out: Path, sizes: tuple[int, ...], cfg: StudyConfig, say: Callable[[str], None] = print) -> list[dict]:
-    """The data-scaling study: the whole study once per demo count, into out/n<count>.
+def run_scaling(
+    out: Path,
+    sizes: tuple[int, ...],
+    cfg: StudyConfig,
+    say: Callable[[str], None] = print,
+    backend: Backend = LOCAL,
+) -> list[dict]:
+    """The data-scaling study: the whole study once per demo count, into out/n<count>, its jobs
+    on `backend`.
 
     Returns one row per (size, model): its selected checkpoint's closed-loop success on the
     val episodes and its success on the reported suite.
@@ -272,7 +290,7 @@ def run_scaling(out: Path, sizes: tuple[int, ...], cfg: StudyConfig, say: Callab
     rows = []
     for n in sizes:
         say(f"[scaling] {n} demonstrations")
-        result = run_study(out / f"n{n}", replace(cfg, demos=n, baselines=()), say)
+        result = run_study(out / f"n{n}", replace(cfg, demos=n, baselines=()), say, backend)
         for r in result["selection"]:
             if not r.get("selected"):
                 continue

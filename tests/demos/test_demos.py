@@ -26,8 +26,7 @@ def scene():
 @pytest.fixture(scope="module")
 def demo_dir(scene, tmp_path_factory):
     out = tmp_path_factory.mktemp("demos")
-    demos = record_demos(scene, [FREE], 2, 0, out, policy="orca")
-    write_manifest(out, scene, demos)
+    record_demos(scene, [FREE], 2, 0, out, policy="orca")  # the logs and their manifest
     return out
 
 

@@ -69,7 +69,7 @@ def test_bad_arguments_and_bench_target():
         _parse(["--data", "d", "--out", "o", "--method", "nope"])
     with pytest.raises(SystemExit):
         _parse(["--data", "d", "--out", "o", "--channels", "4,x"])
-    assert set(BENCHMARKS) == {"sim", "replan", "irl"}
+    assert set(BENCHMARKS) == {"sim", "replan", "irl", "teleop"}
     assert format_figures({"steps/s": 41523.4, "ms": 0.66321, "n": 7}).splitlines() == [
         "steps/s  41,523",
         "ms       0.6632",
@@ -109,6 +109,8 @@ def test_s_medirl_through_the_cli_with_its_flags(stop_dataset_dir, tmp_path, cap
             "3",
             "--extrapolate-radius",
             "2.5",
+            "--extrapolate-clearance",  # the default, human-aware, needs the human's path
+            "0",
             "--stop-threshold",
             "1.5",
             "--smoothing-weight",

@@ -1,4 +1,5 @@
-"""The Gymnasium env: API conformance, seeded determinism, termination, observation contents."""
+"""The Gymnasium env: API conformance with every human model, seeded determinism, termination,
+observation contents, rendering, vector envs and Stable-Baselines3 training through its id."""
 
 from __future__ import annotations
 
@@ -9,10 +10,11 @@ import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
 
-import smedirl.sim  # noqa: F401  (registers the env)
 from smedirl.episodes import Episode
 from smedirl.scene import load_scene
-from smedirl.sim import ENV_ID, DoorCrossingEnv, SimConfig, register_env
+from smedirl.sim import HUMAN_MODELS, SimConfig
+from smedirl.sim.env import ENV_ID, DoorCrossingEnv, register_env  # importing it registers the env
+from smedirl.viz import HUMAN_COLOR, ROBOT_COLOR
 
 #: The robot crosses first and parks out of the way; the human starts 8 s later.
 FREE = Episode("free", [-3.5, -0.8], [3.5, 0.8], [3.5, -1.0], [-3.5, 0.8], 8.0, 1.0, False)
@@ -33,8 +35,9 @@ def make(scene, **kwargs) -> gym.Env:
     return gym.make(ENV_ID, **kwargs)
 
 
-def test_env_checker_passes(scene):
-    env = make(scene)
+@pytest.mark.parametrize("human_model", HUMAN_MODELS)
+def test_env_checker_passes(scene, human_model):
+    env = make(scene, config=SimConfig(timeout=40.0, human_model=human_model), render_mode="rgb_array")
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         check_env(env.unwrapped)
@@ -134,3 +137,75 @@ def test_trajectory_log_of_a_run(scene):
     log = env.trajectory_log("scripted")
     assert len(log.time) == 7 and log.meta["policy"] == "scripted" and log.meta["seed"] == 4
     np.testing.assert_allclose(log.waypoint[-1], FREE.robot_goal, atol=1e-6)
+
+
+def pixel(frame: np.ndarray, scene, point) -> np.ndarray:
+    """The frame's pixel at a world point (the drawing fills the frame)."""
+    xmin, xmax, ymin, ymax = scene.bounds
+    h, w = frame.shape[:2]
+    return frame[int((ymax - point[1]) / (ymax - ymin) * h), int((point[0] - xmin) / (xmax - xmin) * w)].astype(int)
+
+
+def shows(rgb: np.ndarray, color) -> bool:
+    """Whether a pixel shows `color` (RGB in [0, 1]) up to Agg's rounding."""
+    return bool(np.all(np.abs(rgb - np.round(np.array(color) * 255)) <= 8))
+
+
+def test_rgb_array_render_draws_both_agents_and_the_goals(scene):
+    env = make(scene, render_mode="rgb_array", jitter=0.0)
+    obs, _ = env.reset(seed=0, options={"episode_index": 0})
+    for _ in range(5):
+        obs, *_ = env.step(obs["robot_goal"])
+    frame = env.render()
+    assert frame.dtype == np.uint8 and frame.shape == (512, 640, 3)
+    assert shows(pixel(frame, scene, obs["robot_position"]), ROBOT_COLOR)
+    assert shows(pixel(frame, scene, obs["human_position"]), HUMAN_COLOR)
+    assert shows(pixel(frame, scene, FREE.robot_goal), ROBOT_COLOR)  # the goals' stars
+    assert shows(pixel(frame, scene, FREE.human_goal), HUMAN_COLOR)
+    assert not shows(pixel(frame, scene, FREE.robot_start), ROBOT_COLOR)  # the robot moved on
+    assert env.metadata["render_fps"] == 5 and env.metadata["render_modes"] == ["rgb_array"]
+
+
+def test_render_modes(scene):
+    assert DoorCrossingEnv(scene, [FREE]).render() is None
+    with pytest.raises(ValueError, match="rgb_array"):
+        DoorCrossingEnv(scene, [FREE], render_mode="human")
+
+
+@pytest.mark.parametrize("mode", ["sync", "async"])
+def test_vector_envs_match_single_envs(scene, mode):
+    config = SimConfig(timeout=3.0)
+    vec = gym.make_vec(ENV_ID, num_envs=2, vectorization_mode=mode, episodes=[FREE, HEAD_ON], config=config)
+    try:
+        obs, info = vec.reset(seed=[3, 4])
+        goals = obs["robot_goal"]
+        for _ in range(4):
+            obs, reward, terminated, truncated, info = vec.step(goals)
+    finally:
+        vec.close()
+    assert obs["robot_position"].shape == (2, 2) and obs["free"].shape == (2, scene.window_cells, scene.window_cells)
+    for k, seed in enumerate((3, 4)):  # each sub-env runs exactly as a single env seeded alike
+        single = DoorCrossingEnv(scene, [FREE, HEAD_ON], config)
+        single.reset(seed=seed)
+        for _ in range(4):
+            expected, single_reward, *_ = single.step(goals[k])
+        np.testing.assert_array_equal(obs["robot_position"][k], expected["robot_position"])
+        np.testing.assert_array_equal(obs["human_position"][k], expected["human_position"])
+        assert reward[k] == pytest.approx(single_reward)
+
+
+def test_stable_baselines3_ppo_trains_through_the_env_id():
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.env_util import make_vec_env
+
+    env = make_vec_env(ENV_ID, n_envs=1, seed=0)  # SB3 asks for render_mode="rgb_array" itself
+    model = PPO("MultiInputPolicy", env, n_steps=64, batch_size=32, n_epochs=1, policy_kwargs={"net_arch": [8]}, seed=0)
+    model.learn(total_timesteps=192)
+    assert model.num_timesteps >= 192
+    obs = env.reset()
+    action, _ = model.predict(obs, deterministic=True)
+    space = env.action_space
+    assert action.shape == (1, 2) and np.all((space.low <= action) & (action <= space.high))
+    (frame,) = env.get_images()
+    assert frame.dtype == np.uint8 and frame.shape == (512, 640, 3)
+    env.close()

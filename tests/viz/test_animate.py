@@ -238,3 +238,20 @@ def test_cli_render_bad_scene_option(tmp_path, capsys, log):
     )
     assert "missing.yaml" in capsys.readouterr().err
     assert not (tmp_path / "a.gif").exists()
+
+
+def test_frames_and_timelapses_say_which_disc_is_the_robot(scene, log):
+    from smedirl.viz.animate import _FramePainter
+
+    names = ["robot", "human", "goals", "robot's waypoint"]
+    legend = _FramePainter(log, scene).ax.get_legend()
+    assert [t.get_text() for t in legend.get_texts()] == names
+    assert [h.get_color() for h in legend.legend_handles[:2]] == [ROBOT_COLOR, HUMAN_COLOR]
+    fig = timelapse_figure({"orca": log, "orca-backoff": log}, scene, FIFTHS, dpi=100)
+    fig.canvas.draw()
+    (legend,) = fig.legends
+    assert [t.get_text() for t in legend.get_texts()] == names
+    box = legend.get_window_extent(fig.canvas.get_renderer())
+    assert fig.bbox.containsy(box.y1)
+    titles = [ax.title.get_window_extent() for ax in fig.axes] + [ax.get_window_extent() for ax in fig.axes]
+    assert not any(box.overlaps(other) for other in titles)  # above the panels and their titles

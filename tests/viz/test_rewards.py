@@ -11,7 +11,7 @@ import torch
 
 from smedirl.agents import ExpertPolicy
 from smedirl.dataset import DatasetOptions, build_dataset, demo_samples
-from smedirl.demos import record_demos, write_manifest
+from smedirl.demos import record_demos
 from smedirl.episodes import load_suite
 from smedirl.irl.config import TrainConfig
 from smedirl.irl.data import Samples, read_dataset
@@ -84,7 +84,7 @@ def test_a_scene_that_is_not_the_frames_is_refused(scene, frame):
 
 def test_reward_maps_from_a_log_use_the_scenes_colours(scene, log, tmp_path):
     episodes = load_suite("train", scene)[:2]
-    write_manifest(tmp_path / "demos", scene, record_demos(scene, episodes, 2, 0, tmp_path / "demos"))
+    record_demos(scene, episodes, 2, 0, tmp_path / "demos")
     build_dataset(tmp_path / "demos", tmp_path / "data", OPTIONS)
     tiny = TrainConfig(epochs=1, batch_size=8, lr=1e-2, net=RewardNetConfig(channels=(4, 8)))
     Trainer(read_dataset(tmp_path / "data"), tiny, tmp_path / "run", progress=False).fit()

@@ -3,6 +3,8 @@
 Each sub-command lives in its own module with a `register(subparsers)` function that adds
 its parser and sets `func`; `main` dispatches to it. Ctrl-C and SIGTERM unwind the command
 (staging removed, locks released, finished results kept) and exit 130 / 143 with one line.
+Every command's help shows its defaults and an example. Parsing imports no torch, Matplotlib
+or Gymnasium: the commands import those when they run.
 """
 
 from __future__ import annotations
@@ -28,6 +30,10 @@ COMMAND_MODULES = [
     "scaling",
     "plot",
     "diagnose",
+    "tune",
+    "export",
+    "teleop",
+    "view",
 ]
 
 
@@ -39,13 +45,58 @@ class Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
 
 
+class HelpFormatter(argparse.ArgumentDefaultsHelpFormatter, argparse.RawDescriptionHelpFormatter):
+    """Help that shows each option's default and keeps the description's and epilog's lines."""
+
+    def _get_help_string(self, action: argparse.Action) -> str | None:
+        """The help with "(default: ...)" added, unless it already says what the default is or
+        the option is required."""
+        if action.required or (action.help and "default" in action.help):
+            return action.help
+        return super()._get_help_string(action)
+
+
+class _Version(argparse.Action):
+    """--version: the installed distribution's version (`importlib.metadata`, read only when asked)."""
+
+    def __init__(self, option_strings: list[str], dest: str, help: str | None = None):
+        super().__init__(option_strings, dest, nargs=0, default=argparse.SUPPRESS, help=help)
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        """Print "smedirl X.Y.Z" and exit 0."""
+        import importlib.metadata
+
+        print(f"{parser.prog} {importlib.metadata.version('smedirl')}")
+        parser.exit(0)
+
+
+def example(*commands: str) -> str:
+    """A help epilog showing `commands`, one per line."""
+    return "example:\n" + "".join(f"  {c}\n" for c in commands)
+
+
 def build_parser() -> argparse.ArgumentParser:
     """Build the argument parser with every registered sub-command."""
-    parser = Parser(prog="smedirl", description=__doc__.splitlines()[0])
+    parser = Parser(
+        prog="smedirl",
+        description=__doc__.splitlines()[0],
+        epilog=example("smedirl simulate --policy orca-backoff --episodes test --out runs/orca-backoff"),
+    )
+    parser.add_argument("--version", action=_Version, help="print the installed version and exit")
     sub = parser.add_subparsers(dest="command", required=True)
     for name in COMMAND_MODULES:
         importlib.import_module(f"smedirl.cli.{name}").register(sub)
+    _use_formatter(parser)
     return parser
+
+
+def _use_formatter(parser: argparse.ArgumentParser) -> None:
+    """`HelpFormatter` for `parser` and every sub-command's parser below it."""
+    parser.formatter_class = HelpFormatter
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for child in set(action.choices.values()):
+                _use_formatter(child)
 
 
 class Interrupted(BaseException):

@@ -4,20 +4,25 @@ from __future__ import annotations
 
 import argparse
 
-import torch
+from smedirl.cli import example
 
-from smedirl.bench import BENCHMARKS, format_figures
+#: The benchmarks of `smedirl.bench.BENCHMARKS`, named here so that parsing imports no torch.
+TARGETS = ("irl", "replan", "sim", "teleop")
 
 
 def register(sub: argparse._SubParsersAction) -> None:
     """Add the `bench` sub-command."""
-    p = sub.add_parser("bench", help="print speed figures (one thread)")
-    p.add_argument("target", choices=sorted(BENCHMARKS))
+    p = sub.add_parser("bench", help="print speed figures (one thread)", epilog=example("smedirl bench sim"))
+    p.add_argument("target", choices=TARGETS)
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
     """Run one benchmark and print its figures."""
+    import torch
+
+    from smedirl.bench import BENCHMARKS, format_figures
+
     torch.set_num_threads(1)
     print(format_figures(BENCHMARKS[args.target]()))
     return 0

@@ -9,18 +9,59 @@ from pathlib import Path
 from smedirl.cli.config_flags import add_config_flags, bounded, config_from_args
 from smedirl.episodes import Episode, load_suite
 from smedirl.io_utils import staged_output
+from smedirl.parallel import BACKENDS, Backend, import_ray
 from smedirl.scene import Scene, load_scene
 from smedirl.sim import SimConfig
 
+#: Help of every --policy option: the registry's names and the learned ones' options.
+POLICY_HELP = (
+    "policy spec: orca, orca-backoff, expert, irl:RUN (the most likely plan) or irl-sample:RUN (a sampled plan), "
+    "RUN being a `smedirl train` folder; the learned ones take options, irl:RUN?horizon=H&step=K&goal_radius=R: "
+    "H planning steps (default: the training windows'), the waypoint K actions ahead (default 3), heading "
+    "straight for the goal within R m (default 0.4)"
+)
+
 
 def add_world_args(p: argparse.ArgumentParser) -> None:
-    """--scene, --episodes, --runs, --seed, --workers and the `SimConfig` flags (--timeout, ...)."""
+    """--scene, --episodes, --runs, --seed, --workers, --backend and the `SimConfig` flags (--timeout, ...)."""
     p.add_argument("--scene", default="doorway", help="shipped scene name or scene file")
     p.add_argument("--episodes", default="test", help="shipped suite (train/val/test) or suite file")
     p.add_argument("--runs", type=bounded(int, "[1, 1000]"), default=5, help="runs per episode (jitter seeds)")
-    p.add_argument("--seed", type=bounded(int, "[0, 4294967295]"), default=0)
-    p.add_argument("--workers", type=bounded(int, "[1, 256]"), default=None, help="worker processes (default: cores)")
+    p.add_argument("--seed", type=bounded(int, "[0, 4294967295]"), default=0, help="seed of the runs' jitter")
+    p.add_argument(
+        "--workers", type=bounded(int, "[1, 256]"), default=None, help="worker processes (default: one per core)"
+    )
+    add_backend_args(p)
     add_config_flags(p, SimConfig())
+
+
+def add_backend_args(p: argparse.ArgumentParser) -> None:
+    """--backend local|ray and --ray-address: where the command's jobs run (`smedirl.parallel`)."""
+    p.add_argument(
+        "--backend",
+        choices=BACKENDS,
+        default="local",
+        help="run jobs in local worker processes (default) or as Ray tasks (needs smedirl[ray])",
+    )
+    add_ray_address_arg(p)
+
+
+def add_ray_address_arg(p: argparse.ArgumentParser) -> None:
+    """--ray-address: the Ray cluster to join."""
+    p.add_argument(
+        "--ray-address",
+        default=None,
+        metavar="ADDR",
+        help="the Ray cluster to join (e.g. ray://head:10001 or auto; default a local Ray of --workers CPUs)",
+    )
+
+
+def backend(args: argparse.Namespace) -> Backend:
+    """The `Backend` named by --backend and --ray-address (Ray, if asked for, must be installed)."""
+    chosen = Backend(args.backend, args.ray_address)
+    if chosen.kind == "ray":
+        import_ray()
+    return chosen
 
 
 def add_out_args(p: argparse.ArgumentParser, required: bool = True) -> None:

@@ -5,21 +5,30 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from smedirl.cli import example
 from smedirl.cli.config_flags import add_config_flags, bounded, config_from_args
 from smedirl.dataset import DatasetOptions, build_dataset
 
 
 def register(sub: argparse._SubParsersAction) -> None:
     """Add `dataset` and `show-sample`."""
-    p = sub.add_parser("dataset", help="build the IRL samples from a demo folder (cached)")
-    p.add_argument("--demos", type=Path, required=True)
-    p.add_argument("--out", type=Path, required=True)
+    p = sub.add_parser(
+        "dataset",
+        help="build the IRL samples from a demo folder (cached)",
+        epilog=example("smedirl dataset --demos demos --features social --out data"),
+    )
+    p.add_argument("--demos", type=Path, required=True, help="demo folder (`smedirl demos`)")
+    p.add_argument("--out", type=Path, required=True, help="dataset folder (rebuilt only when its inputs changed)")
     add_config_flags(p, DatasetOptions())
     p.set_defaults(func=run_dataset)
-    s = sub.add_parser("show-sample", help="draw one sample's channels and target path")
-    s.add_argument("data", type=Path)
-    s.add_argument("--index", type=bounded(int, "[0, 100000000]"), default=0)
-    s.add_argument("--out", type=Path, required=True)
+    s = sub.add_parser(
+        "show-sample",
+        help="draw one sample's channels and target path",
+        epilog=example("smedirl show-sample data --index 40 --out sample.png"),
+    )
+    s.add_argument("data", type=Path, help="dataset folder")
+    s.add_argument("--index", type=bounded(int, "[0, 100000000]"), default=0, help="the sample")
+    s.add_argument("--out", type=Path, required=True, help="output image (.png)")
     s.set_defaults(func=run_show)
 
 

@@ -12,7 +12,8 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-from smedirl.cli.common import add_out_args, staged
+from smedirl.cli import example
+from smedirl.cli.common import POLICY_HELP, add_out_args, staged
 from smedirl.cli.config_flags import bounded
 from smedirl.demos import Demo, demo_episodes, import_csv, read_demos, record_demos, write_manifest
 from smedirl.episodes import load_suite
@@ -23,18 +24,29 @@ from smedirl.sim import save_log
 
 def register(sub: argparse._SubParsersAction) -> None:
     """Add the `demos` sub-command (and its `import` form)."""
-    p = sub.add_parser("demos", help="record expert demonstrations (or `demos import CSV`)")
-    p.add_argument("--scene", default="doorway")
+    p = sub.add_parser(
+        "demos",
+        help="record expert demonstrations (or `demos import CSV`)",
+        description=__doc__,
+        epilog=example("smedirl demos --episodes train --count 15 --seed 0 --out demos"),
+    )
+    p.add_argument("--scene", default="doorway", help="shipped scene name or scene file")
     p.add_argument("--episodes", default="train", help="a suite, a suite file, or 'random'")
-    p.add_argument("--count", type=bounded(int, "[1, 100000]"), default=15)
-    p.add_argument("--seed", type=bounded(int, "[0, 4294967295]"), default=0)
-    p.add_argument("--policy", default="expert", help="the demonstrator (default: expert)")
+    p.add_argument("--count", type=bounded(int, "[1, 100000]"), default=15, help="demonstrations to record")
+    p.add_argument(
+        "--seed", type=bounded(int, "[0, 4294967295]"), default=0, help="seed of the episodes and the jitter"
+    )
+    p.add_argument("--policy", default="expert", help="the demonstrator (default: expert), a " + POLICY_HELP)
     add_out_args(p, required=False)
     p.set_defaults(func=run_record)
     nested = p.add_subparsers(dest="demos_command")
-    imp = nested.add_parser("import", help="import a CSV demonstration into a demo folder")
-    imp.add_argument("csv", type=Path)
-    imp.add_argument("--scene", default="doorway")
+    imp = nested.add_parser(
+        "import",
+        help="import a CSV demonstration into a demo folder",
+        epilog=example("smedirl demos import walk.csv --episodes train --episode train-01 --out demos"),
+    )
+    imp.add_argument("csv", type=Path, help="the demonstration (docs/formats.md)")
+    imp.add_argument("--scene", default="doorway", help="shipped scene name or scene file")
     imp.add_argument("--episodes", default="train", help="the suite holding the episode")
     imp.add_argument("--episode", required=True, help="the id of the demonstrated episode")
     add_out_args(imp)
@@ -49,7 +61,6 @@ def run_record(args: argparse.Namespace) -> int:
     episodes = demo_episodes(scene, args.episodes, args.count, args.seed)
     with staged(args, "demos") as tmp, tqdm(total=args.count, desc="demos", unit="demo") as bar:
         demos = record_demos(scene, episodes, args.count, args.seed, tmp, args.policy, progress=bar)
-        write_manifest(tmp, scene, demos)
     print(f"wrote {len(demos)} demonstrations over {len({d.episode for d in demos})} episodes to {args.out}")
     return 0
 

@@ -16,7 +16,8 @@ import argparse
 from collections import Counter
 from pathlib import Path
 
-from smedirl.cli.common import add_out_args, add_world_args, load_world, staged
+from smedirl.cli import example
+from smedirl.cli.common import POLICY_HELP, add_out_args, add_world_args, backend, load_world, staged
 from smedirl.cli.config_flags import bounded
 from smedirl.evaluation import evaluate, policy_label
 from smedirl.io_utils import atomic_write_text, write_csv
@@ -25,9 +26,16 @@ from smedirl.report import diagnosis_table
 
 def register(sub: argparse._SubParsersAction) -> None:
     """Add the `diagnose` sub-command."""
-    p = sub.add_parser("diagnose", help="explain a policy's closest approaches to the human")
+    p = sub.add_parser(
+        "diagnose",
+        help="explain a policy's closest approaches to the human",
+        description=__doc__,
+        epilog=example(
+            "smedirl diagnose --policy irl-sample:runs/s-medirl?horizon=20 --episodes test --out runs/diagnose"
+        ),
+    )
     add_world_args(p)
-    p.add_argument("--policy", required=True, help="policy spec, e.g. irl-sample:RUN?horizon=20")
+    p.add_argument("--policy", required=True, help=POLICY_HELP)
     p.add_argument(
         "--worst", type=bounded(int, "[1, 10000]"), default=10, help="runs to diagnose (smallest min distance)"
     )
@@ -44,7 +52,9 @@ def run(args: argparse.Namespace) -> int:
     scene, episodes, config = load_world(args)
     by_id = {e.id: e for e in episodes}
     with staged(args, "diagnose") as tmp:
-        metrics = evaluate(scene, episodes, [args.policy], args.runs, args.seed, tmp, config, args.workers)
+        metrics = evaluate(
+            scene, episodes, [args.policy], args.runs, args.seed, tmp, config, args.workers, backend=backend(args)
+        )
         rows: list[dict] = []
         drawn: list[tuple[str, Diagnosis]] = []
         for episode, run_index, gap in worst_runs(metrics, policy_label(args.policy), args.worst):

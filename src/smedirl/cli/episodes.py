@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
+from smedirl.cli import example
 from smedirl.cli.config_flags import bounded
 from smedirl.episodes import MAX_DRAWS, Episode, EpisodeDistribution, load_suite, sample_episode, write_suite
 from smedirl.errors import InputError
@@ -20,16 +21,21 @@ from smedirl.scene import load_scene
 
 def register(sub: argparse._SubParsersAction) -> None:
     """Add the `episodes` sub-command."""
-    p = sub.add_parser("episodes", help="draw random episodes into a suite file")
-    p.add_argument("--scene", default="doorway")
-    p.add_argument("--count", type=bounded(int, "[1, 100000]"), required=True)
+    p = sub.add_parser(
+        "episodes",
+        help="draw random episodes into a suite file",
+        description=__doc__,
+        epilog=example("smedirl episodes --count 20 --seed 7 --human-speed 1.2,1.5 --exclude test --out fast.yaml"),
+    )
+    p.add_argument("--scene", default="doorway", help="shipped scene name or scene file")
+    p.add_argument("--count", type=bounded(int, "[1, 100000]"), required=True, help="episodes to draw")
     p.add_argument(
         "--conflicts", type=bounded(int, "[0, 100000]"), default=None, help="how many conflict (default: all)"
     )
-    p.add_argument("--seed", type=bounded(int, "[0, 4294967295]"), required=True)
+    p.add_argument("--seed", type=bounded(int, "[0, 4294967295]"), required=True, help="seed of the draws")
     p.add_argument("--prefix", default="ep", help="episode ids are PREFIX-01, PREFIX-02, ...")
     p.add_argument("--exclude", action="append", default=[], help="suite(s) whose episodes must not be repeated")
-    p.add_argument("--out", required=True, type=Path)
+    p.add_argument("--out", required=True, type=Path, help="the suite file to write (.yaml)")
     for f in dataclasses.fields(EpisodeDistribution):
         kind = "MIN,MAX" if isinstance(f.default, tuple) else "VALUE"
         p.add_argument(

@@ -11,6 +11,7 @@ import argparse
 import math
 from pathlib import Path
 
+from smedirl.cli import example
 from smedirl.cli.config_flags import bounded
 from smedirl.errors import InputError
 from smedirl.scene import Scene, load_scene
@@ -22,7 +23,12 @@ MAX_AUTO_FRAMES = 400
 
 def register(sub: argparse._SubParsersAction) -> None:
     """Add the `render` sub-command."""
-    p = sub.add_parser("render", help="animate a trajectory log into a .gif (or .mp4 with ffmpeg)")
+    p = sub.add_parser(
+        "render",
+        help="animate a trajectory log into a .gif (or .mp4 with smedirl[mp4])",
+        description=__doc__,
+        epilog=example("smedirl render runs/simulate/logs/orca/test-01_run0.npz --out orca.gif"),
+    )
     p.add_argument("log", type=Path, help="trajectory log (.npz) written by `smedirl simulate`")
     p.add_argument("--out", type=Path, required=True, help="output animation (.gif or .mp4)")
     p.add_argument(

@@ -16,8 +16,10 @@ import time
 from dataclasses import asdict
 from pathlib import Path
 
-from smedirl.cli.common import add_out_args, staged
+from smedirl.cli import example
+from smedirl.cli.common import add_backend_args, add_out_args, backend, staged
 from smedirl.cli.config_flags import add_config_flags, config_from_args
+from smedirl.config_file import read_overrides
 from smedirl.errors import InputError
 from smedirl.io_utils import atomic_write_text
 from smedirl.report import study_report
@@ -27,14 +29,29 @@ from smedirl.study import STUDY_FLAGS_SKIP, StudyConfig, irl_spec, model_name, r
 
 def register(sub: argparse._SubParsersAction) -> None:
     """Add the `reproduce` sub-command."""
-    p = sub.add_parser("reproduce", help="run the whole study and write report.md")
+    p = sub.add_parser(
+        "reproduce",
+        help="run the whole study and write report.md",
+        description=__doc__,
+        epilog=example("smedirl reproduce --out study"),
+    )
     add_out_args(p)
+    add_backend_args(p)
+    p.add_argument(
+        "--config",
+        type=Path,
+        default=None,
+        metavar="FILE",
+        help="YAML of study settings (e.g. smedirl tune's best.yaml); flags given beside it win",
+    )
     add_config_flags(p, StudyConfig(), skip=STUDY_FLAGS_SKIP)
     p.set_defaults(func=run)
 
 
 def study_config(args: argparse.Namespace, base: StudyConfig) -> StudyConfig:
-    """The StudyConfig the flags ask for, over `base`."""
+    """The StudyConfig the flags ask for, over `base` with the --config file's settings."""
+    if vars(args).get("config") is not None:
+        base = read_overrides(args.config, base, STUDY_FLAGS_SKIP)
     try:
         return config_from_args(args, base)
     except ValueError as err:
@@ -46,7 +63,7 @@ def run(args: argparse.Namespace) -> int:
     cfg = study_config(args, StudyConfig())
     start = time.perf_counter()
     with staged(args, "reproduce") as tmp:
-        result = run_study(tmp, cfg)
+        result = run_study(tmp, cfg, backend=backend(args))
         t0 = time.perf_counter()
         figures = _figures(tmp, result, cfg)
         result["timings"]["figures"] = time.perf_counter() - t0

@@ -13,8 +13,10 @@ from __future__ import annotations
 
 import argparse
 from dataclasses import replace
+from pathlib import Path
 
-from smedirl.cli.common import add_out_args, staged
+from smedirl.cli import example
+from smedirl.cli.common import add_backend_args, add_out_args, backend, staged
 from smedirl.cli.config_flags import add_config_flags, bounded
 from smedirl.cli.reproduce import study_config
 from smedirl.io_utils import atomic_write_text, write_csv
@@ -27,7 +29,12 @@ SCALING_BASE = replace(StudyConfig(), methods=("s-medirl",), demo_episodes="rand
 
 def register(sub: argparse._SubParsersAction) -> None:
     """Add the `scaling` sub-command."""
-    p = sub.add_parser("scaling", help="the data-scaling study (one study per demo count)")
+    p = sub.add_parser(
+        "scaling",
+        help="the data-scaling study (one study per demo count)",
+        description=__doc__,
+        epilog=example("smedirl scaling --sizes 15,30,60 --train-seeds 1 --out scaling"),
+    )
     add_out_args(p)
     p.add_argument(
         "--sizes",
@@ -35,6 +42,14 @@ def register(sub: argparse._SubParsersAction) -> None:
         default=(15, 30, 60, 120),
         metavar="INT,...",
         help="demonstration counts, one study each (default 15,30,60,120)",
+    )
+    add_backend_args(p)
+    p.add_argument(
+        "--config",
+        type=Path,
+        default=None,
+        metavar="FILE",
+        help="YAML of study settings (e.g. smedirl tune's best.yaml); flags given beside it win",
     )
     add_config_flags(p, SCALING_BASE, skip=(*STUDY_FLAGS_SKIP, "demos"))
     p.set_defaults(func=run)
@@ -44,7 +59,7 @@ def run(args: argparse.Namespace) -> int:
     """Run every size, then write the table and the curve."""
     cfg = study_config(args, SCALING_BASE)
     with staged(args, "scaling") as tmp:
-        rows = run_scaling(tmp, args.sizes, cfg)
+        rows = run_scaling(tmp, args.sizes, cfg, backend=backend(args))
         write_csv(tmp / "scaling.csv", rows)
         atomic_write_text(tmp / "scaling.md", scaling_table(rows))
         from smedirl.viz.figures import plot_scaling

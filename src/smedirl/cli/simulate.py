@@ -9,24 +9,32 @@ from __future__ import annotations
 
 import argparse
 
-from smedirl.cli.common import add_out_args, add_world_args, load_world, staged
+from smedirl.cli import example
+from smedirl.cli.common import POLICY_HELP, add_out_args, add_world_args, backend, load_world, staged
 from smedirl.errors import InputError
 from smedirl.evaluation import evaluate
 
 
 def register(sub: argparse._SubParsersAction) -> None:
     """Add the `simulate` and `evaluate` sub-commands."""
-    for name, helptext in (
-        ("simulate", "simulate policies on episodes; write metrics and logs"),
-        ("evaluate", "simulate, then draw the paper's figures"),
+    for name, helptext, extra in (
+        ("simulate", "simulate policies on episodes; write metrics and logs", ""),
+        ("evaluate", "simulate, then draw the paper's figures", " --policy irl-sample:runs/s-medirl?horizon=20"),
     ):
-        p = sub.add_parser(name, help=helptext)
+        p = sub.add_parser(
+            name,
+            help=helptext,
+            description=__doc__,
+            epilog=example(
+                f"smedirl {name} --policy orca --policy orca-backoff{extra} --episodes test --out runs/{name}"
+            ),
+        )
         add_world_args(p)
         p.add_argument(
             "--policy",
             action="append",
             required=True,
-            help="policy spec (repeatable): orca, orca-backoff, expert, irl:RUN, ...",
+            help=POLICY_HELP + " (repeatable)",
         )
         add_out_args(p)
         p.set_defaults(func=run, figures=name == "evaluate")
@@ -38,7 +46,9 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(None, "--runs", "must be at least 1")
     scene, episodes, config = load_world(args)
     with staged(args, "evaluate" if args.figures else "simulate") as tmp:
-        metrics = evaluate(scene, episodes, args.policy, args.runs, args.seed, tmp, config, args.workers)
+        metrics = evaluate(
+            scene, episodes, args.policy, args.runs, args.seed, tmp, config, args.workers, backend=backend(args)
+        )
         if args.figures:
             from smedirl.viz.figures import draw_evaluation_figures
 

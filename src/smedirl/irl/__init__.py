@@ -4,87 +4,64 @@ Data flows datasets -> `Trainer` -> checkpoint -> `load_reward_model` -> `predic
 -> `soft_policy` / `most_likely_path` / `sample_path`. The math is pure batched torch
 functions (`smedirl.irl.mdp`, `smedirl.irl.paths`, S-MEDIRL's `smedirl.irl.smoothing` and
 `smedirl.irl.augment`); the trainer only loops.
+
+The names below are imported from their modules on first use, so that importing
+`smedirl.irl.config` (the torch-free `TrainConfig` that parsing the command line needs) does
+not import torch.
 """
 
-from smedirl.irl.augment import (
-    augment_samples,
-    counter_stop_paths,
-    detect_stops,
-    extrapolate,
-    geodesic_distance,
-    next_stops,
-)
-from smedirl.irl.checkpoint import Checkpoint, load_checkpoint, save_checkpoint
-from smedirl.irl.config import METHODS, Pieces, TrainConfig
-from smedirl.irl.data import Dataset, DatasetMeta, Samples, read_dataset, write_dataset
-from smedirl.irl.evaluate import evaluate
-from smedirl.irl.inference import load_reward_model, predict_reward, soft_policy
-from smedirl.irl.mdp import (
-    MOVES,
-    Action,
-    SoftPolicy,
-    expected_visitation,
-    maxent_loss,
-    soft_value_iteration,
-    valid_moves,
-)
-from smedirl.irl.net import RewardNet, RewardNetConfig, count_parameters, fuse_for_inference
-from smedirl.irl.paths import (
-    demo_visitation,
-    first_action_correct,
-    most_likely_path,
-    path_actions,
-    path_log_likelihood,
-    sample_path,
-    step_policy,
-)
-from smedirl.irl.smoothing import bilateral_loss, count_local_maxima, total_variation
-from smedirl.irl.trainer import LossTerm, Trainer, resume_config
+from __future__ import annotations
 
-__all__ = [
-    "Action",
-    "Checkpoint",
-    "Dataset",
-    "DatasetMeta",
-    "LossTerm",
-    "METHODS",
-    "MOVES",
-    "Pieces",
-    "RewardNet",
-    "RewardNetConfig",
-    "Samples",
-    "SoftPolicy",
-    "TrainConfig",
-    "Trainer",
-    "augment_samples",
-    "bilateral_loss",
-    "count_local_maxima",
-    "count_parameters",
-    "counter_stop_paths",
-    "demo_visitation",
-    "detect_stops",
-    "evaluate",
-    "expected_visitation",
-    "extrapolate",
-    "first_action_correct",
-    "fuse_for_inference",
-    "geodesic_distance",
-    "load_checkpoint",
-    "load_reward_model",
-    "maxent_loss",
-    "most_likely_path",
-    "next_stops",
-    "path_actions",
-    "path_log_likelihood",
-    "predict_reward",
-    "read_dataset",
-    "resume_config",
-    "sample_path",
-    "save_checkpoint",
-    "soft_policy",
-    "soft_value_iteration",
-    "step_policy",
-    "total_variation",
-    "valid_moves",
-    "write_dataset",
-]
+import importlib
+from typing import Any
+
+#: public name -> the module that defines it
+_HOME = {
+    **dict.fromkeys(
+        ("augment_samples", "counter_stop_paths", "detect_stops", "extrapolate", "geodesic_distance", "next_stops"),
+        "augment",
+    ),
+    **dict.fromkeys(("Checkpoint", "load_checkpoint", "save_checkpoint"), "checkpoint"),
+    **dict.fromkeys(("METHODS", "Pieces", "RewardNetConfig", "TrainConfig"), "config"),
+    **dict.fromkeys(("Dataset", "DatasetMeta", "Samples", "read_dataset", "write_dataset"), "data"),
+    "evaluate": "evaluate",
+    **dict.fromkeys(("load_reward_model", "predict_reward", "soft_policy"), "inference"),
+    **dict.fromkeys(
+        (
+            "MOVES",
+            "Action",
+            "SoftPolicy",
+            "expected_visitation",
+            "maxent_loss",
+            "soft_value_iteration",
+            "valid_moves",
+        ),
+        "mdp",
+    ),
+    **dict.fromkeys(("RewardNet", "count_parameters", "fuse_for_inference"), "net"),
+    **dict.fromkeys(
+        (
+            "demo_visitation",
+            "first_action_correct",
+            "most_likely_path",
+            "path_actions",
+            "path_log_likelihood",
+            "sample_path",
+            "step_policy",
+        ),
+        "paths",
+    ),
+    **dict.fromkeys(("bilateral_loss", "count_local_maxima", "total_variation"), "smoothing"),
+    **dict.fromkeys(("LossTerm", "Trainer", "resume_config"), "trainer"),
+}
+
+__all__ = sorted(_HOME)
+
+
+def __getattr__(name: str) -> Any:
+    """`smedirl.irl.NAME`: imported from its module on first use (PEP 562)."""
+    if name not in _HOME:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(f"{__name__}.{_HOME[name]}"), name)
+    globals()[name] = value
+    return value

@@ -1,12 +1,41 @@
 """What decides a training run: `TrainConfig` (stored in every checkpoint's config.json) and
-the `METHODS` it names, MEDIRL and S-MEDIRL, by the additions each turns on."""
+the `METHODS` it names, MEDIRL and S-MEDIRL, by the additions each turns on, and the reward
+net's `RewardNetConfig`. Torch-free: parsing the command line needs these."""
 
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass
 
 from smedirl.configs import check_settings, setting
-from smedirl.irl.net import RewardNetConfig
+
+
+@dataclass(frozen=True)
+class RewardNetConfig:
+    """Architecture of the reward U-Net; stored in every checkpoint's config.json."""
+
+    in_channels: int = setting(8, "feature channels C (read from the dataset)", within="[1, 256]", flag=False)
+    channels: tuple[int, ...] = setting(
+        (16, 32, 48, 64, 96), "U-Net width per level; depth = len - 1", within="[1, 1024]"
+    )
+    convs_per_block: int = setting(1, "3x3 conv + BatchNorm + ReLU layers per block", within="[1, 8]")
+    reward_scale: float = setting(3.0, "reward = reward_scale * tanh(head)", within="(0, 100]")
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "channels", tuple(int(c) for c in self.channels))
+        if not 1 <= len(self.channels) <= 8:
+            raise ValueError(f"channels: 1 to 8 levels, got {len(self.channels)}")
+        check_settings(self)
+
+    def to_dict(self) -> dict:
+        """A JSON-ready dict (tuples as lists)."""
+        d = asdict(self)
+        d["channels"] = list(self.channels)
+        return d
+
+    @classmethod
+    def from_dict(cls, d: dict) -> RewardNetConfig:
+        """The inverse of `to_dict`; unknown keys raise TypeError."""
+        return cls(**{**d, "channels": tuple(d.get("channels", cls.channels))})
 
 
 @dataclass(frozen=True)
@@ -51,10 +80,12 @@ class TrainConfig:
     counter_stops: bool | None = setting(None, "cut targets at the robot's next stop; none: as the method says")
     smoothing: bool | None = setting(None, "the bilateral loss on the reward map; none: as the method says")
     extrapolate_n: int = setting(6, "extrapolated targets per frame", within="[1, 64]")
-    extrapolate_radius: float = setting(5.0, "cells around the robot's cell they start in (0.5 m)", within="(0, 1000]")
+    extrapolate_radius: float = setting(
+        5.0, "cells (0.1 m) around the robot's cell they start in (5: the paper's 0.5 m)", within="(0, 1000]"
+    )
     extrapolate_clearance: float = setting(
         0.0,
-        "cells; > 0: human-aware extrapolation keeps this far "
+        "cells (0.1 m); > 0: human-aware extrapolation keeps this far "
         "from the human's path over the frame's window; 0: the "
         "paper's, human-blind",
         within="[0, 1000]",

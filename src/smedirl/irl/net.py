@@ -11,42 +11,12 @@ from __future__ import annotations
 
 import copy
 import math
-from dataclasses import asdict, dataclass
 
 import torch
 import torch.nn.functional as F
 from torch import nn
 
-from smedirl.configs import check_settings, setting
-
-
-@dataclass(frozen=True)
-class RewardNetConfig:
-    """Architecture of the reward U-Net; stored in every checkpoint's config.json."""
-
-    in_channels: int = setting(8, "feature channels C (read from the dataset)", within="[1, 256]", flag=False)
-    channels: tuple[int, ...] = setting(
-        (16, 32, 48, 64, 96), "U-Net width per level; depth = len - 1", within="[1, 1024]"
-    )
-    convs_per_block: int = setting(1, "3x3 conv + BatchNorm + ReLU layers per block", within="[1, 8]")
-    reward_scale: float = setting(3.0, "reward = reward_scale * tanh(head)", within="(0, 100]")
-
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "channels", tuple(int(c) for c in self.channels))
-        if not 1 <= len(self.channels) <= 8:
-            raise ValueError(f"channels: 1 to 8 levels, got {len(self.channels)}")
-        check_settings(self)
-
-    def to_dict(self) -> dict:
-        """A JSON-ready dict (tuples as lists)."""
-        d = asdict(self)
-        d["channels"] = list(self.channels)
-        return d
-
-    @classmethod
-    def from_dict(cls, d: dict) -> RewardNetConfig:
-        """The inverse of `to_dict`; unknown keys raise TypeError."""
-        return cls(**{**d, "channels": tuple(d.get("channels", cls.channels))})
+from smedirl.irl.config import RewardNetConfig
 
 
 def _block(c_in: int, c_out: int, convs: int) -> nn.Sequential:

@@ -1,16 +1,29 @@
 """The simulator: its interface to policies, the RVO2 world, human models, episode runs,
 trajectory logs and the Gymnasium env.
 
-Importing it registers `smedirl/DoorCrossing-v0` with Gymnasium (once).
+The Gymnasium env (`ENV_ID`, `DoorCrossingEnv`, `register_env`) is imported on first use, so
+that the simulator comes without Gymnasium; importing `smedirl.sim.env`, or using any of
+those names, registers `smedirl/DoorCrossing-v0` with Gymnasium (once).
 """
 
+from typing import Any
+
 from smedirl.sim.core import HUMAN_MODELS, SimConfig, Simulation, human_solo_time
-from smedirl.sim.env import ENV_ID, DoorCrossingEnv, register_env
 from smedirl.sim.interface import Observation, Policy, Privileged, Task
 from smedirl.sim.log import TrajectoryLog, load_log, save_log
 from smedirl.sim.run import Takeover, make_log, run_episode
 
-register_env()
+_ENV_NAMES = ("ENV_ID", "DoorCrossingEnv", "register_env")
+
+
+def __getattr__(name: str) -> Any:
+    """`ENV_ID`, `DoorCrossingEnv` and `register_env`, from `smedirl.sim.env` on first use (PEP 562)."""
+    if name not in _ENV_NAMES:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    from smedirl.sim import env
+
+    return getattr(env, name)
+
 
 __all__ = [
     "ENV_ID",

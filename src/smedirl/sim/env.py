@@ -22,6 +22,14 @@ Reward, a simple shaping for RL experiments (the paper's reward is learnt, not t
     its goal (m), and COLLISION_PENALTY on collision.
 Terminated on success or collision; truncated on timeout. `info` holds status, time,
 episode_id, robot_goal_time / human_goal_time (s, None until reached), distance_to_goal (m).
+The human moves as `config.human_model` says (any of `HUMAN_MODELS`).
+
+Rendering: `render_mode="rgb_array"` makes `render()` return the scene now as an [H, W, 3]
+uint8 frame (robot, human, their paths so far, the waypoint, both goals, the time), drawn by
+the animations' painter (`smedirl.viz.animate`), at `render_fps` = 1 / policy period.
+
+Importing this module registers `smedirl/DoorCrossing-v0` with Gymnasium, so that
+`gymnasium.make` and Stable-Baselines3's `make_vec_env` find it by name.
 """
 
 from __future__ import annotations
@@ -70,7 +78,7 @@ def filled_distance(scene: Scene, radius: float, goal) -> np.ndarray:
 class DoorCrossingEnv(gym.Env):
     """The door crossing, one policy period per step; see the module docstring."""
 
-    metadata = {"render_modes": [], "render_fps": 5}
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 5}
 
     def __init__(
         self,
@@ -80,15 +88,12 @@ class DoorCrossingEnv(gym.Env):
         jitter: float = 1.0,
         render_mode: str | None = None,
     ):
-        if render_mode is not None:
-            raise ValueError(
-                f"DoorCrossingEnv renders nothing itself (got render_mode={render_mode!r}); "
-                "use smedirl.viz.render_log on `trajectory_log()`"
-            )
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode must be None or one of {self.metadata['render_modes']}, got {render_mode!r}")
         self.scene = scene if isinstance(scene, Scene) else load_scene(scene)
         self.episodes = self._episodes(episodes)
         self.config, self.jitter = config, float(jitter)
-        self.render_mode = None
+        self.render_mode = render_mode
         self._maps = self._window_maps()
         self._boxes = self._observation_boxes()
         self.observation_space = spaces.Dict(dict(self._boxes))
@@ -209,3 +214,15 @@ class DoorCrossingEnv(gym.Env):
     def trajectory_log(self, policy_name: str = "env") -> TrajectoryLog:
         """The current run so far as a `TrajectoryLog` (to render it or compute metrics)."""
         return make_log(self._current, policy_name, -1 if self._seed is None else self._seed, 0)
+
+    def render(self) -> np.ndarray | None:
+        """With render_mode="rgb_array", the scene now as an [H, W, 3] uint8 frame (see the
+        module docstring); None without a render mode."""
+        if self.render_mode is None:
+            return None
+        from smedirl.viz.animate import render_frame  # Matplotlib only when rendering
+
+        return render_frame(self.trajectory_log(), self.scene)
+
+
+register_env()

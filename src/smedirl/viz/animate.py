@@ -1,9 +1,10 @@
 """Animations of trajectory logs, drawn with Matplotlib's Agg backend (time-lapses: `timelapse`).
 
 An animation frame shows the scene's top-down image, both agents as discs of their true radii
-with a heading tick, their past paths, the robot's current waypoint, both goals as stars and
-the time. The axes fill the whole frame, so world point (x, y) lands on pixel column
-(x - xmin) / (xmax - xmin) * width and row (ymax - y) / (ymax - ymin) * height.
+with a heading tick, their past paths, the robot's current waypoint, both goals as stars, the
+time and a legend saying which disc is the robot and which the human. The axes fill the
+whole frame, so world point (x, y) lands on pixel column (x - xmin) / (xmax - xmin) * width
+and row (ymax - y) / (ymax - ymin) * height.
 
 Only `matplotlib.figure.Figure` with `FigureCanvasAgg` is used, never pyplot: no global state,
 no display. The static layer is drawn once per animation; each frame restores it and draws
@@ -90,6 +91,21 @@ def draw_goals(ax, log: TrajectoryLog, size: float) -> None:
         )
 
 
+def legend_handles() -> list[Line2D]:
+    """Legend entries of the drawn marks: the robot's and the human's discs, the goals' stars
+    (in their agent's colour) and the robot's waypoint."""
+
+    def mark(label: str, marker: str, color, edge: str = "black") -> Line2D:
+        return Line2D([], [], marker=marker, markersize=8, color=color, markeredgecolor=edge, ls="none", label=label)
+
+    return [
+        mark("robot", "o", ROBOT_COLOR),
+        mark("human", "o", HUMAN_COLOR),
+        mark("goals", "*", "white"),
+        mark("robot's waypoint", "X", ROBOT_COLOR, edge="white"),
+    ]
+
+
 def agent_radii(log: TrajectoryLog) -> tuple[float, float]:
     """The robot's and the human's radius (m) recorded in the log."""
     radii = log.meta["radii"]
@@ -120,6 +136,7 @@ class _FramePainter:
         draw_goals(ax, log, size=16)
         title = f"{log.meta.get('policy', '?')}  |  {log.meta['episode'].get('id', '?')}  |  {log.status}"
         ax.text(0.99, 0.98, title, transform=ax.transAxes, ha="right", va="top", fontsize=9, bbox=_TEXT_BOX, zorder=8)
+        ax.legend(handles=legend_handles(), loc="lower left", fontsize=8, framealpha=0.75).set_zorder(8)
         self._add_moving_artists(agent_radii(log))
         self.canvas.draw()
         self.background = self.canvas.copy_from_bbox(self.fig.bbox)
@@ -192,6 +209,11 @@ class _FramePainter:
         return np.asarray(self.canvas.buffer_rgba())[..., :3].copy()
 
 
+def render_frame(log: TrajectoryLog, scene: Scene, row: int = -1, width: int = FRAME_WIDTH) -> np.ndarray:
+    """One animation frame ([H, W, 3] uint8) of log row `row` (default: the last)."""
+    return _FramePainter(log, scene, width).frame(range(len(log.time))[row])
+
+
 def render_frames(log: TrajectoryLog, scene: Scene, stride: int = 1, width: int = FRAME_WIDTH) -> Iterator[np.ndarray]:
     """Yield the animation's frames ([H, W, 3] uint8), one per row of `frame_rows`."""
     painter = _FramePainter(log, scene, width)
@@ -247,8 +269,8 @@ def _check_writer(out: Path):
     if suffix == ".mp4":
         if importlib.util.find_spec("imageio_ffmpeg") is None:
             raise SmedirlError(
-                f"{out}: writing .mp4 needs the optional package imageio-ffmpeg "
-                "(pip install imageio-ffmpeg); write a .gif instead"
+                f"{out}: writing .mp4 needs the optional package imageio-ffmpeg, the extra smedirl[mp4] "
+                "(pip install 'smedirl[mp4]'); write a .gif instead"
             )
         return _write_mp4
     raise InputError(out, None, f"unsupported animation type {out.suffix!r}: use .gif or .mp4")

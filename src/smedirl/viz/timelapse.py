@@ -1,7 +1,8 @@
 """Time-lapse figures: a grid of snapshots, one row per policy's run, one column per moment.
 
 Each row's moments are fractions of its own run, so a run that ended early is not shown
-ended several times over. matplotlib's Figure and Agg canvas only, never pyplot.
+ended several times over. A legend above the panels says which disc is the robot and which
+the human. matplotlib's Figure and Agg canvas only, never pyplot.
 """
 
 from __future__ import annotations
@@ -18,7 +19,7 @@ from smedirl.errors import InputError, SmedirlError
 from smedirl.io_utils import save_figure
 from smedirl.scene import Scene
 from smedirl.sim.log import TrajectoryLog
-from smedirl.viz.animate import HUMAN_COLOR, ROBOT_COLOR, agent_radii, draw_background, draw_goals
+from smedirl.viz.animate import HUMAN_COLOR, ROBOT_COLOR, agent_radii, draw_background, draw_goals, legend_handles
 
 
 def _fading_path(ax, positions: np.ndarray, color, zorder: int) -> None:
@@ -78,8 +79,9 @@ def _wrapped(name: str, width: int = 14) -> str:
 
 
 #: Time-lapse layout, in inches: the gap between panels, the room above each row for its
-#: panels' titles, the outer margin, and the gap between a row's label and its first panel.
-_GAP, _TITLE_ROOM, _MARGIN, _LABEL_PAD = 0.06, 0.32, 0.08, 0.12
+#: panels' titles, the outer margin, the gap between a row's label and its first panel, and
+#: the room for the legend above the first row.
+_GAP, _TITLE_ROOM, _MARGIN, _LABEL_PAD, _LEGEND_ROOM = 0.06, 0.32, 0.08, 0.12, 0.3
 _LABEL_SIZE, _TITLE_SIZE = 9, 8
 
 
@@ -96,10 +98,11 @@ def _label_width(fig: Figure, canvas: FigureCanvasAgg, labels: list[str]) -> flo
 
 def _grid_axes(fig: Figure, rows: int, cols: int, left: float, panel: tuple[float, float]):
     """Size `fig` for rows x cols panels of `panel` (w, h) inches with a `left` margin for
-    the row labels and room above every row for titles; returns the [rows, cols] axes."""
+    the row labels, room above every row for titles and above them for the legend; returns
+    the [rows, cols] axes."""
     pw, ph = panel
     width = left + cols * pw + (cols - 1) * _GAP + _MARGIN
-    height = rows * (ph + _TITLE_ROOM) + _MARGIN
+    height = _LEGEND_ROOM + rows * (ph + _TITLE_ROOM) + _MARGIN
     fig.set_size_inches(width, height)
     return fig.subplots(
         rows,
@@ -109,7 +112,7 @@ def _grid_axes(fig: Figure, rows: int, cols: int, left: float, panel: tuple[floa
             left=left / width,
             right=1 - _MARGIN / width,
             bottom=_MARGIN / height,
-            top=1 - _TITLE_ROOM / height,
+            top=1 - (_LEGEND_ROOM + _TITLE_ROOM) / height,
             wspace=_GAP / pw,
             hspace=_TITLE_ROOM / ph,
         ),
@@ -156,6 +159,7 @@ def timelapse_figure(
             gid="row-label",
         )
         _draw_row(axes[r], log, scene, shown[name], view)
+    fig.legend(handles=legend_handles(), loc="upper center", ncol=4, fontsize=_TITLE_SIZE, frameon=False)
     return fig
 
 
