@@ -22,15 +22,17 @@ def rounded(values: np.ndarray) -> list:
 
 
 def scene_payload(scene: Scene) -> dict:
-    """The scene as a page draws it from above: bounds, obstacle polygons, door and radii."""
-    door = scene.door
+    """The scene as a page draws it from above: bounds, obstacle polygons, passages and radii."""
     return {
         "name": scene.name,
         "bounds": list(scene.bounds),
         "floor_color": list(scene.floor_color),
         "robot_radius": scene.robot_radius,
         "human_radius": scene.human_radius,
-        "door": {"center": rounded(door.center), "width": door.width, "wall_direction": rounded(door.wall_direction)},
+        "passages": [
+            {"name": d.name, "center": rounded(d.center), "width": d.width, "wall_direction": rounded(d.wall_direction)}
+            for d in scene.passages
+        ],
         "obstacles": [
             {"name": o.name, "kind": o.kind, "color": list(o.color), "polygon": rounded(o.vertices)}
             for o in scene.obstacles
