@@ -37,6 +37,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     add_out_args(p)
     add_backend_args(p)
+    add_study_config_arg(p)
+    add_config_flags(p, StudyConfig(), skip=STUDY_FLAGS_SKIP)
+    p.set_defaults(func=run)
+
+
+def add_study_config_arg(p: argparse.ArgumentParser) -> None:
+    """--config FILE: a YAML of study settings that `study_config` reads under the flags."""
     p.add_argument(
         "--config",
         type=Path,
@@ -44,8 +51,6 @@ def register(sub: argparse._SubParsersAction) -> None:
         metavar="FILE",
         help="YAML of study settings (e.g. smedirl tune's best.yaml); flags given beside it win",
     )
-    add_config_flags(p, StudyConfig(), skip=STUDY_FLAGS_SKIP)
-    p.set_defaults(func=run)
 
 
 def study_config(args: argparse.Namespace, base: StudyConfig) -> StudyConfig:

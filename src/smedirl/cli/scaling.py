@@ -13,12 +13,11 @@ from __future__ import annotations
 
 import argparse
 from dataclasses import replace
-from pathlib import Path
 
 from smedirl.cli import example
 from smedirl.cli.common import add_backend_args, add_out_args, backend, staged
 from smedirl.cli.config_flags import add_config_flags, bounded
-from smedirl.cli.reproduce import study_config
+from smedirl.cli.reproduce import add_study_config_arg, study_config
 from smedirl.io_utils import atomic_write_text, write_csv
 from smedirl.report import scaling_table
 from smedirl.study import STUDY_FLAGS_SKIP, StudyConfig, run_scaling
@@ -44,13 +43,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="demonstration counts, one study each (default 15,30,60,120)",
     )
     add_backend_args(p)
-    p.add_argument(
-        "--config",
-        type=Path,
-        default=None,
-        metavar="FILE",
-        help="YAML of study settings (e.g. smedirl tune's best.yaml); flags given beside it win",
-    )
+    add_study_config_arg(p)
     add_config_flags(p, SCALING_BASE, skip=(*STUDY_FLAGS_SKIP, "demos"))
     p.set_defaults(func=run)
 

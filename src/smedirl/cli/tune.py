@@ -15,6 +15,7 @@ from pathlib import Path
 from smedirl.cli import example
 from smedirl.cli.common import add_ray_address_arg
 from smedirl.cli.config_flags import add_config_flags, bounded
+from smedirl.cli.reproduce import add_study_config_arg
 from smedirl.study import STUDY_FLAGS_SKIP, StudyConfig
 
 
@@ -48,7 +49,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="CPUs of a local Ray: trials at a time (default: cores)",
     )
     add_ray_address_arg(p)
-    p.add_argument("--config", type=Path, default=None, metavar="FILE", help="YAML of study settings to start from")
+    add_study_config_arg(p)
     # not flags here: set per trial, or what tune never runs (the reported suite)
     unused = ("methods", "train_seeds", "workers", "episodes", "runs", "baselines")
     add_config_flags(p, StudyConfig(), skip=(*STUDY_FLAGS_SKIP, *unused))
