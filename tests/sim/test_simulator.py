@@ -10,6 +10,7 @@ from smedirl.metrics import episode_metrics
 from smedirl.scene import load_scene
 from smedirl.sim import SimConfig, Simulation, load_log, run_episode, save_log
 from smedirl.sim.rvo import AgentParams, RVOWorld
+from standing import Stand
 
 HEAD_ON = Episode("head-on", [-2.5, 0.0], [2.5, 0.0], [2.5, 0.0], [-2.5, 0.0], 0.0, 1.0)
 FREE = Episode("free", [-2.5, 1.0], [2.5, 0.5], [2.5, -0.6], [-2.5, -0.6], 6.0, 1.0)
@@ -58,15 +59,6 @@ def test_human_never_gives_ground(scene):
 
 def test_invisible_human_walks_into_the_robot(scene):
     """A human that ignores the robot collides with a robot standing in its way."""
-
-    class Stand:
-        name, privileged = "stand", False
-
-        def reset(self, task):
-            self.here = tuple(task.robot_start)
-
-        def act(self, obs):
-            return self.here
 
     ep = Episode("block", [0.7, 0.0], [2.5, 0.0], [2.5, 0.0], [-2.5, 0.0], 0.0, 1.0)
     log = run_episode(scene, ep, Stand(), SimConfig(human_model="invisible"), jitter=0)

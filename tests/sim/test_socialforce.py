@@ -10,6 +10,7 @@ from smedirl.metrics import episode_metrics
 from smedirl.scene import load_scene
 from smedirl.sim import SimConfig, Simulation, human_solo_time, run_episode
 from smedirl.sim import socialforce as sf
+from standing import Stand
 
 P = sf.SocialForceParams()
 
@@ -90,15 +91,6 @@ def scene():
 def test_it_walks_around_a_standing_robot(scene):
     """A robot standing in its lane, in the open room: the social force human steps round it
     without touching and still arrives."""
-
-    class Stand:
-        name, privileged = "stand", False
-
-        def reset(self, task):
-            self.here = tuple(task.robot_start)
-
-        def act(self, obs):
-            return self.here
 
     ep = Episode("block", [-2.0, -0.3], [-2.0, -0.3], [-3.4, -0.3], [-0.9, -0.3], 0.0, 1.0)
     log = run_episode(scene, ep, Stand(), SimConfig(human_model="social-force", timeout=15), jitter=0)
