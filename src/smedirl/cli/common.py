@@ -18,7 +18,8 @@ POLICY_HELP = (
     "policy spec: orca, orca-backoff, expert, irl:RUN (the most likely plan) or irl-sample:RUN (a sampled plan), "
     "RUN being a `smedirl train` folder; the learned ones take options, irl:RUN?horizon=H&step=K&goal_radius=R: "
     "H planning steps (default: the training windows'), the waypoint K actions ahead (default 3), heading "
-    "straight for the goal within R m (default 0.4)"
+    "straight for the goal within R m (default 0.4), &log_plans=1 logs each replan's reward map and plan; "
+    "or your own: module.path:factory[?key=value&...] (see docs/policies.md)"
 )
 
 
