@@ -33,7 +33,7 @@ import numpy as np
 
 from smedirl.agents.registry import as_policy
 from smedirl.agents.spec import PolicySpec
-from smedirl.episodes import MAX_DRAWS, Episode, episode_from_dict, load_suite, sample_episode
+from smedirl.episodes import MAX_DRAWS, Episode, builtin_suite_path, episode_from_dict, load_suite, sample_episode
 from smedirl.errors import InputError
 from smedirl.features import irl_free
 from smedirl.fields import Fields, is_file, read_json, read_text
@@ -84,9 +84,11 @@ class Demo:
 
 
 def random_episodes(scene: Scene, count: int, seed: int) -> list[Episode]:
-    """`count` distinct random episodes from the suites' distribution, none equal to val/test."""
+    """`count` distinct random episodes from the suites' distribution, none equal to the
+    scene's shipped val/test episodes (where it ships them)."""
     rng = np.random.default_rng(seed)
-    held_out = [e for suite in ("val", "test") for e in load_suite(suite, scene)]
+    shipped = [s for s in ("val", "test") if is_file(builtin_suite_path(scene.name, s))]
+    held_out = [e for suite in shipped for e in load_suite(suite, scene)]
     out: list[Episode] = []
     for _ in range(count + MAX_DRAWS):
         if len(out) == count:

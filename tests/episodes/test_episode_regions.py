@@ -3,8 +3,12 @@
 import numpy as np
 import pytest
 
-from smedirl.episodes import EpisodeDistribution, meeting_point, sample_episode
+from smedirl.agents import make_policy
+from smedirl.demos import random_episodes
+from smedirl.episodes import EpisodeDistribution, load_suite, meeting_point, sample_episode
+from smedirl.metrics import episode_metrics
 from smedirl.scene import load_scene, path_field
+from smedirl.sim import run_episode
 
 HEADER = """format: smedirl-scene
 version: 1
@@ -67,3 +71,19 @@ def test_the_meeting_point_is_the_passage_on_the_way_else_the_midpoint(tmp_path)
     plain = _scene(tmp_path, HEADER + "obstacles:\n  - {name: post, polygon: [[7.8, 3.8], [8, 3.8], [8, 4]]}\n")
     mid = meeting_point(plain, np.array([1.0, 1.0]), np.array([7.0, 1.0]))
     assert mid == pytest.approx([4.0, 1.0], abs=0.1)
+
+
+def test_random_demo_episodes_on_a_scene_that_ships_no_suites(tmp_path):
+    """`smedirl demos --episodes random` on a plain map: nothing held out to avoid, still drawn."""
+    scene = _scene(tmp_path, HEADER + WALLS)
+    episodes = random_episodes(scene, 3, seed=4)
+    assert len({ep.id for ep in episodes}) == 3
+
+
+@pytest.mark.parametrize("name", ["hallway", "corner", "junction"])
+def test_the_expert_crosses_a_conflict_of_every_corridor_scene(name):
+    """The first train conflict, one run (the full figure, x 5 runs on every suite, is in the README)."""
+    scene = load_scene(name)
+    episode = next(ep for ep in load_suite("train", scene) if ep.conflict)
+    m = episode_metrics(run_episode(scene, episode, make_policy("expert"), seed=0, run=0), scene)
+    assert m.success and m.human_delay <= 0.2
