@@ -84,13 +84,17 @@ def test_an_interrupt_terminates_the_pool_promptly_without_worker_tracebacks():
     )
     try:
         assert proc.stdout.readline() == "started\n"
-        time.sleep(3)  # the workers are sleeping in their jobs
+        jobs = 0
+        while jobs < 2:  # both workers are sleeping in their jobs (however slowly they started)
+            line = proc.stdout.readline()
+            assert line, "the script ended before its jobs started"
+            jobs += line.startswith("job ")
         start = time.monotonic()
         os.killpg(proc.pid, signal.SIGINT)
         out, err = proc.communicate(timeout=60)
     finally:
         proc.kill()
-    assert out == "interrupted\n" and time.monotonic() - start < 20
+    assert out.strip().splitlines()[-1:] == ["interrupted"] and time.monotonic() - start < 20
     assert "Traceback" not in err, err
 
 

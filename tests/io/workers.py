@@ -45,7 +45,8 @@ ERRORS = {
 
 
 def slow(x: int) -> int:
-    """x, after a while."""
+    """x, after a while; says on stdout when it has started."""
+    print(f"job {x}", flush=True)
     time.sleep(60)
     return x
 
