@@ -1,6 +1,6 @@
 """The per-run terms behind `smedirl.metrics` that read motion and the scene: kinematics,
-time to collision, clearing distance and the yielding terms (who went through the door first,
-the robot's wait before it). Definitions: docs/metrics.md."""
+time to collision, clearing distance and the yielding terms (who went through the passage
+where they met first, the robot's wait before it). Definitions: docs/metrics.md."""
 
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from smedirl.scene import Scene, path_field
+from smedirl.scene import Door, Scene, path_field
 
 STILL_SPEED = 0.05  # m/s: below this the robot stands (stalled, waiting)
 PROGRESS_DISTANCE = 0.1  # m: the least progress towards the goal over PROGRESS_SECONDS
@@ -88,17 +88,27 @@ def clearing_distances(scene: Scene, robot: np.ndarray, radius: float) -> tuple[
     return float(surface.min()), float(surface.mean())
 
 
-def crossing_time(scene: Scene, p: np.ndarray, times: np.ndarray) -> float:
+def crossing_time(door: Door, p: np.ndarray, times: np.ndarray) -> float:
     """First time (s) the agent's centre crosses the door's wall line within the door (the
     first row on the other side; the line itself counts as the +1 side, as in `Door.side`);
     NaN if never."""
-    door = scene.door
     offset = p - door.center
     across = offset @ door.normal
     along = np.abs(offset @ door.wall_direction)
     side = across >= 0
     changed = np.nonzero((side[1:] != side[:-1]) & (along[1:] <= door.width / 2))[0]
     return float(times[changed[0] + 1]) if len(changed) else math.nan
+
+
+def shared_crossing(scene: Scene, robot: np.ndarray, human: np.ndarray, times: np.ndarray) -> tuple[float, float]:
+    """(robot, human) crossing times of the passage where the two met: of the passages both
+    crossed, the one where their crossings were closest in time; else the first passage either
+    crossed (the other's time NaN); (NaN, NaN) if neither crossed any."""
+    pairs = [(crossing_time(d, robot, times), crossing_time(d, human, times)) for d in scene.passages]
+    both = [(r, h) for r, h in pairs if math.isfinite(r) and math.isfinite(h)]
+    if both:
+        return min(both, key=lambda rh: abs(rh[0] - rh[1]))
+    return next(((r, h) for r, h in pairs if math.isfinite(r) or math.isfinite(h)), (math.nan, math.nan))
 
 
 @dataclass(frozen=True)
@@ -114,8 +124,9 @@ class Yielding:
 
 
 def yielding(scene: Scene, robot: np.ndarray, human: np.ndarray, times: np.ndarray, still: np.ndarray) -> Yielding:
-    """The yielding terms of one run; `still` is the per-step stalled mask (`stalled`)."""
-    rc, hc = crossing_time(scene, robot, times), crossing_time(scene, human, times)
+    """The yielding terms of one run at the passage where the agents met (`shared_crossing`);
+    `still` is the per-step stalled mask (`stalled`)."""
+    rc, hc = shared_crossing(scene, robot, human, times)
     first = ""
     if math.isfinite(rc) or math.isfinite(hc):
         first = "robot" if not math.isfinite(hc) or (math.isfinite(rc) and rc < hc) else "human"

@@ -82,3 +82,22 @@ def test_a_detour_halves_spl(scene):
     human = np.tile([3.0, 3.0], (121, 1))
     m = episode_metrics(_log(out_and_back, human, goals=([-1.0, -3.0], [3.0, 3.0])), scene)
     assert m.spl == pytest.approx(1 / 3, abs=0.03)
+
+
+def test_the_shared_passage_is_where_the_crossings_were_closest():
+    """Two doors on the line y = 0 (at x = 0 and x = 5): the robot goes north through the first
+    (y >= 0 from t = 1.1), east, then south through the second (y < 0 from t = 3.6); the human
+    south through the second only (from t = 2.6): they met at the second."""
+    from types import SimpleNamespace
+
+    from smedirl.scene import Door
+
+    doors = tuple(Door(np.array([x, 0.0]), 1.0, np.array([1.0, 0.0]), f"d{x}") for x in (0.0, 5.0))
+    t = np.arange(41) * 0.1
+    knots = [0, 2, 3, 4.1]  # y = 0 at t = 1.02 and t = 3.55: between samples
+    robot = np.stack([np.interp(t, knots, [0, 0, 5, 5]), np.interp(t, knots, [-1.05, 1, 1, -1])], 1)
+    human = np.stack([np.full_like(t, 5.0), 1.55 - t * 0.6], 1)  # y = 0 at t = 2.58
+    r, h = mm.shared_crossing(SimpleNamespace(passages=doors), robot, human, t)
+    assert r == pytest.approx(3.6) and h == pytest.approx(2.6)
+    alone = mm.shared_crossing(SimpleNamespace(passages=doors[:1]), robot, human, t)
+    assert alone[0] == pytest.approx(1.1) and np.isnan(alone[1])
