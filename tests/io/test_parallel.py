@@ -31,7 +31,8 @@ RAISE = textwrap.dedent(
 
 INTERRUPT = textwrap.dedent(
     """
-    import sys
+    import signal, sys
+    signal.signal(signal.SIGINT, signal.default_int_handler)  # even if started with SIGINT ignored
     sys.path.insert(0, sys.argv[1])
     from workers import slow
     from smedirl.parallel import parallel_map
