@@ -15,10 +15,12 @@ from pathlib import Path
 
 import numpy as np
 
+from smedirl.dataset import log_scene
 from smedirl.demos import MANIFEST, read_demos
 from smedirl.errors import InputError
 from smedirl.fields import read_text
 from smedirl.metrics import episode_metrics
+from smedirl.scene import Scene
 from smedirl.sim import TrajectoryLog, load_log
 
 #: Most runs one page lists.
@@ -59,7 +61,7 @@ def find_runs(target: Path) -> list[Run]:
     evaluate folder (its `logs/`, sorted); anything else is an InputError."""
     target = Path(target)
     if target.is_file():
-        return [_run(target.name, load_log(target), {})]
+        return [_run(target.name, load_log(target), {}, {})]
     pairs: list[tuple[Path, TrajectoryLog | None]]
     if (target / MANIFEST).is_file():
         pairs = [(target / d.file, log) for d, log in read_demos(target)]
@@ -74,16 +76,25 @@ def find_runs(target: Path) -> list[Run]:
     if len(inside) > MAX_RUNS:
         raise InputError(target, None, f"holds {len(inside)} logs; a page shows at most {MAX_RUNS}")
     rows = _metric_rows(target / "metrics.csv")
-    runs = []
+    runs: list[Run] = []
+    scenes: dict[tuple[str, str], Scene] = {}
     for path, log in inside:
         log = log or load_log(path)
         key = (str(log.meta["policy"]), str(log.meta["episode"]["id"]), str(log.meta["run"]))
-        runs.append(_run(path.relative_to(target).as_posix(), log, rows.get(key, {})))
+        runs.append(_run(path.relative_to(target).as_posix(), log, rows.get(key, {}), scenes))
     return runs
 
 
-def _run(name: str, log: TrajectoryLog, row: dict) -> Run:
-    metrics = row or {k: _plain(v) for k, v in dataclasses.asdict(episode_metrics(log)).items()}
+def _run(name: str, log: TrajectoryLog, row: dict, scenes: dict[tuple[str, str], Scene]) -> Run:
+    """A run with its metrics.csv row, or, without one, its metrics computed from the log and
+    its scene (so the scene's terms, SPL and the crossings, are there too); `scenes` holds the
+    scenes loaded so far for this folder."""
+    if row:
+        return Run(name, log, row)
+    key = (str(log.meta["scene"]["source"]), str(log.meta["scene"]["name"]))
+    if key not in scenes:
+        scenes[key] = log_scene(log)
+    metrics = {k: _plain(v) for k, v in dataclasses.asdict(episode_metrics(log, scenes[key])).items()}
     return Run(name, log, metrics)
 
 
