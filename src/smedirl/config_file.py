@@ -15,6 +15,7 @@ from __future__ import annotations
 import dataclasses
 import types
 import typing
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -67,15 +68,18 @@ def _optional(kind: Any) -> bool:
     return union and type(None) in typing.get_args(kind)
 
 
-def flatten(data: Any, source: str | Path, prefix: str = "") -> dict[str, Any]:
-    """A YAML mapping, nested or with dotted keys, as {dotted path: value}."""
+def flatten(
+    data: Any, source: str | Path, prefix: str = "", nested: Callable[[Any], bool] = lambda v: isinstance(v, dict)
+) -> dict[str, Any]:
+    """A YAML mapping, nested or with dotted keys, as {dotted path: value}; `nested(value)` says
+    which values are mappings of further settings (default: every mapping)."""
     if not isinstance(data, dict):
         raise InputError(source, prefix.rstrip(".") or None, "expected a mapping of settings")
     out: dict[str, Any] = {}
     for key, value in data.items():
         name = f"{prefix}{key}"
-        if isinstance(value, dict):
-            out |= flatten(value, source, name + ".")
+        if nested(value):
+            out |= flatten(value, source, name + ".", nested)
         elif name in out:
             raise InputError(source, name, "given twice")
         else:

@@ -105,9 +105,12 @@ def episode_metrics(log: TrajectoryLog, scene: Scene | None = None) -> EpisodeMe
     meta = log.meta
     gap = surface_gap(log)
     stuck = still_mask(log)
+    goal = np.asarray(meta["episode"]["robot"]["goal"], dtype=float)
+    stalled = mm.stalled(log.robot_position, goal, meta["config"]["goal_tolerance"], log.dt)
     status = meta["outcome"]["status"]
     robot_time = _nan(meta["robot_goal_time"])
     human_time = _nan(meta["human_goal_time"])
+    robot_path = _path_length(log.robot_position)
     return EpisodeMetrics(
         policy=meta["policy"],
         episode=meta["episode"]["id"],
@@ -121,44 +124,45 @@ def episode_metrics(log: TrajectoryLog, scene: Scene | None = None) -> EpisodeMe
         robot_time=robot_time,
         human_time=human_time,
         human_delay=human_time - _nan(meta["human_solo_time"]),
-        robot_path=_path_length(log.robot_position),
+        robot_path=robot_path,
         human_path=_path_length(log.human_position),
         min_distance=float(gap.min()),
         contact=bool(gap.min() < CONTACT_DISTANCE),
         intrusion=float(np.mean(gap < INTIMATE_ZONE)),
         intimate_time=float(np.sum(gap < INTIMATE_ZONE) * log.dt),
         personal_time=float(np.sum(gap < PERSONAL_ZONE) * log.dt),
-        robot_jerk=_jerk(log.robot_position, log.dt),
         plan_deviation=plan_deviation(log),
-        **_motion_terms(log, gap),
+        **_motion_terms(log, goal, stalled),
         space_compliance=float(np.mean(gap >= mm.COMPLIANCE_DISTANCE)),
         aggregated_time=robot_time + human_time,
         deadlocks=mm.count_runs(stuck),
-        **_scene_terms(log, scene),
+        **_scene_terms(log, scene, stalled, robot_path),
     )
 
 
-def _motion_terms(log: TrajectoryLog, gap: np.ndarray) -> dict:
-    """Speed, acceleration and jerk statistics, progress, stalls and time to collision."""
+def _motion_terms(log: TrajectoryLog, goal: np.ndarray, stalled: np.ndarray) -> dict:
+    """Speed, acceleration and jerk statistics, progress, stalls (`stalled`: the per-step
+    mask) and time to collision."""
     p, dt, meta = log.robot_position, log.dt, log.meta
-    goal = np.asarray(meta["episode"]["robot"]["goal"], dtype=float)
     speed = mm.mean_and_max(mm.derivative_norms(p, dt, 1))
     accel = mm.mean_and_max(mm.derivative_norms(p, dt, 2))
+    jerk = mm.mean_and_max(mm.derivative_norms(p, dt, 3))
     reach = meta["radii"]["robot"] + meta["radii"]["human"]
     ttc = mm.time_to_collision(p, log.robot_velocity, log.human_position, log.human_velocity, reach)
     return {
+        "robot_jerk": jerk[0],
         "robot_speed_mean": speed[0],
         "robot_speed_max": speed[1],
         "robot_accel_mean": accel[0],
         "robot_accel_max": accel[1],
-        "robot_jerk_max": mm.mean_and_max(mm.derivative_norms(p, dt, 3))[1],
+        "robot_jerk_max": jerk[1],
         "failure_to_progress": mm.failure_to_progress(p, goal, meta["outcome"]["status"] == "success", dt),
-        "stalled_time": float(mm.stalled(p, goal, meta["config"]["goal_tolerance"], dt).sum() * dt),
+        "stalled_time": float(stalled.sum() * dt),
         "min_ttc": float(ttc.min()),
     }
 
 
-def _scene_terms(log: TrajectoryLog, scene: Scene | None) -> dict:
+def _scene_terms(log: TrajectoryLog, scene: Scene | None, stalled: np.ndarray, robot_path: float) -> dict:
     """SPL, clearing distance, door crossings and the robot's wait (NaN without a scene)."""
     if scene is None:
         names = ("spl", "clearing_min", "clearing_mean", "robot_crossing", "human_crossing", "wait_time", "wait_x")
@@ -167,10 +171,9 @@ def _scene_terms(log: TrajectoryLog, scene: Scene | None) -> dict:
     radius, goal = meta["radii"]["robot"], meta["episode"]["robot"]["goal"]
     shortest = mm.shortest_path(scene, radius, p[0], goal)
     clearing = mm.clearing_distances(scene, p, radius)
-    still = mm.stalled(p, np.asarray(goal, dtype=float), meta["config"]["goal_tolerance"], log.dt)
-    y = mm.yielding(scene, p, log.human_position, log.time, still)
+    y = mm.yielding(scene, p, log.human_position, log.time, stalled)
     return {
-        "spl": mm.spl(meta["outcome"]["status"] == "success", _path_length(p), shortest),
+        "spl": mm.spl(meta["outcome"]["status"] == "success", robot_path, shortest),
         "clearing_min": clearing[0],
         "clearing_mean": clearing[1],
         "first_through": y.first_through,
@@ -208,13 +211,6 @@ def _nan(x) -> float:
 
 def _path_length(p: np.ndarray) -> float:
     return float(np.linalg.norm(np.diff(p, axis=0), axis=1).sum())
-
-
-def _jerk(p: np.ndarray, dt: float) -> float:
-    if len(p) < 4:
-        return 0.0
-    third = np.diff(p, n=3, axis=0) / dt**3
-    return float(np.linalg.norm(third, axis=1).mean())
 
 
 SUMMARY_MEDIANS = (

@@ -27,7 +27,7 @@ def derivative_norms(p: np.ndarray, dt: float, order: int) -> np.ndarray:
     jerk for 1, 2, 3); empty when the run is too short."""
     if len(p) <= order:
         return np.zeros(0)
-    return np.linalg.norm(np.diff(p, n=order, axis=0), axis=1) / dt**order
+    return np.linalg.norm(np.diff(p, n=order, axis=0) / dt**order, axis=1)
 
 
 def mean_and_max(values: np.ndarray) -> tuple[float, float]:

@@ -94,26 +94,17 @@ def read_space(path: str | Path) -> list[Dimension]:
     if not isinstance(entries, dict) or not entries:
         raise InputError(path, None, "expected a mapping of settings to distributions")
     dims = []
-    for name, entry in _entries(path, entries).items():
+    for name, entry in flatten(entries, path, nested=_settings_below).items():
         if name not in known:
             raise unknown(path, name, known)
         dims.append(_dimension(path, name, known[name], entry))
     return dims
 
 
-def _entries(path: str | Path, data: dict, prefix: str = "") -> dict[str, Any]:
-    """{dotted setting: its distribution mapping}, from nested or dotted keys (a mapping of
-    mappings nests)."""
-    out: dict[str, Any] = {}
-    for key, value in data.items():
-        name = f"{prefix}{key}"
-        if isinstance(value, dict) and value and all(isinstance(v, dict) for v in value.values()):
-            out |= _entries(path, value, name + ".")
-        elif name in out:
-            raise InputError(path, name, "given twice")
-        else:
-            out[name] = value
-    return out
+def _settings_below(value: Any) -> bool:
+    """Whether a space file's value nests settings (a mapping of mappings) rather than being one
+    setting's distribution (`{uniform: [...]}`)."""
+    return isinstance(value, dict) and bool(value) and all(isinstance(v, dict) for v in value.values())
 
 
 def _dimension(path: str | Path, name: str, setting: tuple, entry: Any) -> Dimension:

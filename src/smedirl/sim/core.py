@@ -29,6 +29,8 @@ from smedirl.sim.interface import Observation, Privileged, Task
 from smedirl.sim.rvo import AgentParams, RVOWorld
 
 HUMAN_MODELS = ("orca", "invisible", "social-force")
+#: The "social-force" human's constants (Helbing & Molnar's, see `smedirl.sim.socialforce`).
+SOCIAL_FORCE = socialforce.SocialForceParams()
 #: Columns of the per-step state buffer `Simulation.states`, and the named ranges of them that
 #: the simulator, its logs and the Gymnasium env read: positions (m), velocities (m/s) and the
 #: waypoint the robot headed for during the step.
@@ -241,7 +243,7 @@ class Simulation:
         desired velocity (px, py) and the robot (if any) as the other walker."""
         others = [(prev[ROBOT_POSITION], prev[ROBOT_VELOCITY])] if self.robot >= 0 else []
         position, velocity = prev[HUMAN_POSITION], prev[HUMAN_VELOCITY]
-        p = socialforce.SocialForceParams()
+        p = SOCIAL_FORCE
         radius = self.scene.human_radius
         f = socialforce.acceleration(position, velocity, np.array([px, py]), others, self._clear, radius, p)
         top = p.max_speed_factor * self.episode.human_speed
