@@ -2,10 +2,10 @@
 
     smedirl evaluate --episodes test --runs 1 --policy 'wait_for_door:wait_for_door?clearance=1.2' --out out
 
-(run from this folder, or put it on PYTHONPATH). The robot stands still while the human has
-not yet crossed the door (the human has right of way) and goes its shortest way once the human
-is through and `clearance` m past the door, or after `patience` s of waiting. See
-docs/policies.md.
+(run from this folder, or put it on PYTHONPATH). The robot stands still while a human has
+not yet crossed the door (humans have right of way) and goes its shortest way once every human
+is through (or was never coming) and `clearance` m past the door, or after `patience` s of
+waiting. See docs/policies.md.
 """
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ from smedirl.sim import Observation, Task
 
 
 class WaitForDoor:
-    """Hold still until the human is through the door, then follow the shortest path."""
+    """Hold still until every human is through the door, then follow the shortest path."""
 
     name = "wait-for-door"  # smedirl replaces it with the spec's label
     privileged = False  # it sees what every policy sees, not the human's goal or speed
@@ -35,10 +35,13 @@ class WaitForDoor:
         self.going = False
 
     def door_free(self, obs: Observation) -> bool:
-        """The human is on the robot's side and `clearance` m from the door, or patience ran out."""
-        human = obs.human_position
-        through = self.door.side(human) == self.my_side
-        return (through and math.dist(human, self.door.center) >= self.clearance) or obs.time >= self.patience
+        """Every human (`obs.human_position` is [N, 2]) is on the robot's side and `clearance` m
+        from the door, or patience ran out."""
+        clear = all(
+            self.door.side(human) == self.my_side and math.dist(human, self.door.center) >= self.clearance
+            for human in obs.human_position
+        )
+        return clear or obs.time >= self.patience
 
     def act(self, obs: Observation) -> tuple[float, float]:
         """Stand still until the door is free; from then on, head for the goal."""

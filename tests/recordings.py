@@ -5,9 +5,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from smedirl.episodes import Episode
+from smedirl.episodes import Episode, Human
 
-FREE = Episode("free", [-2.5, 1.0], [2.5, 0.5], [2.5, -0.6], [-2.5, -0.6], 6.0, 1.0, False)
+FREE = Episode("free", [-2.5, 1.0], [2.5, 0.5], (Human([2.5, -0.6], [-2.5, -0.6], 6.0, 1.0),), False)
 
 
 def free_recording(step: float = 0.5) -> np.ndarray:

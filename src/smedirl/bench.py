@@ -1,6 +1,8 @@
 """Speed figures printed by `smedirl bench TARGET` (on one torch thread), never timed tests.
 
-- `sim`: simulated steps per second of the `orca` policy on `doorway`.
+- `sim`: simulated steps per second of the `orca` policy on `doorway`: its test suite with one
+  human (`--humans 1`, the default), else BENCH_EPISODES episodes of N humans drawn from a
+  fixed seed (`bench_episodes`).
 - `replan`: latency of one IRL replan (features + network + planning) at the study's
   deployment horizon and features.
 - `teleop`: the teleop server's ms per tick (simulation step + websocket broadcast; the web
@@ -21,20 +23,35 @@ import torch
 
 from smedirl.agents import OrcaPolicy
 from smedirl.agents.irl import DeployConfig, IRLPolicy
-from smedirl.episodes import jittered, load_suite, run_rng
+from smedirl.episodes import Episode, EpisodeDistribution, jittered, load_suite, run_rng, sample_episode
 from smedirl.features import FeatureSet
 from smedirl.irl.inference import RewardModel
 from smedirl.irl.mdp import SoftPolicy, expected_visitation, maxent_loss, soft_value_iteration
 from smedirl.irl.net import RewardNet, RewardNetConfig, count_parameters, fuse_for_inference
 from smedirl.irl.paths import demo_visitation
-from smedirl.scene import load_scene
+from smedirl.scene import Scene, load_scene
 from smedirl.sim import Observation, SimConfig, Simulation, run_episode
 
+#: The sim benchmark's episodes with several humans: how many, drawn from which seed.
+BENCH_EPISODES, BENCH_SEED = 13, 0
 
-def bench_sim(min_steps: int = 200_000) -> dict[str, float]:
-    """Steps/s of the bare loop (policy + RVO2 + checks) and of whole runs (plus log, metrics' solo run)."""
+
+def bench_episodes(humans: int = 1) -> tuple[Scene, list[Episode]]:
+    """The sim benchmark's scene (doorway) and episodes: the test suite for one human (the
+    benchmark as it always was), else BENCH_EPISODES drawn from BENCH_SEED with `humans`
+    humans each (`EpisodeDistribution`), conflicts and free crossings in turn."""
     scene = load_scene("doorway")
-    episodes = load_suite("test", scene)
+    if humans == 1:
+        return scene, load_suite("test", scene)
+    rng, dist = np.random.default_rng(BENCH_SEED), EpisodeDistribution(humans=(humans, humans))
+    return scene, [sample_episode(scene, rng, f"bench-{k:02d}", k % 2 == 0, dist=dist) for k in range(BENCH_EPISODES)]
+
+
+def bench_sim(min_steps: int = 200_000, humans: int = 1) -> dict[str, float]:
+    """Steps/s of the bare loop (policy + RVO2 + checks) and of whole runs (plus log and the
+    metrics' solo run of the humans) on `bench_episodes(humans)`, until `min_steps` steps were
+    simulated."""
+    scene, episodes = bench_episodes(humans)
     policy = OrcaPolicy()
     for ep in episodes:  # warm the shortest-path caches, as a long evaluation would
         run_episode(scene, ep, policy)
@@ -54,6 +71,7 @@ def bench_sim(min_steps: int = 200_000) -> dict[str, float]:
             run_steps += len(log.time) - 1
         runs += 1
     return {
+        "humans per episode": humans,
         "episodes x runs": len(episodes) * runs,
         "simulated steps": steps,
         "steps/s (simulation loop)": steps / loop_s,
@@ -207,8 +225,8 @@ def bench_teleop() -> dict[str, float]:
     return measure()
 
 
-#: bench target -> function returning {figure name: value}
-BENCHMARKS: dict[str, Callable[[], dict[str, float]]] = {
+#: bench target -> function returning {figure name: value} (the sim one takes `humans`)
+BENCHMARKS: dict[str, Callable[..., dict[str, float]]] = {
     "sim": bench_sim,
     "replan": bench_replan,
     "irl": bench_irl,

@@ -1,9 +1,10 @@
 """DAgger-style corrections: the expert's answers in the states the learner itself reaches.
 
-Expert demonstrations never come near the human, so a learned reward is unconstrained exactly
+Expert demonstrations never come near the humans, so a learned reward is unconstrained exactly
 where the learner loses its distance. A correction round fixes that with the privileged
 expert: the learner drives a demonstration episode; at every `every` seconds while its surface
-distance to the human is below `near` (up to its closest approach, at most `max_takeovers`
+distance to the nearest human (whichever it is at that moment, `smedirl.metrics.surface_gap`)
+is below `near` (up to its closest approach to any human, at most `max_takeovers`
 times), the expert takes over the learner's state (`smedirl.sim.Takeover`) and drives to the
 end. Each takeover that succeeds is a demonstration labelled over the `label_seconds` after
 the takeover only (`Demo.label_from`, `label_until`): before it the learner drove, and later
@@ -85,8 +86,8 @@ def stall_times(
 
 
 def correction_times(log: TrajectoryLog, dt: float, period: float, cfg: CorrectionConfig) -> list[float]:
-    """Every takeover time of a learner run: near the human (`takeover_times`) and where it
-    stalls after its closest approach (`stall_times`), in order."""
+    """Every takeover time of a learner run: near a human (`takeover_times` on the distance to
+    the nearest one) and where it stalls after its closest approach (`stall_times`), in order."""
     gap = surface_gap(log)
     goal = np.asarray(log.meta["episode"]["robot"]["goal"], dtype=float)
     stalls = stall_times(log.robot_position, goal, int(np.argmin(gap)), dt, period, cfg)

@@ -6,7 +6,10 @@ function the online policy uses), the robot's next `horizon` grid actions (`smed
 the IRL grid's free mask and the frame's demo index; plus what S-MEDIRL's augmentations need
 at training time: the robot's next stop (detected from the log, lasting at least
 `STOP_DETECT_SECONDS`; the trainer's `--stop-threshold` selects the longer ones), a fallback
-goal cell `horizon` ticks ahead and the human's path over the same `horizon` ticks.
+goal cell `horizon` ticks ahead and every human's path over the same `horizon` ticks
+(`human_path` [N, T + 1, M, 2]: M is the largest human count of the folder's demos, and a frame
+of an episode with fewer humans holds NaN in the slots after its own, so that one dataset can mix
+episodes with 1 to MAX_HUMANS humans; a one-human folder gives M = 1, no NaN).
 The on-disk format is `smedirl.irl.data`'s. Torch is imported by the functions that build
 tensors, so that `DatasetOptions` (which parsing the command line needs) comes without it.
 """
@@ -30,7 +33,8 @@ from smedirl.sim import TrajectoryLog
 from smedirl.targets import TARGET_MODES, demo_targets
 
 #: Bump when the builder's output changes for the same inputs (invalidates caches).
-BUILDER_VERSION = 3
+#: 4: human_path holds every human ([N, T + 1, M, 2], NaN-padded).
+BUILDER_VERSION = 4
 #: Stops shorter than this (s) are not recorded; training can only raise the threshold.
 STOP_DETECT_SECONDS = 0.5
 
@@ -101,6 +105,7 @@ def build_dataset(demos_dir: Path, out: Path, options: DatasetOptions = DatasetO
             "demos",
             "no demonstration has a frame with its robot in a free cell of the IRL window (within its labelled span)",
         )
+    parts = pad_humans(parts)
     samples = Samples(**{k: torch.cat([p[k] for p in parts]) for k in parts[0]})
     meta = DatasetMeta(
         tuple(c.value for c in options.feature_set.channels),
@@ -115,6 +120,20 @@ def build_dataset(demos_dir: Path, out: Path, options: DatasetOptions = DatasetO
     )
     write_dataset(out, samples, meta)
     return True
+
+
+def pad_humans(parts: list[dict]) -> list[dict]:
+    """The demos' sample tensors with every `human_path` [n, T + 1, M_k, 2] padded with NaN humans
+    to the largest M_k, so that demos of episodes with different human counts concatenate."""
+    import torch
+
+    most = max(p["human_path"].shape[2] for p in parts)
+    out = []
+    for p in parts:
+        path = p["human_path"]
+        pad = torch.full((*path.shape[:2], most - path.shape[2], 2), torch.nan, dtype=path.dtype)
+        out.append(p | {"human_path": torch.cat([path, pad], dim=2)})
+    return out
 
 
 def log_scene(log: TrajectoryLog) -> Scene:
@@ -162,8 +181,8 @@ def demo_samples(
 
 
 def augmentation_tensors(scene: Scene, log: TrajectoryLog, frames: np.ndarray, horizon: int) -> dict:
-    """stop_cell, stop_step, stop_duration, goal_cell and human_path of the given frames (see
-    smedirl.irl.data)."""
+    """stop_cell, stop_step, stop_duration, goal_cell and human_path (every human of the log:
+    [F, T + 1, N, 2]) of the given frames (see smedirl.irl.data)."""
     import torch
 
     from smedirl.irl.augment import detect_stops, next_stops
@@ -177,7 +196,7 @@ def augmentation_tensors(scene: Scene, log: TrajectoryLog, frames: np.ndarray, h
     stop_cell = np.where((first >= 0)[:, None], cells[np.maximum(first, 0)], -1)
     goal_cell = cells[np.minimum(frames + horizon, len(positions) - 1)]
     ticks_ahead = np.minimum(frames[:, None] + np.arange(horizon + 1), len(positions) - 1)
-    human = log.human_position[ticks_ahead]  # [N, T + 1, 2] metres
+    human = log.human_position[ticks_ahead]  # [F, T + 1, N, 2] metres
     human_path = np.stack(
         [(human[..., 1] - w.y0) / w.resolution - 0.5, (human[..., 0] - w.x0) / w.resolution - 0.5], axis=-1
     )

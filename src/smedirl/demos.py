@@ -10,12 +10,22 @@ A demo may also give `label_from` and `label_until` (seconds): only its frames i
 demonstrations (a correction: the learner drove before `label_from`, the expert after it; see
 `smedirl.corrections`). Without them every frame counts.
 
-Imported demonstrations come from a CSV with a header and the columns
-`time, robot_x, robot_y, human_x, human_y` (seconds, metres, world frame), resampled to 0.1 s.
-An import must be physical and of its episode (`check_demo`): no step faster than
-`SPEED_SLACK` times the agent's top speed, no agent inside or through an obstacle, no overlap
-beyond the simulator's tolerance, starts and ends within `MATCH_TOLERANCE` of the episode's
-starts and goals, and a robot that enters the IRL window (else it gives no training frame).
+Imported demonstrations come from a CSV with a header and the columns (seconds, metres, world
+frame; in any order, other columns ignored), resampled to 0.1 s:
+
+- an episode with one human: `time, robot_x, robot_y, human_x, human_y`;
+- an episode with N > 1 humans: `time, robot_x, robot_y, human1_x, human1_y, ...,
+  humanN_x, humanN_y`, human k being the episode's `humans[k - 1]`.
+
+A column of a human the episode does not have (`human3_x` for two humans, `human_x` for
+several) is refused: a recording of another episode. An import must be physical and of its
+episode (`check_demo`), for the robot and every human: no step faster than `SPEED_SLACK` times
+the agent's top speed, no agent inside or through an obstacle, no robot-human overlap beyond
+the simulator's tolerance (humans may brush each other, as in the simulator), starts and ends
+within `MATCH_TOLERANCE` of the episode's starts and goals, and a robot that enters the IRL
+window (else it gives no training frame). Errors name the file and the columns
+(`human2_x/human2_y`). The log is a version 2 trajectory log with each human's model
+"recorded".
 """
 
 from __future__ import annotations
@@ -26,6 +36,7 @@ import io
 import itertools
 import json
 import math
+import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -40,13 +51,12 @@ from smedirl.fields import Fields, is_file, read_json, read_text
 from smedirl.io_utils import atomic_write_text
 from smedirl.scene import Scene
 from smedirl.scene.model import FINE_RESOLUTION, MAX_COORDINATE
-from smedirl.sim import Policy, SimConfig, TrajectoryLog, human_solo_time, load_log, run_episode, save_log
+from smedirl.sim import Policy, SimConfig, TrajectoryLog, human_solo_times, load_log, run_episode, save_log
 from smedirl.sim.log import ARRAYS, headings
 from smedirl.sim.run import finite_or_none
 
 MANIFEST = "manifest.json"
 DEMOS_FORMAT = "smedirl-demos"
-CSV_COLUMNS = ("time", "robot_x", "robot_y", "human_x", "human_y")
 CONFLICT_SHARE = 0.8  # share of conflicts among random demo episodes, as in the shipped suites
 #: Most demonstrations in a folder, and the longest demo file name (corrections add a suffix).
 MAX_DEMOS = 100_000
@@ -110,10 +120,21 @@ def demo_episodes(scene: Scene, suite: str, count: int, seed: int) -> list[Episo
 
 
 def _same_configuration(a: Episode, b: Episode, tol: float = 0.05) -> bool:
-    return all(
-        np.linalg.norm(getattr(a, k) - getattr(b, k)) < tol
-        for k in ("robot_start", "robot_goal", "human_start", "human_goal")
+    """Whether two episodes put the robot and every human at the same starts and goals (within
+    `tol` m), the humans in any order: which human is listed first does not change the crossing."""
+    if len(a.humans) != len(b.humans) or not _same_ends(a.robot_start, a.robot_goal, b.robot_start, b.robot_goal, tol):
+        return False
+    return any(
+        all(_same_ends(h.start, h.goal, g.start, g.goal, tol) for h, g in zip(a.humans, order))
+        for order in itertools.permutations(b.humans)
     )
+
+
+def _same_ends(
+    start: np.ndarray, goal: np.ndarray, other_start: np.ndarray, other_goal: np.ndarray, tol: float
+) -> bool:
+    """Whether the starts lie within `tol` m of each other, and the goals too."""
+    return bool(np.linalg.norm(start - other_start) < tol and np.linalg.norm(goal - other_goal) < tol)
 
 
 def record_demos(
@@ -219,42 +240,78 @@ def check_log(path: Path, log: TrajectoryLog) -> None:
 
 def import_csv(path: Path, scene: Scene, episode: Episode, dt: float = 0.1) -> TrajectoryLog:
     """A demonstration recorded elsewhere (CSV, see the module docstring) as a trajectory log."""
-    t, robot, human = _read_csv(path)
+    t, robot, humans = _read_csv(path, episode)
     t = t - t[0]
     grid = np.arange(0.0, t[-1] + 1e-9, dt)
-    robot = np.stack([np.interp(grid, t, robot[:, i]) for i in range(2)], 1)
-    human = np.stack([np.interp(grid, t, human[:, i]) for i in range(2)], 1)
-    check_demo(path, scene, episode, grid, robot, human)
-    return _log_from_positions(path, scene, episode, grid, robot, human, dt)
+    robot = _resample(grid, t, robot)
+    humans = np.stack([_resample(grid, t, humans[:, k]) for k in range(humans.shape[1])], axis=1)
+    check_demo(path, scene, episode, grid, robot, humans)
+    return _log_from_positions(path, scene, episode, grid, robot, humans, dt)
+
+
+def _resample(grid: np.ndarray, time: np.ndarray, positions: np.ndarray) -> np.ndarray:
+    """Positions [S, 2] at `time` linearly interpolated at the times `grid`."""
+    return np.stack([np.interp(grid, time, positions[:, i]) for i in range(2)], 1)
+
+
+def human_columns(humans: int) -> list[tuple[str, str]]:
+    """The (x, y) CSV column names of each human of an episode with `humans` humans (module docstring)."""
+    if humans == 1:
+        return [("human_x", "human_y")]
+    return [(f"human{k}_x", f"human{k}_y") for k in range(1, humans + 1)]
+
+
+def csv_columns(humans: int) -> tuple[str, ...]:
+    """Every column an import of an episode with `humans` humans needs, in order."""
+    return ("time", "robot_x", "robot_y", *itertools.chain.from_iterable(human_columns(humans)))
+
+
+def _human_fields(humans: int) -> list[str]:
+    """Each human's field in import errors ("human_x/human_y", or "human2_x/human2_y", ...)."""
+    return [f"{x}/{y}" for x, y in human_columns(humans)]
 
 
 def check_demo(
-    path: Path, scene: Scene, episode: Episode, time: np.ndarray, robot: np.ndarray, human: np.ndarray
+    path: Path, scene: Scene, episode: Episode, time: np.ndarray, robot: np.ndarray, humans: np.ndarray
 ) -> None:
-    """Reject a resampled demonstration ([S] s, [S, 2] m each) that the simulator could not have
-    produced or that is not of `episode` (the module docstring lists the checks)."""
+    """Reject a resampled demonstration (time [S] s, robot [S, 2] m, humans [S, N, 2] m: the
+    episode's N humans in order) that the simulator could not have produced or that is not of
+    `episode` (the module docstring lists the checks); errors name the file and the columns."""
     config = SimConfig()
-    top = {"robot": config.robot_max_speed, "human": HUMAN_SPEED_JITTER * episode.human_speed}
-    radius = {"robot": scene.robot_radius, "human": scene.human_radius}
-    for who, pos in (("robot", robot), ("human", human)):
-        field = f"{who}_x/{who}_y"
-        _check_speed(path, field, time, pos, SPEED_SLACK * top[who])
-        _check_obstacles(path, field, scene, time, pos, radius[who] - config.collision_tolerance)
-    gap = np.linalg.norm(robot - human, axis=1) - scene.robot_radius - scene.human_radius
-    if gap.min() < -config.collision_tolerance:
-        k = int(np.argmin(gap))
-        raise InputError(
-            path,
-            "human_x/human_y",
-            f"the agents overlap by {-gap[k]:.2f} m at t = {time[k]:.1f} s "
-            f"(the simulator tolerates {config.collision_tolerance:g} m)",
-        )
-    _check_episode(path, episode, robot, human)
+    if humans.shape[1:] != (len(episode.humans), 2):
+        raise InputError(path, None, f"holds {humans.shape[1]} humans, episode {episode.id} {len(episode.humans)}")
+    fields = _human_fields(len(episode.humans))
+    agents = [("robot_x/robot_y", robot, config.robot_max_speed, scene.robot_radius)]
+    agents += [
+        (field, humans[:, k], HUMAN_SPEED_JITTER * h.speed, scene.human_radius)
+        for k, (field, h) in enumerate(zip(fields, episode.humans))
+    ]
+    for field, pos, top, radius in agents:
+        _check_speed(path, field, time, pos, SPEED_SLACK * top)
+        _check_obstacles(path, field, scene, time, pos, radius - config.collision_tolerance)
+    for k, field in enumerate(fields):
+        _check_overlap(path, field, scene, time, robot, humans[:, k], config.collision_tolerance)
+    _check_episode(path, episode, robot, humans)
     cells = scene.window.to_cell(robot)
     inside = scene.window.contains(cells)
     if not irl_free(scene)[cells[inside, 0], cells[inside, 1]].any():
         raise InputError(
             path, "robot_x/robot_y", "the robot never enters a free cell of the IRL window: no training frame"
+        )
+
+
+def _check_overlap(
+    path: Path, field: str, scene: Scene, time: np.ndarray, robot: np.ndarray, human: np.ndarray, tolerance: float
+) -> None:
+    """The robot [S, 2] and one human [S, 2] (columns `field`) must not overlap by more than
+    `tolerance` m. Humans may brush each other: the simulator does not end a run for that."""
+    gap = np.linalg.norm(robot - human, axis=1) - scene.robot_radius - scene.human_radius
+    if gap.min() < -tolerance:
+        k = int(np.argmin(gap))
+        raise InputError(
+            path,
+            field,
+            f"the agents overlap by {-gap[k]:.2f} m at t = {time[k]:.1f} s (the simulator tolerates {tolerance:g} m)",
         )
 
 
@@ -284,40 +341,48 @@ def _check_obstacles(path: Path, field: str, scene: Scene, time: np.ndarray, pos
         raise InputError(path, field, f"position {p} at t = {t:.1f} s lies inside an obstacle (or passes through one)")
 
 
-def _check_episode(path: Path, episode: Episode, robot: np.ndarray, human: np.ndarray) -> None:
-    for who, pos, start, goal in (
-        ("robot", robot, episode.robot_start, episode.robot_goal),
-        ("human", human, episode.human_start, episode.human_goal),
-    ):
+def _check_episode(path: Path, episode: Episode, robot: np.ndarray, humans: np.ndarray) -> None:
+    """The robot and every human (humans [S, N, 2]) start and end within MATCH_TOLERANCE of the
+    episode's starts and goals."""
+    names = [x.removesuffix("_x") for x, _ in human_columns(len(episode.humans))]
+    agents = [("robot", "robot_x/robot_y", robot, episode.robot_start, episode.robot_goal)]
+    agents += [
+        (name, field, humans[:, k], h.start, h.goal)
+        for k, (name, field, h) in enumerate(zip(names, _human_fields(len(names)), episode.humans))
+    ]
+    for who, field, pos, start, goal in agents:
         for when, p, want in (("starts", pos[0], start), ("ends", pos[-1], goal)):
             off = float(np.linalg.norm(p - want))
             if off > MATCH_TOLERANCE:
                 raise InputError(
                     path,
-                    f"{who}_x/{who}_y",
+                    field,
                     f"{when} {off:.2f} m from episode {episode.id}'s {who} "
                     f"{'start' if when == 'starts' else 'goal'} {np.round(want, 2).tolist()} "
                     f"(at most {MATCH_TOLERANCE:g} m): a recording of another episode?",
                 )
 
 
-def _read_csv(path: Path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _read_csv(path: Path, episode: Episode) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The CSV's time [S], robot [S, 2] and humans [S, N, 2] (the columns `episode` needs)."""
     reader = csv.reader(io.StringIO(read_text(path), newline=""))
     try:
         header = next(reader, [])
         rows = [r for r in itertools.islice(reader, MAX_CSV_ROWS + 1) if r]
     except csv.Error as err:
         raise InputError(path, None, f"malformed CSV at line {reader.line_num} ({err})") from None
-    index = _columns(path, header)
+    columns = csv_columns(len(episode.humans))
+    index = _columns(path, header, episode)
     if len(rows) > MAX_CSV_ROWS:
         raise InputError(path, None, f"more than {MAX_CSV_ROWS} rows")
     try:
-        data = np.array([[float(r[index[c]]) for c in CSV_COLUMNS] for r in rows])
+        data = np.array([[float(r[index[c]]) for c in columns] for r in rows])
     except (IndexError, ValueError):
         raise InputError(path, None, "a value is not a number (or a row is short)") from None
     if len(data) < 2 or not np.all(np.isfinite(data)):
         raise InputError(path, None, "need at least two rows of finite numbers")
-    for k, (name, bound) in enumerate(zip(CSV_COLUMNS, (MAX_TIME, *[MAX_COORDINATE] * 4))):
+    for k, name in enumerate(columns):
+        bound = MAX_TIME if name == "time" else MAX_COORDINATE
         if np.abs(data[:, k]).max() > bound:
             raise InputError(path, name, f"values must lie within +-{bound:g}")
     if np.any(np.diff(data[:, 0]) <= 0):
@@ -325,54 +390,76 @@ def _read_csv(path: Path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         raise InputError(path, "time", f"not strictly increasing at row {row}")
     if not data[-1, 0] - data[0, 0] <= MAX_DEMO_SECONDS:
         raise InputError(path, "time", f"spans {data[-1, 0] - data[0, 0]:.3g} s, at most {MAX_DEMO_SECONDS:g}")
-    return data[:, 0], data[:, 1:3], data[:, 3:5]
+    return data[:, 0], data[:, 1:3], data[:, 3:].reshape(len(data), -1, 2)
 
 
-def _columns(path: Path, header: list[str]) -> dict[str, int]:
-    """Column name -> index in the header; a missing or repeated column is an error."""
-    for name in CSV_COLUMNS:
+#: A column that names a human's coordinate (`human_x`, `human2_y`, ...).
+HUMAN_COLUMN = re.compile(r"human\d*_[xy]")
+
+
+def _columns(path: Path, header: list[str], episode: Episode) -> dict[str, int]:
+    """Column name -> index in the header of the columns `episode` needs; a missing or repeated
+    column is an error, and so is a column of a human the episode does not have."""
+    names = csv_columns(len(episode.humans))
+    scheme = f"episode {episode.id} has {len(episode.humans)} human(s): columns {', '.join(names[3:])}"
+    for name in names:
         if name not in header:
-            raise InputError(path, name, "missing column")
+            raise InputError(path, name, "missing column" + (f" ({scheme})" if HUMAN_COLUMN.fullmatch(name) else ""))
         if header.count(name) > 1:
             raise InputError(path, name, "column given twice")
-    return {name: header.index(name) for name in CSV_COLUMNS}
+    foreign = [c for c in header if HUMAN_COLUMN.fullmatch(c) and c not in names]
+    if foreign:
+        raise InputError(path, foreign[0], f"a column of a human the episode lacks ({scheme})")
+    return {name: header.index(name) for name in names}
 
 
-def _log_from_positions(path, scene, episode, time, robot, human, dt) -> TrajectoryLog:
+def _log_from_positions(
+    path: Path, scene: Scene, episode: Episode, time: np.ndarray, robot: np.ndarray, humans: np.ndarray, dt: float
+) -> TrajectoryLog:
+    """A version 2 trajectory log of a checked recording (robot [S, 2], humans [S, N, 2] at
+    `time` [S], `dt` apart): every human's model is "recorded", its goal and solo times its own."""
     config = SimConfig()
     rv = np.gradient(robot, dt, axis=0)
-    hv = np.gradient(human, dt, axis=0)
+    hv = np.gradient(humans, dt, axis=0)
     tol = config.goal_tolerance
-
-    def arrival(pos, goal):
-        hit = np.flatnonzero(np.linalg.norm(pos - goal, axis=1) <= tol)
-        return float(time[hit[0]]) if len(hit) else None
-
-    rt, ht = arrival(robot, episode.robot_goal), arrival(human, episode.human_goal)
-    status = "success" if rt is not None and ht is not None else "timeout"  # check_demo rules out collisions
+    rt = _arrival(time, robot, episode.robot_goal, tol)
+    hts = [_arrival(time, humans[:, k], h.goal, tol) for k, h in enumerate(episode.humans)]
+    arrived = rt is not None and all(t is not None for t in hts)
+    status = "success" if arrived else "timeout"  # check_demo rules out collisions
     meta = {
         "episode": episode.to_dict(),
         "seed": 0,
         "run": 0,
         "scene": {"name": scene.name, "source": scene.source},
         "policy": f"import:{Path(path).name}",
-        "human_model": "recorded",
+        "human_model": ["recorded"] * len(episode.humans),
         "config": dataclasses.asdict(config) | {"dt": dt},
         "radii": {"robot": scene.robot_radius, "human": scene.human_radius},
         "outcome": {"status": status, "steps": len(time) - 1, "duration": float(time[-1])},
         "robot_goal_time": rt,
-        "human_goal_time": ht,
-        "human_solo_time": finite_or_none(human_solo_time(scene, episode, config)),
+        "human_goal_time": hts,
+        "human_solo_time": [finite_or_none(t) for t in human_solo_times(scene, episode, config)],
     }
-    start_heading = lambda a, b: math.atan2(b[1] - a[1], b[0] - a[0])  # noqa: E731
+    human_heading = [headings(hv[:, k], _direction(h.start, h.goal)) for k, h in enumerate(episode.humans)]
     return TrajectoryLog(
         time,
         robot,
         rv,
-        headings(rv, start_heading(episode.robot_start, episode.robot_goal)),
-        human,
+        headings(rv, _direction(episode.robot_start, episode.robot_goal)),
+        humans,
         hv,
-        headings(hv, start_heading(episode.human_start, episode.human_goal)),
+        np.stack(human_heading, axis=1),
         np.vstack([robot[1:], robot[-1:]]),
         meta,
     )
+
+
+def _arrival(time: np.ndarray, positions: np.ndarray, goal: np.ndarray, tolerance: float) -> float | None:
+    """The first time (s) `positions` [S, 2] come within `tolerance` of `goal`; None if never."""
+    hit = np.flatnonzero(np.linalg.norm(positions - goal, axis=1) <= tolerance)
+    return float(time[hit[0]]) if len(hit) else None
+
+
+def _direction(start: np.ndarray, goal: np.ndarray) -> float:
+    """The heading (rad) from `start` to `goal`."""
+    return math.atan2(goal[1] - start[1], goal[0] - start[0])

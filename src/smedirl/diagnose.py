@@ -1,21 +1,24 @@
-"""Where a learned robot loses its distance to the human: closest approaches replayed.
+"""Where a learned robot loses its distance to the humans: closest approaches replayed.
 
 A run is deterministic in (episode, seed, run), so it can be replayed with a watcher that keeps
 what the policy saw and chose at every policy period (for an IRL policy: its reward map and its
-plan). For a run that came too close, `diagnose_run` finds:
+plan). The robot's distance at each moment is its surface distance to the nearest human
+(`smedirl.metrics.surface_gap`; `surface_gaps` has one column per human). For a run that came
+too close, `diagnose_run` finds:
 
-- the moment of closest approach (minimum surface distance);
+- the moment of closest approach (minimum surface distance to the nearest human) and which
+  human that was;
 - the point of no return: the latest policy period, searched backwards from the closest
   approach in steps of `SEARCH_STEP` over at most `SEARCH_SPAN`, from which the privileged
-  expert, taking over the learner's state (`smedirl.sim.Takeover`), still keeps the human out
-  of the intimate zone (`KEEP` m). The learner's choices after it lost the distance;
+  expert, taking over the learner's state (`smedirl.sim.Takeover`), still keeps every human
+  out of the intimate zone (`KEEP` m). The learner's choices after it lost the distance;
 - the expert's own run of the same (episode, seed, run), to show where it was at that moment;
 - a cause, from the replay alone, over the interval from the point of no return to the closest
   approach:
   "orca": the executed motion departed from the plan by more than `ORCA_PUSH` m per period on
-  average (the controller, or the human pushing through it, moved the robot);
-  "waiting spot": the robot moved less than `STILL` m: it waited where the human had to pass;
-  "timing": it kept moving into the human's way where the expert would have yielded.
+  average (the controller, or a human pushing through it, moved the robot);
+  "waiting spot": the robot moved less than `STILL` m: it waited where a human had to pass;
+  "timing": it kept moving into a human's way where the expert would have yielded.
 """
 
 from __future__ import annotations
@@ -26,7 +29,7 @@ import numpy as np
 
 from smedirl.agents import make_policy
 from smedirl.episodes import Episode
-from smedirl.metrics import INTIMATE_ZONE, plan_deviations, surface_gap
+from smedirl.metrics import INTIMATE_ZONE, plan_deviations, surface_gap, surface_gaps
 from smedirl.scene import Scene
 from smedirl.sim import Observation, Policy, SimConfig, Takeover, TrajectoryLog, run_episode
 
@@ -43,7 +46,7 @@ class Moment:
 
     time: float
     robot: np.ndarray  # [2] m
-    human: np.ndarray  # [2] m
+    humans: np.ndarray  # [N, 2] m, every human's position
     waypoint: np.ndarray  # [2] m
     reward: np.ndarray | None  # [H, W] on the IRL window (IRL policies only)
     plan: np.ndarray | None  # [T + 1, 2] window cells (IRL policies only)
@@ -56,7 +59,8 @@ class Diagnosis:
     log: TrajectoryLog  # the learner's run
     moments: list[Moment]  # one per policy call of the learner's run
     expert: TrajectoryLog  # the expert's own run of the same (episode, seed, run)
-    closest: float  # s, time of the minimum surface distance
+    closest: float  # s, time of the minimum surface distance (to the nearest human)
+    human: int  # index of the human nearest the robot at the closest approach
     no_return: float | None  # s, the point of no return (None: none within the search span)
     correction: TrajectoryLog | None  # the expert's takeover at the point of no return
     cause: str
@@ -64,6 +68,14 @@ class Diagnosis:
     def moment_at(self, t: float) -> Moment:
         """The last policy call at or before `t`."""
         return [m for m in self.moments if m.time <= t + 1e-9][-1]
+
+
+def closest_approach(log: TrajectoryLog) -> tuple[int, int]:
+    """(step, human) of the run's closest approach: the step of the minimum surface distance to
+    the nearest human (the first such step), and that human's index (the lower on a tie)."""
+    gaps = surface_gaps(log)
+    step = int(np.argmin(gaps.min(axis=1)))
+    return step, int(np.argmin(gaps[step]))
 
 
 def replay(
@@ -95,8 +107,8 @@ def diagnose_run(
     """Replay one run of policy `spec` and explain its closest approach."""
     log, moments = replay(scene, episode, make_policy(spec), seed, run, config)
     expert = run_episode(scene, episode, make_policy("expert"), config, seed=seed, run=run)
-    gap = surface_gap(log)
-    closest = float(log.time[int(np.argmin(gap))])
+    step, human = closest_approach(log)
+    closest = float(log.time[step])
     no_return, correction = None, None
     period = config.policy_period
     t = np.floor(closest / period + 1e-9) * period
@@ -119,6 +131,7 @@ def diagnose_run(
         moments,
         expert,
         closest,
+        human,
         no_return,
         correction,
         _cause(log, no_return if no_return is not None else 0.0, closest),

@@ -4,8 +4,10 @@ A policy is a spec (it travels to the workers as text) or a policy object, whose
 this process (the same object, reset before each run): an object need not be picklable.
 
 Writes into an output folder: `metrics.csv` (one row per run: policy, episode, run and every
-metric), `summary.json` (per policy: rates and medians), `summary.md` (the same as a table)
-and `logs/<policy>/<episode>_run<k>.npz` (the trajectory logs).
+metric), `humans.csv` (one row per human of each run: policy, episode, run, human and its own
+metrics, `smedirl.metrics.HumanMetrics`), `summary.json` (per policy: rates and medians),
+`summary.md` (the same as a table) and `logs/<policy>/<episode>_run<k>.npz` (the trajectory
+logs).
 """
 
 from __future__ import annotations
@@ -27,7 +29,15 @@ from smedirl.episodes import Episode, check_ids, episode_from_dict
 from smedirl.errors import InputError
 from smedirl.fields import is_file, read_text, safe_name
 from smedirl.io_utils import atomic_write_text, write_csv
-from smedirl.metrics import METRIC_NAMES, EpisodeMetrics, episode_metrics, summarize
+from smedirl.metrics import (
+    HUMAN_METRIC_NAMES,
+    METRIC_NAMES,
+    EpisodeMetrics,
+    HumanMetrics,
+    episode_metrics,
+    human_metrics,
+    summarize,
+)
 from smedirl.parallel import LOCAL, Backend, parallel_map
 from smedirl.report import motion_table, summary_table
 from smedirl.scene import Scene, load_scene
@@ -50,9 +60,9 @@ class Job:
 _SCENES: dict[str, Scene] = {}
 
 
-def run_job(job: Job, policy: Policy | None = None) -> EpisodeMetrics:
-    """Simulate one job (in whatever process) and return its metrics; `policy`, when given,
-    drives instead of a fresh policy from the job's spec."""
+def run_job(job: Job, policy: Policy | None = None) -> tuple[EpisodeMetrics, list[HumanMetrics]]:
+    """Simulate one job (in whatever process) and return its metrics and its humans'; `policy`,
+    when given, drives instead of a fresh policy from the job's spec."""
     if job.scene not in _SCENES:
         _SCENES[job.scene] = load_scene(job.scene)
     scene = _SCENES[job.scene]
@@ -61,7 +71,7 @@ def run_job(job: Job, policy: Policy | None = None) -> EpisodeMetrics:
     log = run_episode(scene, episode, driver, SimConfig(**job.config), seed=job.seed, run=job.run)
     if job.log_path:
         save_log(log, job.log_path)
-    return episode_metrics(log, scene)
+    return episode_metrics(log, scene), human_metrics(log, scene)
 
 
 def policy_label(spec: str | PolicySpec | Policy) -> str:
@@ -121,13 +131,15 @@ def evaluate(
     remote = [job for job, obj in zip(jobs, drivers) if obj is None]
     done = iter(parallel_map(run_job, remote, workers, "simulating" if progress else None, chunk, backend))
     results = [next(done) if obj is None else run_job(job, obj) for job, obj in zip(jobs, drivers)]
-    write_tables(results, out)
-    return results
+    metrics = [m for m, _ in results]
+    write_tables(metrics, [h for _, humans in results for h in humans], out)
+    return metrics
 
 
-def write_tables(results: list[EpisodeMetrics], out: Path) -> None:
-    """Write metrics.csv, summary.json and summary.md."""
+def write_tables(results: list[EpisodeMetrics], humans: list[HumanMetrics], out: Path) -> None:
+    """Write metrics.csv, humans.csv (the rows of `humans`), summary.json and summary.md."""
     write_csv(out / "metrics.csv", [m.row() for m in results], METRIC_NAMES)
+    write_csv(out / "humans.csv", [h.row() for h in humans], HUMAN_METRIC_NAMES)
     summary = summarize(results)
     atomic_write_text(out / "summary.json", json.dumps(summary, indent=2) + "\n")
     atomic_write_text(out / "summary.md", summary_table(summary) + "\n" + motion_table(summary))

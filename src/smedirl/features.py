@@ -1,15 +1,15 @@
 """Feature maps over the IRL window: one [C, H, W] stack per frame, for training and online.
 
-`rasterize` is the single function that turns a moment of an episode (the scene, both agents'
-position histories, the robot's goal) into the network's input; the dataset builder and the
-online IRL policy both call it, so training and deployment cannot drift apart.
+`rasterize` is the single function that turns a moment of an episode (the scene, the robot's
+and the N humans' position histories, the robot's goal) into the network's input; the dataset
+builder and the online IRL policy both call it, so training and deployment cannot drift apart.
 
 Feature sets (channels in this order):
 
 `paper` (8 channels, as the authors encoded them):
     R, G, B        the top-down image in the window, standardised per sample and channel
     ROBOT_PAST     1 on every window cell the robot has visited, else 0
-    HUMAN_PAST     1 on every window cell the human has visited, else 0
+    HUMAN_PAST     1 on every window cell a human has visited, else 0
     HUMAN_HEADING  the human's heading (rad / pi, in [-1, 1]) on a disk of radius 2 cells
                    around it, else 0
     HUMAN_SPEED    the human's speed (m/s) on the same disk, else 0
@@ -28,6 +28,13 @@ Feature sets (channels in this order):
     GOAL_DISTANCE                geodesic distance to the robot's goal over the robot-free space,
                                  divided by the window's side, capped at 1 (1 also off the free space)
     FREE                         1 where the robot's disk fits
+
+Every human channel shows every human. Trails (HUMAN_PAST, HUMAN_RECENT) and futures
+(HUMAN_FUTURE) take the maximum where humans share a cell. The disk channels (HUMAN_HEADING,
+HUMAN_SPEED, HUMAN_VX, HUMAN_VY) carry one human's value per cell: where disks overlap, the
+human nearest the cell's centre wins (the lower index on a tie), so each human keeps its own
+value around itself and no angle or velocity is mixed. One human gives exactly the arrays of
+the one-human encoding.
 """
 
 from __future__ import annotations
@@ -155,6 +162,22 @@ def _disk(scene: Scene, point: np.ndarray) -> np.ndarray:
     return (ii - i) ** 2 + (jj - j) ** 2 <= (DISK_CELLS + 0.5) ** 2
 
 
+def _disk_owner(scene: Scene, humans: np.ndarray) -> np.ndarray:
+    """[H, W] int: the index of the human (of `humans` [N, 2]) whose disk covers each cell, -1
+    off every disk; where disks overlap, the human nearest the cell's centre (lower index on a tie)."""
+    centers = _static(scene)["centers"]
+    dist = np.full((len(humans),) + centers.shape[:2], np.inf)
+    for k, p in enumerate(humans):
+        disk = _disk(scene, p)
+        dist[k][disk] = np.sum((centers[disk] - p) ** 2, axis=-1)
+    return np.where(np.isfinite(dist.min(axis=0)), np.argmin(dist, axis=0), -1)
+
+
+def _on_disks(owner: np.ndarray, values: np.ndarray) -> np.ndarray:
+    """A window map with each human's value (`values` [N]) on the cells it owns (`owner`), else 0."""
+    return np.where(owner >= 0, values[owner], 0.0).astype(np.float32)  # -1 cells are masked out
+
+
 def _future(scene: Scene, position: np.ndarray, velocity: np.ndarray, dt: float) -> np.ndarray:
     """exp(-t / tau) over the disk the human sweeps at constant velocity for FUTURE_SECONDS."""
     c = _static(scene)["centers"]
@@ -167,6 +190,23 @@ def _future(scene: Scene, position: np.ndarray, velocity: np.ndarray, dt: float)
     return out
 
 
+def _trails(history: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
+    """Every agent's past positions of `history` [S, N, 2] as points [S * N, 2], with each
+    point's weight exp(-age / RECENT_TAU) [S * N]."""
+    age = (len(history) - 1 - np.arange(len(history))) * dt
+    return history.reshape(-1, 2), np.repeat(np.exp(-age / RECENT_TAU), history.shape[1])
+
+
+def _human_motion(human_history: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Each human's velocity [N, 2] (m/s, over the last step; 0 at the start), speed [N] (m/s)
+    and heading [N] (rad / pi; 0 below 0.05 m/s)."""
+    n = human_history.shape[1]
+    vel = (human_history[-1] - human_history[-2]) / dt if len(human_history) > 1 else np.zeros((n, 2))
+    speed = np.array([float(np.hypot(*v)) for v in vel])
+    heading = np.array([math.atan2(v[1], v[0]) / math.pi if s > 0.05 else 0.0 for v, s in zip(vel, speed)])
+    return vel, speed, heading
+
+
 def rasterize(
     scene: Scene,
     robot_history: np.ndarray,
@@ -177,14 +217,16 @@ def rasterize(
 ) -> np.ndarray:
     """The [C, H, W] float32 feature stack of one moment.
 
-    `robot_history`, `human_history`: [S, 2] positions at every simulator step so far (the
-    last row is now), `dt` seconds apart; `robot_goal`: [2]. Channels as documented above.
+    `robot_history` [S, 2] and `human_history` [S, N, 2] (N >= 1 humans): positions at every
+    simulator step so far (the last row is now), `dt` seconds apart; `robot_goal`: [2].
+    Channels as documented above.
     """
+    if human_history.ndim != 3 or human_history.shape[1] < 1 or human_history.shape[2] != 2:
+        raise ValueError(f"human_history must be [S, N >= 1, 2], got {list(human_history.shape)}")
     st = _static(scene)
-    human = human_history[-1]
-    vel = (human_history[-1] - human_history[-2]) / dt if len(human_history) > 1 else np.zeros(2)
-    speed = float(np.hypot(*vel))
-    disk = _disk(scene, human)
+    humans = human_history[-1]
+    vel, speed, heading = _human_motion(human_history, dt)
+    owner = _disk_owner(scene, humans)
     maps: dict[Channel, np.ndarray] = {Channel.R: st["rgb"][0], Channel.G: st["rgb"][1], Channel.B: st["rgb"][2]}
     for ch in feature_set.channels:
         if ch in maps:
@@ -192,22 +234,21 @@ def rasterize(
         if ch is Channel.ROBOT_PAST:
             maps[ch] = _mark(scene, robot_history)
         elif ch is Channel.HUMAN_PAST:
-            maps[ch] = _mark(scene, human_history)
+            maps[ch] = _mark(scene, human_history.reshape(-1, 2))
         elif ch is Channel.HUMAN_HEADING:
-            heading = math.atan2(vel[1], vel[0]) / math.pi if speed > 0.05 else 0.0
-            maps[ch] = np.where(disk, heading, 0.0).astype(np.float32)
+            maps[ch] = _on_disks(owner, heading)
         elif ch is Channel.HUMAN_SPEED:
-            maps[ch] = np.where(disk, speed, 0.0).astype(np.float32)
+            maps[ch] = _on_disks(owner, speed)
         elif ch is Channel.ROBOT_GOAL:
             maps[ch] = _disk(scene, robot_goal).astype(np.float32)
-        elif ch in (Channel.ROBOT_RECENT, Channel.HUMAN_RECENT):
-            hist = robot_history if ch is Channel.ROBOT_RECENT else human_history
-            age = (len(hist) - 1 - np.arange(len(hist))) * dt
-            maps[ch] = _mark(scene, hist, np.exp(-age / RECENT_TAU))
+        elif ch is Channel.ROBOT_RECENT:
+            maps[ch] = _mark(scene, *_trails(robot_history[:, None], dt))
+        elif ch is Channel.HUMAN_RECENT:
+            maps[ch] = _mark(scene, *_trails(human_history, dt))
         elif ch in (Channel.HUMAN_VX, Channel.HUMAN_VY):
-            maps[ch] = np.where(disk, vel[0 if ch is Channel.HUMAN_VX else 1], 0.0).astype(np.float32)
+            maps[ch] = _on_disks(owner, vel[:, 0 if ch is Channel.HUMAN_VX else 1])
         elif ch is Channel.HUMAN_FUTURE:
-            maps[ch] = _future(scene, human, vel, dt)
+            maps[ch] = np.max([_future(scene, p, v, dt) for p, v in zip(humans, vel)], axis=0)
         elif ch is Channel.GOAL_DISTANCE:
             maps[ch] = _goal_distance(scene, np.asarray(robot_goal, dtype=np.float64))
         elif ch is Channel.FREE:

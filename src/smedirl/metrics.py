@@ -1,7 +1,13 @@
 """Social navigation metrics from a trajectory log (plus the scene for the terms that need
 walls or the door), so they also work on recorded data. Every column is defined, with its
 formula, in docs/metrics.md; the motion and yielding terms are computed in
-`smedirl.motion_metrics`."""
+`smedirl.motion_metrics`.
+
+A run has 1 to MAX_HUMANS humans. `episode_metrics` gives one row per run (metrics.csv): the
+robot-human terms are taken against the nearest human at each step, the humans' times are the
+last arrival and the largest delay, their path the total. `human_metrics` gives one row per
+human of the run (humans.csv): its own arrival, delay, path, closest approach to the robot and
+crossing."""
 
 from __future__ import annotations
 
@@ -75,45 +81,84 @@ class EpisodeMetrics:
 METRIC_NAMES = [f.name for f in fields(EpisodeMetrics)]
 
 
+@dataclass(frozen=True)
+class HumanMetrics:
+    """One human's metrics in one run (docs/metrics.md, "Per human"). With one human each
+    column equals the `EpisodeMetrics` column of the same name."""
+
+    policy: str
+    episode: str
+    run: int
+    human: int  # its index in the episode's humans, from 0
+    human_model: str
+    human_time: float
+    human_solo_time: float
+    human_delay: float
+    human_path: float
+    min_distance: float
+    first_through: str
+    robot_crossing: float
+    human_crossing: float
+
+    def row(self) -> dict:
+        """The metrics as a flat dict (one CSV row)."""
+        return asdict(self)
+
+
+HUMAN_METRIC_NAMES = [f.name for f in fields(HumanMetrics)]
+
+
 def still_mask(log: TrajectoryLog) -> np.ndarray:
-    """[S] bool: the deadlock condition at every step (see the module docstring)."""
+    """[S] bool: the deadlock condition at every step (docs/metrics.md): the robot and some
+    human that has walked for STILL_SECONDS both stood, neither at its goal."""
     n = int(round(STILL_SECONDS / log.dt))
     s = len(log.time)
     mask = np.zeros(s, dtype=bool)
     if s <= n:
         return mask
-    ep = log.meta["episode"]
+    ep = log.episode
     tol = log.meta["config"]["goal_tolerance"]
+    goals = np.array([h.goal for h in ep.humans])
+    delays = np.array([h.delay for h in ep.humans])
+    hp = log.human_position
     dr = np.linalg.norm(log.robot_position[n:] - log.robot_position[:-n], axis=1)
-    dh = np.linalg.norm(log.human_position[n:] - log.human_position[:-n], axis=1)
-    r_goal = np.linalg.norm(log.robot_position[n:] - ep["robot"]["goal"], axis=1) <= tol
-    h_goal = np.linalg.norm(log.human_position[n:] - ep["human"]["goal"], axis=1) <= tol
-    walking = log.time[:-n] >= ep["human"]["delay"]
-    mask[n:] = (dr < STILL_DISTANCE) & (dh < STILL_DISTANCE) & ~r_goal & ~h_goal & walking
+    dh = np.linalg.norm(hp[n:] - hp[:-n], axis=2)
+    r_goal = np.linalg.norm(log.robot_position[n:] - ep.robot_goal, axis=1) <= tol
+    h_goal = np.linalg.norm(hp[n:] - goals, axis=2) <= tol
+    walking = log.time[:-n, None] >= delays
+    mask[n:] = (dr < STILL_DISTANCE) & ~r_goal & np.any((dh < STILL_DISTANCE) & ~h_goal & walking, axis=1)
     return mask
 
 
-def surface_gap(log: TrajectoryLog) -> np.ndarray:
-    """[S] surface distance robot-human at every step (m): centre distance minus both radii."""
+def surface_gaps(log: TrajectoryLog) -> np.ndarray:
+    """[S, N] surface distance between the robot and each human at every step (m): centre
+    distance minus both radii."""
     radii = log.meta["radii"]
-    return np.linalg.norm(log.robot_position - log.human_position, axis=1) - radii["robot"] - radii["human"]
+    centre = np.linalg.norm(log.robot_position[:, None] - log.human_position, axis=2)
+    return centre - radii["robot"] - radii["human"]
+
+
+def surface_gap(log: TrajectoryLog) -> np.ndarray:
+    """[S] surface distance between the robot and the nearest human at every step (m)."""
+    return surface_gaps(log).min(axis=1)
 
 
 def episode_metrics(log: TrajectoryLog, scene: Scene | None = None) -> EpisodeMetrics:
     """All metrics of one run. The terms that need the scene (spl, clearing distance, door
     crossings, waits) are NaN without one (first_through "")."""
     meta = log.meta
+    episode = log.episode
     gap = surface_gap(log)
     stuck = still_mask(log)
-    goal = np.asarray(meta["episode"]["robot"]["goal"], dtype=float)
+    goal = episode.robot_goal
     stalled = mm.stalled(log.robot_position, goal, meta["config"]["goal_tolerance"], log.dt)
     status = meta["outcome"]["status"]
     robot_time = _nan(meta["robot_goal_time"])
-    human_time = _nan(meta["human_goal_time"])
+    human_time = last_arrival(meta["human_goal_time"])
     robot_path = _path_length(log.robot_position)
     return EpisodeMetrics(
         policy=meta["policy"],
-        episode=meta["episode"]["id"],
+        episode=episode.id,
         run=int(meta["run"]),
         status=status,
         success=status == "success",
@@ -123,9 +168,9 @@ def episode_metrics(log: TrajectoryLog, scene: Scene | None = None) -> EpisodeMe
         deadlock_end=bool(stuck[-1]),
         robot_time=robot_time,
         human_time=human_time,
-        human_delay=human_time - _nan(meta["human_solo_time"]),
+        human_delay=_nan_max(human_delays(log)),
         robot_path=robot_path,
-        human_path=_path_length(log.human_position),
+        human_path=sum(human_paths(log)),
         min_distance=float(gap.min()),
         contact=bool(gap.min() < CONTACT_DISTANCE),
         intrusion=float(np.mean(gap < INTIMATE_ZONE)),
@@ -136,19 +181,71 @@ def episode_metrics(log: TrajectoryLog, scene: Scene | None = None) -> EpisodeMe
         space_compliance=float(np.mean(gap >= mm.COMPLIANCE_DISTANCE)),
         aggregated_time=robot_time + human_time,
         deadlocks=mm.count_runs(stuck),
-        **_scene_terms(log, scene, stalled, robot_path),
+        **_scene_terms(log, scene, goal, stalled, robot_path),
     )
+
+
+def human_metrics(log: TrajectoryLog, scene: Scene | None = None) -> list[HumanMetrics]:
+    """One row per human of the run (`HumanMetrics`, docs/metrics.md); the crossings need the
+    scene (NaN without one, first_through "")."""
+    meta = log.meta
+    episode = log.episode
+    nearest = surface_gaps(log).min(axis=0)
+    delays, paths = human_delays(log), human_paths(log)
+    crossings = [_pair_crossing(log, scene, k) for k in range(log.humans)]
+    return [
+        HumanMetrics(
+            policy=meta["policy"],
+            episode=episode.id,
+            run=int(meta["run"]),
+            human=k,
+            human_model=str(meta["human_model"][k]),
+            human_time=_nan(meta["human_goal_time"][k]),
+            human_solo_time=_nan(meta["human_solo_time"][k]),
+            human_delay=delays[k],
+            human_path=paths[k],
+            min_distance=float(nearest[k]),
+            first_through=mm.first_through(*crossings[k]),
+            robot_crossing=crossings[k][0],
+            human_crossing=crossings[k][1],
+        )
+        for k in range(log.humans)
+    ]
+
+
+def _pair_crossing(log: TrajectoryLog, scene: Scene | None, k: int) -> tuple[float, float]:
+    """(robot, human k) crossing times at the passage where the two met (NaN without a scene)."""
+    if scene is None:
+        return math.nan, math.nan
+    return mm.shared_crossing(scene, log.robot_position, log.human_position[:, k], log.time)
+
+
+def last_arrival(times: list) -> float:
+    """When the last human reached its goal (s; NaN if one never did), from the log's
+    `human_goal_time` entries (null: never)."""
+    return _nan_max([_nan(t) for t in times])
+
+
+def human_delays(log: TrajectoryLog) -> list[float]:
+    """Each human's delay (s): its arrival minus its time walking alone (NaN if either is missing)."""
+    return [_nan(t) - _nan(solo) for t, solo in zip(log.meta["human_goal_time"], log.meta["human_solo_time"])]
+
+
+def human_paths(log: TrajectoryLog) -> list[float]:
+    """Each human's path length (m)."""
+    return [_path_length(log.human_position[:, k]) for k in range(log.humans)]
 
 
 def _motion_terms(log: TrajectoryLog, goal: np.ndarray, stalled: np.ndarray) -> dict:
     """Speed, acceleration and jerk statistics, progress, stalls (`stalled`: the per-step
-    mask) and time to collision."""
+    mask) and time to collision (the soonest over the humans at each step)."""
     p, dt, meta = log.robot_position, log.dt, log.meta
     speed = mm.mean_and_max(mm.derivative_norms(p, dt, 1))
     accel = mm.mean_and_max(mm.derivative_norms(p, dt, 2))
     jerk = mm.mean_and_max(mm.derivative_norms(p, dt, 3))
     reach = meta["radii"]["robot"] + meta["radii"]["human"]
-    ttc = mm.time_to_collision(p, log.robot_velocity, log.human_position, log.human_velocity, reach)
+    hp, hv = log.human_position, log.human_velocity
+    ttc = [mm.time_to_collision(p, log.robot_velocity, hp[:, k], hv[:, k], reach) for k in range(log.humans)]
     return {
         "robot_jerk": jerk[0],
         "robot_speed_mean": speed[0],
@@ -158,17 +255,20 @@ def _motion_terms(log: TrajectoryLog, goal: np.ndarray, stalled: np.ndarray) -> 
         "robot_jerk_max": jerk[1],
         "failure_to_progress": mm.failure_to_progress(p, goal, meta["outcome"]["status"] == "success", dt),
         "stalled_time": float(stalled.sum() * dt),
-        "min_ttc": float(ttc.min()),
+        "min_ttc": float(np.min(ttc)),
     }
 
 
-def _scene_terms(log: TrajectoryLog, scene: Scene | None, stalled: np.ndarray, robot_path: float) -> dict:
-    """SPL, clearing distance, door crossings and the robot's wait (NaN without a scene)."""
+def _scene_terms(
+    log: TrajectoryLog, scene: Scene | None, goal: np.ndarray, stalled: np.ndarray, robot_path: float
+) -> dict:
+    """SPL, clearing distance, door crossings and the robot's wait (NaN without a scene); `goal`
+    is the robot's."""
     if scene is None:
         names = ("spl", "clearing_min", "clearing_mean", "robot_crossing", "human_crossing", "wait_time", "wait_x")
         return {"first_through": "", "wait_y": math.nan, **dict.fromkeys(names, math.nan)}
     meta, p = log.meta, log.robot_position
-    radius, goal = meta["radii"]["robot"], meta["episode"]["robot"]["goal"]
+    radius = meta["radii"]["robot"]
     shortest = mm.shortest_path(scene, radius, p[0], goal)
     clearing = mm.clearing_distances(scene, p, radius)
     y = mm.yielding(scene, p, log.human_position, log.time, stalled)
@@ -206,10 +306,17 @@ def plan_deviations(log: TrajectoryLog) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _nan(x) -> float:
+    """A logged time as a float, NaN for null (never)."""
     return math.nan if x is None else float(x)
 
 
+def _nan_max(values: list[float]) -> float:
+    """The largest of `values`, NaN if any is NaN."""
+    return math.nan if any(math.isnan(v) for v in values) else max(values)
+
+
 def _path_length(p: np.ndarray) -> float:
+    """Length (m) of the polyline through the rows of `p` [S, 2]."""
     return float(np.linalg.norm(np.diff(p, axis=0), axis=1).sum())
 
 

@@ -1,6 +1,6 @@
 """The per-run terms behind `smedirl.metrics` that read motion and the scene: kinematics,
 time to collision, clearing distance and the yielding terms (who went through the passage
-where they met first, the robot's wait before it). Definitions: docs/metrics.md."""
+where the robot met a human first, the robot's wait before it). Definitions: docs/metrics.md."""
 
 from __future__ import annotations
 
@@ -100,15 +100,43 @@ def crossing_time(door: Door, p: np.ndarray, times: np.ndarray) -> float:
     return float(times[changed[0] + 1]) if len(changed) else math.nan
 
 
+def passage_crossings(scene: Scene, p: np.ndarray, times: np.ndarray) -> list[float]:
+    """The agent's first crossing time of each of the scene's passages (`crossing_time`)."""
+    return [crossing_time(d, p, times) for d in scene.passages]
+
+
 def shared_crossing(scene: Scene, robot: np.ndarray, human: np.ndarray, times: np.ndarray) -> tuple[float, float]:
     """(robot, human) crossing times of the passage where the two met: of the passages both
     crossed, the one where their crossings were closest in time; else the first passage either
     crossed (the other's time NaN); (NaN, NaN) if neither crossed any."""
-    pairs = [(crossing_time(d, robot, times), crossing_time(d, human, times)) for d in scene.passages]
-    both = [(r, h) for r, h in pairs if math.isfinite(r) and math.isfinite(h)]
+    return met_crossing(scene, robot, human[:, None], times)
+
+
+def met_crossing(scene: Scene, robot: np.ndarray, humans: np.ndarray, times: np.ndarray) -> tuple[float, float]:
+    """(robot, human) crossing times where the robot met a human (`humans` [S, N, 2]): of the
+    (passage, human) pairs where both crossed it, the one whose crossings were closest in time;
+    else the first passage the robot or a human crossed, with the earliest human's time there
+    (NaN where none); (NaN, NaN) if nobody crossed any."""
+    robot_times = passage_crossings(scene, robot, times)
+    human_times = [passage_crossings(scene, humans[:, k], times) for k in range(humans.shape[1])]
+    both = [(r, h) for hs in human_times for r, h in zip(robot_times, hs) if math.isfinite(r) and math.isfinite(h)]
     if both:
         return min(both, key=lambda rh: abs(rh[0] - rh[1]))
-    return next(((r, h) for r, h in pairs if math.isfinite(r) or math.isfinite(h)), (math.nan, math.nan))
+    for i, r in enumerate(robot_times):
+        crossed = [hs[i] for hs in human_times if math.isfinite(hs[i])]
+        if math.isfinite(r) or crossed:
+            return r, min(crossed, default=math.nan)
+    return math.nan, math.nan
+
+
+def first_through(robot_crossing: float, human_crossing: float) -> str:
+    """Whichever crossed first, "robot" or "human" (a NaN time: never); "" if neither did."""
+    if not (math.isfinite(robot_crossing) or math.isfinite(human_crossing)):
+        return ""
+    robot_first = not math.isfinite(human_crossing) or (
+        math.isfinite(robot_crossing) and robot_crossing < human_crossing
+    )
+    return "robot" if robot_first else "human"
 
 
 @dataclass(frozen=True)
@@ -123,20 +151,17 @@ class Yielding:
     wait_y: float  # (NaN if it never stood still)
 
 
-def yielding(scene: Scene, robot: np.ndarray, human: np.ndarray, times: np.ndarray, still: np.ndarray) -> Yielding:
-    """The yielding terms of one run at the passage where the agents met (`shared_crossing`);
-    `still` is the per-step stalled mask (`stalled`)."""
-    rc, hc = shared_crossing(scene, robot, human, times)
-    first = ""
-    if math.isfinite(rc) or math.isfinite(hc):
-        first = "robot" if not math.isfinite(hc) or (math.isfinite(rc) and rc < hc) else "human"
+def yielding(scene: Scene, robot: np.ndarray, humans: np.ndarray, times: np.ndarray, still: np.ndarray) -> Yielding:
+    """The yielding terms of one run at the passage where the robot met a human (`met_crossing`,
+    `humans` [S, N, 2]); `still` is the per-step stalled mask (`stalled`)."""
+    rc, hc = met_crossing(scene, robot, humans, times)
     before = still[: int(np.searchsorted(times[1:], rc))] if math.isfinite(rc) else still
     dt = float(times[1] - times[0]) if len(times) > 1 else 0.0
     start, length = longest_run(before)
     x = y = math.nan
     if length:
         x, y = (float(v) for v in robot[start + 1 : start + 1 + length].mean(axis=0))
-    return Yielding(first, rc, hc, float(before.sum() * dt), x, y)
+    return Yielding(first_through(rc, hc), rc, hc, float(before.sum() * dt), x, y)
 
 
 def longest_run(mask: np.ndarray) -> tuple[int, int]:

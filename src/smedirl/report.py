@@ -4,7 +4,9 @@ The evaluation summary (`simulate`/`evaluate`), the study's report (`reproduce`:
 per learned method and seed, checkpoint selection), the data-scaling table (`scaling`) and the
 closest-approach diagnosis (`diagnose`). Conflict-episode times follow the paper's figure: a run
 that fails counts with the timeout (120 s) as its time, so a policy that deadlocks cannot look
-fast by succeeding rarely.
+fast by succeeding rarely. With several humans per run, the distance terms are the nearest
+human's, the human time the last human's arrival and the human delay the largest of the
+humans' (docs/metrics.md).
 """
 
 from __future__ import annotations
@@ -28,7 +30,8 @@ def _median(values) -> float:
 def conflict_runs(
     metrics: list[EpisodeMetrics], policies: set[str], conflicts: set[str], timeout: float
 ) -> tuple[list[float], list[float]]:
-    """Robot and human time (s) of every run of `policies` on a conflict episode, failures = timeout."""
+    """Robot and human time (s; the last human's arrival) of every run of `policies` on a conflict
+    episode, failures = timeout."""
     ms = [m for m in metrics if m.policy in policies and m.episode in conflicts]
     return ([m.robot_time if m.success else timeout for m in ms], [m.human_time if m.success else timeout for m in ms])
 
@@ -270,16 +273,17 @@ def study_report(result: dict, cfg: StudyConfig, figures: list[str], total: floa
         "",
         "## Learned methods (every seed counts)",
         "",
-        "Contact: runs whose min surface distance to the human fell below 0.10 m; intrusion: mean",
-        "share of the run inside 0.45 m (Hall's intimate zone); intimate / personal time: mean",
-        "seconds inside 0.45 m / 1.2 m; time vs expert: the median of the robot's time over the",
+        "Contact: runs whose min surface distance to the nearest human fell below 0.10 m; intrusion:",
+        "mean share of the run inside 0.45 m of one (Hall's intimate zone); intimate / personal time:",
+        "mean seconds inside 0.45 m / 1.2 m; time vs expert: the median of the robot's time over the",
         "expert's on the same runs.",
         "",
         method_table(metrics, result["method_policies"]),
         "## Every policy",
         "",
-        "Conflict times count a failed run as 120 s, as the paper's figure does; human delay is the",
-        "median over successful runs; plan deviation is how far ORCA had to depart from the plan.",
+        "Conflict times count a failed run as 120 s, as the paper's figure does (the human time is the",
+        "last human's arrival); human delay, the largest of a run's humans', is the median over",
+        "successful runs; plan deviation is how far ORCA had to depart from the plan.",
         "",
         policy_table(metrics, conflicts, SimConfig().timeout),
         "## Checkpoint selection on val",
@@ -335,7 +339,7 @@ def tune_table(rows: list[dict], names: list[str], seeds: int, best: str | None)
     )
     return (
         "# smedirl tune: trials ranked on val\n\n"
-        "Each seed's cell: val success / contact rate / median minimum distance to the human. A trial\n"
+        "Each seed's cell: val success / contact rate / median minimum distance to the nearest human.\nA trial "
         "scores its worst seed's success (ties: its lower contact); `stopped`: cut by successive\n"
         "halving over seeds (ASHA) after scoring below its peers.\n\n"
         + markdown_table(head, lines)

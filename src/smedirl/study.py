@@ -7,8 +7,8 @@ configurations and `correction_episodes` random new ones, and the model is train
 its demonstrations plus these corrections (`correction_round`). Each seed's checkpoint is
 selected on the `val` episodes, never on `test`: the candidates are the final epoch and the
 epoch with the best stay accuracy on held-out demo frames; the one with more polite successes
-on `val` wins (runs that reach the goal without contact, min surface distance >= 0.10 m; ties:
-the higher success, then the better stay accuracy). Only then is the `test` suite run, once.
+on `val` wins (runs that reach the goal without contact, min surface distance to every human
+>= 0.10 m; ties: the higher success, then the better stay accuracy). Only then is the `test` suite run, once.
 Learned models are deployed as `irl_spec` says: a seeded sampled plan of `plan_horizon` steps
 by default.
 """

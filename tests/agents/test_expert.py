@@ -68,7 +68,7 @@ def test_expert_succeeds_without_delaying_the_human(logs, episode):
 def test_expert_waits_still_while_the_human_passes(scene, logs):
     """Some >= 1 s stop (moving < 0.05 m) spans the moment the human crosses the door."""
     log = logs["test-05"]
-    side = np.array([scene.door.side(p) for p in log.human_position])
+    side = np.array([scene.door.side(p) for p in log.human_position[:, 0]])
     crossing = int(np.argmax(side != side[0]))
     stops = still_stretches(log.robot_position, log.dt)
     assert any(i <= crossing <= j for i, j in stops)
@@ -92,7 +92,7 @@ def test_expert_goes_first_when_there_is_time(scene, logs):
         side = np.array([scene.door.side(p) for p in path])
         return int(np.argmax(side != side[0]))
 
-    assert crossing(log.robot_position) < crossing(log.human_position)
+    assert crossing(log.robot_position) < crossing(log.human_position[:, 0])
 
 
 def test_expert_is_deterministic(scene, episodes, logs):

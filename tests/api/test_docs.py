@@ -60,7 +60,7 @@ def test_the_policies_example_runs_through_smedirl_evaluate_from_its_folder(tmp_
     assert all(r["success"] == "True" for r in rows) and (tmp_path / "out" / "figures" / "timelapse.png").exists()
     log = load_log(tmp_path / "out" / "logs" / safe_name(spec) / "test-01_run0.npz")
     door = scene.door
-    far = np.array([door.side(h) != door.side(log.robot_position[0]) for h in log.human_position])
+    far = np.array([door.side(h) != door.side(log.robot_position[0]) for h in log.human_position[:, 0]])
     assert far[0] and not far[-1]  # test-01 is a conflict: the human crosses to the robot's side
     moved = np.linalg.norm(log.robot_position - log.robot_position[0], axis=1)
     assert moved[far].max() < 0.05 < moved.max()  # it stood still until the human was through, then went

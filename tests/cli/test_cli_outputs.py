@@ -8,11 +8,15 @@ import json
 import os
 import signal
 
+import numpy as np
 import pytest
 from cliproc import start_cli, wait_for
 
 from smedirl.cli import main
+from smedirl.episodes import EpisodeDistribution, sample_episode, write_suite
 from smedirl.io_utils import MARKER
+from smedirl.metrics import HUMAN_METRIC_NAMES
+from smedirl.scene import load_scene
 
 
 def _simulate(suite, out, *extra):
@@ -53,7 +57,7 @@ def test_a_users_files_survive_and_a_former_evaluate_folder_loses_its_figures(tm
     (out / "mine").mkdir()
     assert main(_simulate(small_suite, out)) == 0
     names = {p.name for p in out.iterdir()}
-    assert names == {MARKER, "logs", "metrics.csv", "summary.json", "summary.md", "notes.txt", "mine"}
+    assert names == {MARKER, "logs", "metrics.csv", "humans.csv", "summary.json", "summary.md", "notes.txt", "mine"}
     assert json.loads((out / MARKER).read_text())["command"] == "simulate"
     assert (out / "notes.txt").read_text() == "mine" and _staging(out) == []
 
@@ -78,7 +82,30 @@ def test_overwrite_replaces_only_what_smedirl_writes(tmp_path, small_suite):
     assert main(_simulate(small_suite, out, "--overwrite")) == 0
     assert (out / "thesis.tex").read_text() == "mine" and (out / "figures").is_dir()
     assert len(list(csv.DictReader(open(out / "metrics.csv")))) == 2
-    assert json.loads((out / MARKER).read_text())["entries"] == ["logs", "metrics.csv", "summary.json", "summary.md"]
+    entries = ["humans.csv", "logs", "metrics.csv", "summary.json", "summary.md"]
+    assert json.loads((out / MARKER).read_text())["entries"] == entries
+
+
+def test_humans_csv_has_a_row_per_human_of_every_run(tmp_path, capsys):
+    """Two episodes of two and three humans, two runs each: 10 rows, in the order of metrics.csv."""
+    scene, rng = load_scene("doorway"), np.random.default_rng(1)
+    episodes = [sample_episode(scene, rng, f"crowd-{n}", True, dist=EpisodeDistribution(humans=(n, n))) for n in (2, 3)]
+    suite = tmp_path / "crowds.yaml"
+    write_suite(suite, scene, episodes)
+    out = tmp_path / "out"
+    assert main(_simulate(suite, out, "--runs", "2")) == 0  # the last --runs counts
+    assert "humans.csv" in capsys.readouterr().out
+    runs = list(csv.DictReader(open(out / "metrics.csv")))
+    rows = list(csv.DictReader(open(out / "humans.csv")))
+    assert list(rows[0]) == HUMAN_METRIC_NAMES
+    keys = [(r["episode"], r["run"]) for r in runs]
+    assert [(r["episode"], r["run"], r["human"]) for r in rows] == [
+        (e, k, str(h)) for e, k in keys for h in range(2 if e == "crowd-2" else 3)
+    ]
+    for run in runs:
+        mine = [r for r in rows if (r["episode"], r["run"]) == (run["episode"], run["run"])]
+        assert float(run["min_distance"]) == min(float(r["min_distance"]) for r in mine)
+        assert float(run["human_path"]) == pytest.approx(sum(float(r["human_path"]) for r in mine))
 
 
 @pytest.mark.parametrize("command", ["simulate", "demos", "diagnose"])
@@ -134,6 +161,7 @@ def test_two_simulations_on_one_out_one_wins_the_other_is_refused(tmp_path, smal
     assert first.returncode == 0
     assert set(json.loads((out / "summary.json").read_text())) == {"orca"}  # nothing of the second
     assert len(list(csv.DictReader(open(out / "metrics.csv")))) == 40
+    assert len(list(csv.DictReader(open(out / "humans.csv")))) == 40  # one human per run, back from both workers
     assert [p.name for p in (out / "logs").iterdir()] == ["orca"] and _staging(out) == []
 
 

@@ -71,7 +71,7 @@ def test_bad_suite_file_names_file_and_field(tmp_path, small_suite, capsys):
     bad.write_text(small_suite.read_text().replace("speed: ", "speed: -", 1))
     rc = main(["simulate", "--episodes", str(bad), "--policy", "orca", "--out", str(tmp_path / "o")])
     err = capsys.readouterr().err
-    assert rc == 2 and str(bad) in err and "episodes[0].human.speed" in err
+    assert rc == 2 and str(bad) in err and "episodes[0].humans[0].speed" in err
     assert not (tmp_path / "o").exists()
 
 

@@ -1,21 +1,44 @@
 """Demo folders, CSV import, random demo episodes and the cached dataset build."""
 
+import dataclasses
 import json
 
 import numpy as np
 import pytest
+import torch
 
 from recordings import FREE, free_recording
 from smedirl.agents import OrcaPolicy
 from smedirl.cli import main
 from smedirl.dataset import DatasetOptions, build_dataset, demo_samples
-from smedirl.demos import import_csv, random_episodes, read_demos, record_demos, write_manifest
-from smedirl.episodes import Episode, jittered, load_suite, run_rng, write_suite
+from smedirl.demos import _same_configuration, import_csv, random_episodes, read_demos, record_demos, write_manifest
+from smedirl.episodes import Episode, Human, episode_from_dict, jittered, load_suite, run_rng, write_suite
 from smedirl.errors import InputError
-from smedirl.features import FeatureSet, rasterize
+from smedirl.features import Channel, FeatureSet, rasterize
 from smedirl.irl.data import read_dataset
 from smedirl.scene import load_scene
-from smedirl.sim import SimConfig, Simulation
+from smedirl.sim import SimConfig, Simulation, load_log, save_log
+
+#: FREE with two more humans in the IRL window: one walks south in the west room (0-3 s), one
+#: north in the east room.
+CROWD = Episode(
+    "crowd",
+    FREE.robot_start,
+    FREE.robot_goal,
+    (FREE.humans[0], Human([-1.5, 2.8], [-1.5, 1.6], 0.0, 1.0), Human([1.5, -2.8], [1.5, -1.3], 0.0, 1.0)),
+    False,
+)
+CROWD_HEADER = "time,robot_x,robot_y,human1_x,human1_y,human2_x,human2_y,human3_x,human3_y"
+
+
+def crowd_recording(step: float = 0.5) -> np.ndarray:
+    """A physical recording of CROWD every `step` s: FREE's, then humans 2 and 3 (x, y)."""
+    free = free_recording(step)
+    t = free[:, 0]
+    walk = np.clip(t / 3.0, 0.0, 1.0)  # over 3 s, then standing
+    second = np.column_stack([np.full_like(t, -1.5), 2.8 - 1.2 * walk])
+    third = np.column_stack([np.full_like(t, 1.5), -2.8 + 1.5 * walk])
+    return np.column_stack([free, second, third])
 
 
 @pytest.fixture(scope="module")
@@ -53,8 +76,8 @@ def test_import_csv_resamples_to_the_sim_step(scene, tmp_path):
     log = import_csv(_csv(tmp_path / "ok.csv", free_recording()), scene, FREE)  # every 0.5 s
     assert np.allclose(np.diff(log.time), 0.1) and len(log.time) == 111
     assert np.allclose(log.robot_position[10], [-1.5, 0.5])
-    assert log.meta["policy"] == "import:ok.csv" and log.meta["human_solo_time"] > 0
-    assert log.status == "success"
+    assert log.meta["policy"] == "import:ok.csv" and log.meta["human_solo_time"][0] > 0
+    assert log.status == "success" and log.humans == 1 and log.meta["human_model"] == ["recorded"]
 
 
 @pytest.mark.parametrize(
@@ -105,7 +128,6 @@ def test_dataset_build_is_cached_and_rebuilds_on_change(demo_dir, tmp_path):
 
 
 def test_labelled_span_keeps_only_its_frames_and_human_path_follows_the_log(demo_dir, scene, tmp_path):
-    import dataclasses
     import shutil
 
     folder = tmp_path / "labelled"
@@ -122,11 +144,12 @@ def test_labelled_span_keeps_only_its_frames_and_human_path_follows_the_log(demo
     w = scene.window
     expected = np.stack(
         [
-            (log.human_position[k : k + 11, 1] - w.y0) / w.resolution - 0.5,
-            (log.human_position[k : k + 11, 0] - w.x0) / w.resolution - 0.5,
+            (log.human_position[k : k + 11, :, 1] - w.y0) / w.resolution - 0.5,
+            (log.human_position[k : k + 11, :, 0] - w.x0) / w.resolution - 0.5,
         ],
         -1,
     )
+    assert s.human_path.shape[1:] == (11, 1, 2)  # one human: no padding
     assert np.allclose(s.human_path[s.demo == 1][0].numpy(), expected, atol=1e-4)
     bad = json.loads((folder / "manifest.json").read_text())
     bad["demos"][0]["label_from"] = "soon"
@@ -200,8 +223,6 @@ def test_import_rejects_unphysical_or_foreign_recordings(scene, tmp_path, change
 
 
 def test_import_rejects_a_recording_of_another_episode(scene, tmp_path):
-    import dataclasses
-
     other = dataclasses.replace(FREE, id="other", robot_start=np.array([-2.5, 1.6]))
     with pytest.raises(InputError, match="starts 0.60 m from episode other's robot start") as err:
         import_csv(_csv(tmp_path / "free.csv", free_recording()), scene, other)
@@ -209,7 +230,7 @@ def test_import_rejects_a_recording_of_another_episode(scene, tmp_path):
 
 
 def test_import_rejects_a_demo_outside_the_irl_window(scene, tmp_path):
-    far = Episode("far", [-4.2, 3.0], [-4.2, 2.0], [4.2, -3.0], [4.2, -2.0], 0.0, 1.0, False)
+    far = Episode("far", [-4.2, 3.0], [-4.2, 2.0], (Human([4.2, -3.0], [4.2, -2.0], 0.0, 1.0),), False)
     t = np.linspace(0, 2, 5)
     rows = np.column_stack([t, -4.2 + 0 * t, 3.0 - t / 2, 4.2 + 0 * t, -3.0 + t / 2])
     with pytest.raises(InputError, match="never enters a free cell of the IRL window"):
@@ -277,7 +298,6 @@ def test_dataset_with_a_corrupt_or_missing_samples_file_is_rebuilt(demo_dir, tmp
 
 
 def test_dataset_without_any_window_frame_is_an_error(demo_dir, scene, tmp_path):
-    import dataclasses
     import shutil
 
     folder = tmp_path / "late"
@@ -287,3 +307,134 @@ def test_dataset_without_any_window_frame_is_an_error(demo_dir, scene, tmp_path)
     with pytest.raises(InputError, match="no demonstration has a frame") as err:
         build_dataset(folder, tmp_path / "data")
     assert err.value.source == str(folder / "manifest.json")
+
+
+def test_import_csv_of_three_humans(scene, tmp_path):
+    path = _csv(tmp_path / "crowd.csv", crowd_recording(), CROWD_HEADER)
+    log = import_csv(path, scene, CROWD)
+    assert log.humans == 3 and log.human_position.shape == (111, 3, 2) and log.human_heading.shape == (111, 3)
+    assert np.allclose(log.human_position[30, 1], [-1.5, 1.6]) and np.allclose(log.human_position[15, 2], [1.5, -2.05])
+    assert np.allclose(
+        log.human_position[:, 0],
+        import_csv(_csv(tmp_path / "one.csv", free_recording()), scene, FREE).human_position[:, 0],
+    )
+    assert np.allclose(log.human_velocity[10, 1], [0.0, -0.4]) and np.allclose(log.human_velocity[10, 2], [0.0, 0.5])
+    meta = log.meta
+    assert meta["human_model"] == ["recorded"] * 3 and len(meta["human_solo_time"]) == 3
+    assert meta["human_goal_time"][1] == pytest.approx(2.5) and meta["human_goal_time"][2] == pytest.approx(2.6)
+    assert log.status == "success" and len(episode_from_dict(meta["episode"], path).humans) == 3
+    save_log(log, tmp_path / "crowd.npz")
+    again = load_log(tmp_path / "crowd.npz")
+    assert np.array_equal(again.human_position, log.human_position) and again.meta["human_model"] == ["recorded"] * 3
+
+
+def _human2_jumps(r):
+    r[30:, 5:7] += 1.5
+
+
+def _human3_in_the_armchair(r):
+    r[:, 7:9] = np.column_stack([np.full(len(r), 2.55), np.linspace(-2.8, -1.3, len(r))])
+
+
+def _human2_tailgates(r):
+    walk = np.clip(r[:, 0] / 3.0, 0.0, 1.0)
+    r[:, 5:7] = np.column_stack([-2.5 + walk, 1.4 + 0.2 * walk])  # starts 0.4 m north of the robot
+
+
+def _human3_stays(r):
+    r[:, 7:9] = [1.5, -2.8]
+
+
+@pytest.mark.parametrize(
+    "change, field, match",
+    [
+        (_human2_jumps, "human2_x/human2_y", "m/s between t = 2.9 and 3.0"),
+        (_human3_in_the_armchair, "human3_x/human3_y", "inside an obstacle"),
+        (_human2_tailgates, "human2_x/human2_y", "overlap by 0.20 m at t = 0.0"),
+        (_human3_stays, "human3_x/human3_y", "ends 1.50 m from episode crowd's human3 goal"),
+    ],
+)
+def test_import_checks_every_human(scene, tmp_path, change, field, match):
+    rows = crowd_recording(0.1)
+    change(rows)
+    path = _csv(tmp_path / "bad.csv", rows, CROWD_HEADER)
+    with pytest.raises(InputError, match=match) as err:
+        import_csv(path, scene, CROWD)
+    assert err.value.field == field and str(err.value).startswith(str(path))
+
+
+@pytest.mark.parametrize(
+    "header, episode, field, match",
+    [
+        ("time,robot_x,robot_y,human_x,human_y", "crowd", "human1_x", "missing column .*crowd has 3 human"),
+        (CROWD_HEADER.replace("human3", "human4"), "crowd", "human3_x", "missing column"),
+        (CROWD_HEADER + ",human4_x,human4_y", "crowd", "human4_x", "a human the episode lacks"),
+        (CROWD_HEADER + ",human_x", "crowd", "human_x", "a human the episode lacks"),
+        ("time,robot_x,robot_y,human_x,human_y,human2_x", "free", "human2_x", "a human the episode lacks"),
+        (CROWD_HEADER, "free", "human_x", "missing column .*free has 1 human"),
+    ],
+)
+def test_import_columns_follow_the_episodes_human_count(scene, tmp_path, header, episode, field, match):
+    rows = crowd_recording()
+    path = _csv(tmp_path / "cols.csv", rows[:, : len(header.split(","))], header)
+    with pytest.raises(InputError, match=match) as err:
+        import_csv(path, scene, {"crowd": CROWD, "free": FREE}[episode])
+    assert err.value.field == field and str(path) in str(err.value)
+
+
+def test_same_configuration_matches_the_humans_in_any_order():
+    a, b, c = CROWD.humans
+    assert _same_configuration(CROWD, dataclasses.replace(CROWD, humans=(c, a, b)))
+    assert not _same_configuration(CROWD, dataclasses.replace(CROWD, humans=(a, b)))
+    moved = dataclasses.replace(c, goal=c.goal + [0.0, 0.1])
+    assert not _same_configuration(CROWD, dataclasses.replace(CROWD, humans=(a, b, moved)))
+
+
+def test_expert_demos_of_a_crowd_carry_every_human_into_the_dataset(scene, demo_dir, tmp_path):
+    """Recorded logs hold all three humans; a folder mixing them with one-human demos builds,
+    its human_path padded with NaN for the one-human frames, its features showing every human."""
+    import shutil
+
+    folder = tmp_path / "mixed"
+    shutil.copytree(demo_dir, folder)
+    crowd = record_demos(scene, [CROWD], 1, 0, tmp_path / "crowd")
+    shutil.copy(tmp_path / "crowd" / crowd[0].file, folder / "demo_crowd.npz")
+    one = [d for d, _ in read_demos(folder)]
+    write_manifest(folder, scene, [*one, dataclasses.replace(crowd[0], file="demo_crowd.npz")])
+    log = read_demos(folder)[2][1]
+    assert log.humans == 3 and log.meta["policy"] == "expert" and len(log.meta["human_goal_time"]) == 3
+    build_dataset(folder, tmp_path / "data")
+    s = read_dataset(tmp_path / "data").samples
+    assert s.human_path.shape[1:] == (11, 3, 2)
+    single, many = s.human_path[s.demo < 2], s.human_path[s.demo == 2]
+    assert torch.isfinite(single[:, :, 0]).all() and torch.isnan(single[:, :, 1:]).all()
+    assert len(many) > 0 and torch.isfinite(many).all()
+    k = int(s.frame[s.demo == 2][0])
+    w = scene.window
+    cells = np.stack(
+        [
+            (log.human_position[k, :, 1] - w.y0) / w.resolution - 0.5,
+            (log.human_position[k, :, 0] - w.x0) / w.resolution - 0.5,
+        ],
+        -1,
+    )
+    assert np.allclose(many[0, 0].numpy(), cells, atol=1e-4)
+    past = s.features[s.demo == 2][0, FeatureSet.PAPER.channels.index(Channel.HUMAN_PAST)].numpy()
+    for h in range(3):
+        cell = w.to_cell(log.human_position[k, h])
+        assert past[cell[0], cell[1]] == 1  # every human's trail is in the features
+
+
+def test_cli_imports_a_crowd_recording(scene, tmp_path):
+    suite = tmp_path / "s.yaml"
+    write_suite(suite, scene, [CROWD])
+    csv_path = _csv(tmp_path / "crowd.csv", crowd_recording(), CROWD_HEADER)
+    out = tmp_path / "demos"
+    assert (
+        main(["demos", "import", str(csv_path), "--episodes", str(suite), "--episode", "crowd", "--out", str(out)]) == 0
+    )
+    ((demo, log),) = read_demos(out)
+    assert demo.status == "success" and log.humans == 3 and log.meta["human_model"] == ["recorded"] * 3
+    one = _csv(tmp_path / "one.csv", free_recording())
+    assert main(["demos", "import", str(one), "--episodes", str(suite), "--episode", "crowd", "--out", str(out)]) == 2
+    assert len(read_demos(out)) == 1  # the refused import added nothing

@@ -5,12 +5,13 @@ import pytest
 from PIL import Image
 
 from smedirl.agents import OrcaPolicy
-from smedirl.corrections import CorrectionConfig, record_corrections, stall_times, takeover_times
+from smedirl.corrections import CorrectionConfig, correction_times, record_corrections, stall_times, takeover_times
 from smedirl.demos import Demo
-from smedirl.diagnose import KEEP, diagnose_run, replay
-from smedirl.episodes import load_suite
-from smedirl.metrics import surface_gap
+from smedirl.diagnose import KEEP, closest_approach, diagnose_run, replay
+from smedirl.episodes import Episode, Human, load_suite
+from smedirl.metrics import surface_gap, surface_gaps
 from smedirl.scene import load_scene
+from smedirl.sim import TrajectoryLog
 from smedirl.viz.closest import plot_closest_approaches
 
 
@@ -43,7 +44,7 @@ def test_replay_is_the_run_and_keeps_every_policy_call(scene, close_call):
 def test_diagnosis_finds_the_point_of_no_return_and_a_cause(scene, close_call, tmp_path):
     d = diagnose_run(scene, close_call, "orca", seed=0, run=0)
     gap = surface_gap(d.log)
-    assert d.closest == pytest.approx(d.log.time[np.argmin(gap)])
+    assert d.closest == pytest.approx(d.log.time[np.argmin(gap)]) and d.human == 0
     assert d.no_return is not None and d.no_return <= d.closest
     assert surface_gap(d.correction).min() >= KEEP  # the expert from there keeps its distance
     k = int(round(d.no_return / 0.1))
@@ -120,6 +121,60 @@ def test_diagnose_command_writes_table_and_figure(scene, close_call, tmp_path, c
     )
     table = (out / "diagnosis.md").read_text()
     assert f"| {close_call.id} | 0 |" in table and "Causes:" in table
+    header, row = (out / "diagnosis.csv").read_text().splitlines()[:2]
+    assert dict(zip(header.split(","), row.split(",")))["human"] == "0"
     assert (out / "closest_approaches.png").stat().st_size > 10_000 and (out / "metrics.csv").exists()
     assert main(["diagnose", "--policy", "orca", "--worst", "0", "--out", str(tmp_path / "x")]) == 2
     assert "--worst" in capsys.readouterr().err and not (tmp_path / "x").exists()
+
+
+def _log(robot, humans, goal=(9.0, 0.0)) -> TrajectoryLog:
+    """A hand-made log: robot [S, 2] and humans [S, N, 2] positions 0.1 s apart, radii 0.3 m."""
+    s, n = humans.shape[:2]
+    meta = {"radii": {"robot": 0.3, "human": 0.3}, "episode": {"robot": {"goal": list(goal)}}}
+    zeros = np.zeros((s, 2))
+    return TrajectoryLog(
+        np.arange(s) * 0.1, robot, zeros, np.zeros(s), humans, np.zeros((s, n, 2)), np.zeros((s, n)), robot, meta
+    )
+
+
+def test_the_distance_is_to_the_nearest_human_and_the_closest_one_is_named():
+    t = np.arange(31) * 0.1
+    robot = np.stack([t * 3.0, np.zeros_like(t)], axis=1)  # 0 to 9 m along x
+    humans = np.stack(
+        [
+            np.stack([np.full_like(t, 1.0), np.full_like(t, 2.0)], axis=1),  # stands 2 m north of x = 1
+            np.stack([np.full_like(t, 6.0), np.full_like(t, 1.0)], axis=1),  # stands 1 m north of x = 6
+        ],
+        axis=1,
+    )
+    log = _log(robot, humans)
+    gaps = surface_gaps(log)
+    assert gaps.shape == (31, 2)
+    assert gaps[0, 0] == pytest.approx(np.hypot(1.0, 2.0) - 0.6) and gaps[20, 1] == pytest.approx(1.0 - 0.6)
+    assert np.array_equal(surface_gap(log), gaps.min(axis=1))
+    assert closest_approach(log) == (20, 1)  # at x = 6 m, t = 2 s, human 1
+    cfg = CorrectionConfig(near=2.0, every=0.6)
+    times = correction_times(log, 0.1, 0.2, cfg)
+    assert times[0] == 0.0 and times[-1] <= 2.0 + 1e-9  # near human 0 from the start, up to the closest approach
+    alone = _log(robot, humans[:, 1:])
+    assert correction_times(alone, 0.1, 0.2, cfg)[0] == pytest.approx(1.2)  # human 1 alone: near from x = 3.6 m
+
+
+@pytest.fixture(scope="module")
+def crowded_call(scene, close_call):
+    """The close call with a second human first in the list, standing in a far corner."""
+    corner = Human([-4.2, -3.2], [-4.2, -3.1], 0.0, 1.0)
+    return Episode("crowded", close_call.robot_start, close_call.robot_goal, (corner, *close_call.humans), True)
+
+
+def test_diagnosis_of_a_crowd_names_the_human_it_came_close_to(scene, crowded_call, tmp_path):
+    d = diagnose_run(scene, crowded_call, "orca", seed=0, run=0)
+    gaps = surface_gaps(d.log)
+    assert gaps.shape[1] == 2 and d.human == 1  # the conflict human, not the one in the corner
+    assert d.closest == pytest.approx(d.log.time[np.argmin(gaps[:, 1])])
+    assert all(m.humans.shape == (2, 2) for m in d.moments)
+    if d.correction is not None:
+        assert surface_gaps(d.correction).min() >= KEEP  # every human kept out of the intimate zone
+    plot_closest_approaches(scene, [("orca", d)], tmp_path / "c.png")
+    assert Image.open(tmp_path / "c.png").size[0] > 1000

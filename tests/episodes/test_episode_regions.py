@@ -45,11 +45,11 @@ def test_route_episodes_run_both_ways_and_meet_in_the_passage(tmp_path):
         ep = sample_episode(scene, rng, f"e{k}", conflict=True)
         a, b = (west, east) if west.contains(ep.robot_start[None])[0] else (east, west)
         seen.add(a.name)
-        assert b.contains(ep.robot_goal[None])[0] and b.contains(ep.human_start[None])[0]
-        assert a.contains(ep.human_goal[None])[0]
+        assert b.contains(ep.robot_goal[None])[0] and b.contains(ep.humans[0].start[None])[0]
+        assert a.contains(ep.humans[0].goal[None])[0]
         gap = scene.door.center
         robot_at = path_field(scene, 0.3, gap).distance_at(ep.robot_start) / 1.3
-        human_at = ep.human_delay + path_field(scene, 0.3, gap).distance_at(ep.human_start) / ep.human_speed
+        human_at = ep.humans[0].delay + path_field(scene, 0.3, gap).distance_at(ep.humans[0].start) / ep.humans[0].speed
         assert -0.3 < human_at - robot_at < 0.6  # the conflict lag, -0.2..0.5 s, and rounding
     assert seen == {"west", "east"}
 
@@ -61,7 +61,7 @@ def test_a_plain_map_draws_anywhere_free_at_least_min_travel_apart(tmp_path):
     for k in range(8):
         ep = sample_episode(scene, rng, f"e{k}", conflict=bool(k % 2), dist=EpisodeDistribution(min_travel=4.0))
         assert np.linalg.norm(ep.robot_goal - ep.robot_start) >= 4.0
-        assert np.linalg.norm(ep.human_start - ep.robot_goal) <= 1.6 + 1e-9
+        assert np.linalg.norm(ep.humans[0].start - ep.robot_goal) <= 1.6 + 1e-9
 
 
 def test_the_meeting_point_is_the_passage_on_the_way_else_the_midpoint(tmp_path):

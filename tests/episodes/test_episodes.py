@@ -6,6 +6,7 @@ import pytest
 from smedirl.episodes import (
     Episode,
     EpisodeDistribution,
+    Human,
     jittered,
     load_suite,
     run_rng,
@@ -36,8 +37,8 @@ def test_conflict_episodes_meet_at_the_door(scene):
     door = scene.door.center
     for ep in load_suite("test", scene):
         tr = path_field(scene, 0.3, door).distance_at(ep.robot_start) / 1.3
-        th = ep.human_delay + path_field(scene, 0.3, door).distance_at(ep.human_start) / ep.human_speed
-        assert scene.door.side(ep.robot_start) != scene.door.side(ep.human_start)
+        th = ep.humans[0].delay + path_field(scene, 0.3, door).distance_at(ep.humans[0].start) / ep.humans[0].speed
+        assert scene.door.side(ep.robot_start) != scene.door.side(ep.humans[0].start)
         if ep.conflict:
             assert -0.3 < th - tr < 0.6
         else:
@@ -49,23 +50,16 @@ def test_run_jitter_is_seeded_and_small(scene):
     a = jittered(ep, scene, run_rng(0, 1, ep.id))
     b = jittered(ep, scene, run_rng(0, 1, ep.id))
     c = jittered(ep, scene, run_rng(0, 2, ep.id))
-    assert np.array_equal(a.robot_start, b.robot_start) and a.human_delay == b.human_delay
-    assert not np.array_equal(a.human_start, c.human_start)
-    assert np.linalg.norm(a.human_start - ep.human_start) <= 0.05
-    assert abs(a.human_delay - ep.human_delay) <= 0.3
+    assert np.array_equal(a.robot_start, b.robot_start) and a.humans[0].delay == b.humans[0].delay
+    assert not np.array_equal(a.humans[0].start, c.humans[0].start)
+    assert np.linalg.norm(a.humans[0].start - ep.humans[0].start) <= 0.05
+    assert abs(a.humans[0].delay - ep.humans[0].delay) <= 0.3
     assert jittered(ep, scene, run_rng(0, 1, ep.id), scale=0) is ep
 
 
-def _episode(**kw):
-    base = dict(
-        id="x",
-        robot_start=[-2.5, 0.0],
-        robot_goal=[2.5, 0.0],
-        human_start=[2.5, 0.8],
-        human_goal=[-2.5, 0.8],
-        human_delay=0.0,
-        human_speed=1.0,
-    )
+def _episode(human_start=(2.5, 0.8), human_goal=(-2.5, 0.8), **kw):
+    """A one-human episode on the doorway, with the fields given changed."""
+    base = dict(id="x", robot_start=[-2.5, 0.0], robot_goal=[2.5, 0.0], humans=(Human(human_start, human_goal),))
     base.update(kw)
     return Episode(**base)
 
@@ -75,8 +69,16 @@ def _episode(**kw):
     [
         (dict(robot_start=[-9.0, 0.0]), "robot.start"),  # outside the world
         (dict(robot_goal=[0.0, 2.0]), "robot.goal"),  # inside the wall
-        (dict(human_start=[-0.35, 1.5]), "human.start"),  # inside the bookshelf
-        (dict(human_start=[-2.2, 0.2]), "human.start"),  # overlapping the robot
+        (dict(human_start=[-0.35, 1.5]), "humans[0].start"),  # inside the bookshelf
+        (dict(human_start=[-2.2, 0.2]), "humans[0].start"),  # overlapping the robot
+        (
+            dict(humans=(Human([2.5, 0.8], [-2.5, 0.8]), Human([2.6, -0.8], [0.0, 2.0]))),
+            "humans[1].goal",
+        ),  # in the wall
+        (
+            dict(humans=(Human([2.5, 0.8], [-2.5, 0.8]), Human([2.7, 1.0], [-2.5, -0.8]))),
+            "humans[1].start",
+        ),  # on human 0
     ],
 )
 def test_impossible_episodes_are_rejected(scene, kw, field):
@@ -106,8 +108,8 @@ def test_suite_file_errors(scene, tmp_path):
     assert [e.id for e in load_suite(path, scene)] == ["a", "b"]
     text = path.read_text()
     for change, field in [
-        (("speed: 1.0", "speed: -1.0"), "episodes[0].human.speed"),
-        (("delay: 0.0", "delay: soon"), "episodes[0].human.delay"),
+        (("speed: 1.0", "speed: -1.0"), "episodes[0].humans[0].speed"),
+        (("delay: 0.0", "delay: soon"), "episodes[0].humans[0].delay"),
         (("id: b", "id: a"), "episodes.id"),
         (("goal: [2.5, 0.0]", "gaol: [2.5, 0.0]"), "episodes[0].robot.goal"),
     ]:
@@ -121,7 +123,7 @@ def test_sampled_episodes_are_valid_and_seeded(scene):
     a = [sample_episode(scene, np.random.default_rng(5), f"r{k}", True) for k in range(3)]
     b = [sample_episode(scene, np.random.default_rng(5), f"r{k}", True) for k in range(3)]
     for x, y in zip(a, b):
-        assert np.array_equal(x.robot_start, y.robot_start) and x.human_delay == y.human_delay
+        assert np.array_equal(x.robot_start, y.robot_start) and x.humans[0].delay == y.humans[0].delay
         validate_episode(x, scene)
 
 
@@ -135,8 +137,8 @@ def test_suite_ids_and_scene_are_checked(scene, tmp_path):
         (("id: b", "id: ../b"), "episodes[1].id", "letters, digits"),
         (("id: b", "id: " + "b" * 65), "episodes[1].id", "1-64"),
         (("id: b", "id: 7"), "episodes[1].id", "expected a string"),
-        (("speed: 1.0", "speed: 1.0e+300"), "episodes[0].human.speed", "<= 10"),
-        (("delay: 0.0", "delay: 1.0e+9"), "episodes[0].human.delay", "<= 3600"),
+        (("speed: 1.0", "speed: 1.0e+300"), "episodes[0].humans[0].speed", "<= 10"),
+        (("delay: 0.0", "delay: 1.0e+9"), "episodes[0].humans[0].delay", "<= 3600"),
         (("- id: a", "- id: a\n  id: c"), None, "duplicate key 'id'"),
     ]:
         path.write_text(text.replace(*change, 1))
@@ -159,7 +161,7 @@ def test_sampling_gives_up_on_a_scene_without_room(tmp_path):
         "  - {name: post, polygon: [[0.9, 0.9], [1, 0.9], [1, 1]]}\n"
     )
     tight = load_scene(tmp_path / "tight.yaml")
-    with pytest.raises(InputError, match="no valid conflict crossing in 10000 random draws") as err:
+    with pytest.raises(InputError, match=r"no valid conflict crossing of 1 human\(s\) in 10000 random draws") as err:
         sample_episode(tight, np.random.default_rng(0), "x", True)
     assert err.value.source == str(tmp_path / "tight.yaml")
 

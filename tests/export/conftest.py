@@ -1,5 +1,6 @@
-"""Shared fixtures of the export tests: a simulate folder (orca and expert on two episodes) and
-an IRL run folder whose logs hold their plans (a tiny net trained on synthetic samples)."""
+"""Shared fixtures of the export tests: a simulate folder (orca and expert on two episodes), a
+folder of a two-human and a one-human run, and an IRL run folder whose logs hold their plans
+(a tiny net trained on synthetic samples)."""
 
 from __future__ import annotations
 
@@ -9,7 +10,8 @@ import numpy as np
 import pytest
 
 from irl.conftest import synthetic_samples
-from smedirl.episodes import load_suite
+from smedirl.agents import make_policy
+from smedirl.episodes import Episode, Human, load_suite
 from smedirl.evaluation import evaluate
 from smedirl.features import FeatureSet
 from smedirl.irl.config import TrainConfig
@@ -17,7 +19,7 @@ from smedirl.irl.data import DatasetMeta, read_dataset, write_dataset
 from smedirl.irl.net import RewardNetConfig
 from smedirl.irl.trainer import Trainer
 from smedirl.scene import load_scene
-from smedirl.sim import SimConfig
+from smedirl.sim import SimConfig, run_episode, save_log
 
 
 @pytest.fixture(scope="session")
@@ -68,3 +70,24 @@ def irl_log_path(irl_folder) -> Path:
     """The one log of `irl_folder`."""
     (path,) = sorted((irl_folder / "logs").glob("*/*.npz"))
     return path
+
+
+#: Two humans against the robot: one through the door at once, one later from the north east.
+PAIR = Episode(
+    "pair",
+    [-3.5, -0.8],
+    [3.5, 0.8],
+    (Human([3.5, -1.0], [-3.5, 0.8], 0.0, 1.0), Human([3.5, 2.5], [-3.0, -1.5], 1.0, 1.1)),
+)
+
+
+@pytest.fixture(scope="session")
+def pair_folder(tmp_path_factory, scene, two_episodes) -> Path:
+    """A simulate-like folder of two orca runs (4 s at most): `logs/orca/pair_run0.npz` with two
+    humans and `logs/orca/test-02_run0.npz` with one."""
+    out = tmp_path_factory.mktemp("pair")
+    config = SimConfig(timeout=4.0)
+    for episode in (PAIR, two_episodes[1]):
+        log = run_episode(scene, episode, make_policy("orca"), config)
+        save_log(log, out / "logs" / "orca" / f"{episode.id}_run0.npz")
+    return out

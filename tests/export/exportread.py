@@ -39,6 +39,15 @@ def read_bag(path: Path) -> tuple[dict[str, list], dict[str, str], dict[str, str
     return dict(topics), types, info["custom_data"] or {}
 
 
+def agent_arrays(log) -> dict[str, tuple]:
+    """Each agent's (position [S, 2], velocity [S, 2], heading [S]) arrays of a log, by the
+    export's agent names: "robot", "human0", "human1", ..."""
+    out = {"robot": (log.robot_position, log.robot_velocity, log.robot_heading)}
+    for k in range(log.humans):
+        out[f"human{k}"] = (log.human_position[:, k], log.human_velocity[:, k], log.human_heading[:, k])
+    return out
+
+
 def yaw(q) -> float:
     """The rotation about z of a planar quaternion (x = y = 0)."""
     assert q.x == 0 and q.y == 0

@@ -150,14 +150,16 @@ def test_help_imports_no_export_library():
 @pytest.mark.parametrize(
     ("key", "value", "field"),
     [
-        ("radii", {"robot": "big", "human": 0.3}, "meta.radii.robot"),
-        ("outcome", {"status": "success"}, "meta.outcome.duration"),
+        ("radii", lambda meta: {"robot": "big", "human": 0.3}, "meta.radii.robot"),
+        ("outcome", lambda meta: {"status": "success"}, "meta.outcome.duration"),
+        # the episode's human twice: two humans, the arrays one
+        ("episode", lambda meta: meta["episode"] | {"humans": meta["episode"]["humans"] * 2}, "meta.episode.humans"),
     ],
 )
 def test_bad_meta_names_the_field(sim_folder, tmp_path, key, value, field):
     log = load_log(sim_folder / "logs" / "orca" / "test-01_run0.npz")
     bad = tmp_path / "bad.npz"
-    save_log(dataclasses.replace(log, meta=log.meta | {key: value}), bad)
+    save_log(dataclasses.replace(log, meta=log.meta | {key: value(log.meta)}), bad)
     with pytest.raises(InputError) as err:
         export_logs(bad, "mcap", tmp_path / "out.mcap")
     assert (err.value.source, err.value.field) == (str(bad), field)

@@ -7,7 +7,7 @@ import math
 
 import numpy as np
 import pytest
-from exportread import angle_gap, read_mcap, yaw
+from exportread import agent_arrays, angle_gap, read_mcap, yaw
 from mcap.reader import make_reader
 
 from smedirl.export import export_logs
@@ -17,7 +17,7 @@ SIM_RUNS = {  # namespace -> log file below the folder (the documented naming ru
     "expert/test_01_run0": "logs/expert/test-01_run0.npz",
     "orca/test_01_run0": "logs/orca/test-01_run0.npz",
 }
-PER_STEP = ("tf", "robot/pose", "human/pose", "robot/odometry", "human/odometry", "waypoint")
+PER_STEP = ("tf", "robot/pose", "human0/pose", "robot/odometry", "human0/odometry", "waypoint")
 
 
 @pytest.fixture(scope="module")
@@ -46,8 +46,7 @@ def test_poses_velocities_and_times_match_the_log(sim_folder, sim_mcap):
         log = load_log(sim_folder / file)
         for name in PER_STEP:
             assert len(topics[f"/{ns}/{name}"]) == len(log.time)
-        for agent in ("robot", "human"):
-            position, velocity, heading = (getattr(log, f"{agent}_{k}") for k in ("position", "velocity", "heading"))
+        for agent, (position, velocity, heading) in agent_arrays(log).items():
             for i, (ns_time, pose) in enumerate(topics[f"/{ns}/{agent}/pose"]):
                 assert _stamp_ok(ns_time, log.time[i]) and pose.frame_id == "map"
                 assert (pose.pose.position.x, pose.pose.position.y) == tuple(position[i])
@@ -61,10 +60,10 @@ def test_poses_velocities_and_times_match_the_log(sim_folder, sim_mcap):
                 np.testing.assert_allclose(world, velocity[i], atol=1e-12)
         for i, (_, tf) in enumerate(topics[f"/{ns}/tf"]):
             frames = {t.child_frame_id: t for t in tf.transforms}
-            assert set(frames) == {f"{ns}/robot", f"{ns}/human"}
+            assert set(frames) == {f"{ns}/robot", f"{ns}/human0"}
             assert all(t.parent_frame_id == "map" for t in tf.transforms)
-            r, h = frames[f"{ns}/robot"].translation, frames[f"{ns}/human"].translation
-            assert (r.x, r.y, h.x, h.y) == (*log.robot_position[i], *log.human_position[i])
+            r, h = frames[f"{ns}/robot"].translation, frames[f"{ns}/human0"].translation
+            assert (r.x, r.y, h.x, h.y) == (*log.robot_position[i], *log.human_position[i, 0])
         waypoints = [(p.pose.position.x, p.pose.position.y) for _, p in topics[f"/{ns}/waypoint"]]
         assert np.array_equal(waypoints, log.waypoint)
 
@@ -83,11 +82,13 @@ def test_map_scene_and_metadata(sim_folder, sim_mcap, scene):
     entities = {e.id: e for e in update.entities}
     assert entities["robot"].frame_id == f"{ns}/robot" and entities["robot"].frame_locked
     assert entities["robot"].cylinders[0].size.x == 2 * log.meta["radii"]["robot"]
-    assert entities["human_goal"].spheres[0].pose.position.x == log.meta["episode"]["human"]["goal"][0]
+    assert set(entities) == {"robot", "human0", "robot_goal", "human0_goal"}
+    assert entities["human0"].frame_id == f"{ns}/human0" and entities["human0"].frame_locked
+    assert entities["human0_goal"].spheres[0].pose.position.x == log.meta["episode"]["humans"][0]["goal"][0]
     (start, start_log), (end, end_log) = topics[f"/{ns}/episode"]
     info = json.loads(start_log.message)
     assert (start, end) == (0, round(log.time[-1] * 1e9))
-    assert info["episode"] == "test-01" and info["policy"] == "orca" and info["seed"] == 0
+    assert info["episode"] == "test-01" and info["policy"] == "orca" and info["seed"] == 0 and info["humans"] == 1
     assert info["outcome"] == log.meta["outcome"] and log.status in end_log.message
     record = metadata[f"smedirl.run/{ns}"]
     assert json.loads(record["meta"]) == log.meta and json.loads(record["log"]) == file

@@ -6,7 +6,7 @@ import json
 
 import numpy as np
 import pytest
-from exportread import angle_gap, read_bag, yaw
+from exportread import agent_arrays, angle_gap, read_bag, yaw
 from test_export_mcap import SIM_RUNS
 
 from smedirl.export import export_logs
@@ -16,9 +16,9 @@ PER_RUN = {
     "map": "nav_msgs/msg/OccupancyGrid",
     "episode": "std_msgs/msg/String",
     "robot/pose": "geometry_msgs/msg/PoseStamped",
-    "human/pose": "geometry_msgs/msg/PoseStamped",
+    "human0/pose": "geometry_msgs/msg/PoseStamped",
     "robot/velocity": "geometry_msgs/msg/TwistStamped",
-    "human/velocity": "geometry_msgs/msg/TwistStamped",
+    "human0/velocity": "geometry_msgs/msg/TwistStamped",
     "waypoint": "geometry_msgs/msg/PointStamped",
 }
 PLAN_TOPICS = {
@@ -54,16 +54,13 @@ def test_poses_velocities_transforms_and_times_match_the_log(sim_folder, sim_bag
     logs = {ns: load_log(sim_folder / file) for ns, file in SIM_RUNS.items()}
     for ns, log in logs.items():
         stamps = [round(t * 1e9) for t in log.time]
-        for agent in ("robot", "human"):
+        for agent, (position, velocity, heading) in agent_arrays(log).items():
             poses, twists = topics[f"/{ns}/{agent}/pose"], topics[f"/{ns}/{agent}/velocity"]
             assert [t for t, _ in poses] == [_ns(m.header) for _, m in poses] == stamps
             assert [t for t, _ in twists] == stamps
-            position = np.array([(m.pose.position.x, m.pose.position.y) for _, m in poses])
-            assert np.array_equal(position, getattr(log, f"{agent}_position"))
-            heading = getattr(log, f"{agent}_heading")
+            assert np.array_equal([(m.pose.position.x, m.pose.position.y) for _, m in poses], position)
             assert max(angle_gap(yaw(m.pose.orientation), h) for (_, m), h in zip(poses, heading)) < 1e-12
-            velocity = np.array([(m.twist.linear.x, m.twist.linear.y) for _, m in twists])
-            assert np.array_equal(velocity, getattr(log, f"{agent}_velocity"))
+            assert np.array_equal([(m.twist.linear.x, m.twist.linear.y) for _, m in twists], velocity)
             assert all(m.header.frame_id == "map" for _, m in poses + twists)
         waypoints = np.array([(m.point.x, m.point.y) for _, m in topics[f"/{ns}/waypoint"]])
         assert np.array_equal(waypoints, log.waypoint)
@@ -75,7 +72,7 @@ def test_poses_velocities_transforms_and_times_match_the_log(sim_folder, sim_bag
         for (_, m), robot, human in zip(mine, log.robot_position, log.human_position):
             frames = {x.child_frame_id: x.transform.translation for x in m.transforms}
             assert (frames[f"{ns}/robot"].x, frames[f"{ns}/robot"].y) == tuple(robot)
-            assert (frames[f"{ns}/human"].x, frames[f"{ns}/human"].y) == tuple(human)
+            assert (frames[f"{ns}/human0"].x, frames[f"{ns}/human0"].y) == tuple(human[0])
             assert {x.header.frame_id for x in m.transforms} == {"map"}
 
 

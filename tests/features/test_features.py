@@ -35,12 +35,12 @@ def test_paper_channels_in_documented_order():
 def test_social_is_the_paper_set_plus_the_human_future_and_shows_a_standing_human(scene):
     assert FeatureSet.SOCIAL.channels == (*FeatureSet.PAPER.channels, Channel.HUMAN_FUTURE)
     robot = np.array([[-2.0, -1.0], [-1.9, -1.0]])
-    standing = np.array([[0.5, 0.2], [0.5, 0.2]])
+    standing = np.array([[[0.5, 0.2]], [[0.5, 0.2]]])  # [S, N = 1, 2]
     goal = np.array([2.0, -1.5])
     paper = rasterize(scene, robot, standing, goal, 0.1, FeatureSet.PAPER)
     social = rasterize(scene, robot, standing, goal, 0.1, FeatureSet.SOCIAL)
     assert np.array_equal(social[:8], paper)
-    hc = _cell(scene, standing[-1])
+    hc = _cell(scene, standing[-1, 0])
     speed = FeatureSet.PAPER.channels.index(Channel.HUMAN_SPEED)
     assert paper[speed][hc] == 0.0  # the paper's encoding cannot see a standing human's body
     assert social[8][hc] == pytest.approx(1.0)  # its future channel does, at its true radius
@@ -53,7 +53,7 @@ def test_known_positions_land_in_the_right_cells(scene):
     robot = np.array([[-2.0, -1.0], [-1.5, -1.0], [-1.0, -0.5]])
     human = np.array([[2.0, 0.5], [1.9, 0.5]])  # walking west at 1 m/s
     goal = np.array([2.0, -1.5])
-    f = rasterize(scene, robot, human, goal, 0.1, FeatureSet.PAPER)
+    f = rasterize(scene, robot, human[:, None], goal, 0.1, FeatureSet.PAPER)
     ch = {c: f[k] for k, c in enumerate(FeatureSet.PAPER.channels)}
     assert f.shape == (8, 60, 60) and f.dtype == np.float32
     visited = {tuple(c) for c in np.argwhere(ch[Channel.ROBOT_PAST] == 1)}
@@ -72,7 +72,7 @@ def test_known_positions_land_in_the_right_cells(scene):
 def test_improved_channels(scene):
     robot = np.array([[-2.0, 0.0], [-1.9, 0.0]])
     human = np.array([[2.0, 0.0], [1.9, 0.0]])
-    f = rasterize(scene, robot, human, np.array([2.0, 0.0]), 0.1, FeatureSet.IMPROVED)
+    f = rasterize(scene, robot, human[:, None], np.array([2.0, 0.0]), 0.1, FeatureSet.IMPROVED)
     ch = {c: f[k] for k, c in enumerate(FeatureSet.IMPROVED.channels)}
     assert ch[Channel.ROBOT_RECENT][_cell(scene, robot[-1])] == pytest.approx(1.0)
     assert ch[Channel.ROBOT_RECENT][_cell(scene, robot[0])] == pytest.approx(np.exp(-0.1 / 2.0))
@@ -83,6 +83,71 @@ def test_improved_channels(scene):
     gd = ch[Channel.GOAL_DISTANCE]
     assert gd[_cell(scene, [2.0, 0.0])] < 0.02 and gd[_cell(scene, [-2.0, 0.0])] > 0.6
     assert np.array_equal(ch[Channel.FREE] > 0, irl_free(scene))
+
+
+def _channels(f, feature_set):
+    return {c: f[k] for k, c in enumerate(feature_set.channels)}
+
+
+#: Three humans' last two positions (0.1 s apart): one walking west, one north, one standing.
+CROWD = np.array([[[2.0, 0.5], [-1.0, -2.0], [1.5, -2.0]], [[1.9, 0.5], [-1.0, -1.9], [1.5, -2.0]]])
+
+
+def test_every_human_shows_on_every_human_channel(scene):
+    robot = np.array([[-2.0, 1.0], [-1.9, 1.0]])
+    goal = np.array([2.0, -1.5])
+    paper = _channels(rasterize(scene, robot, CROWD, goal, 0.1, FeatureSet.PAPER), FeatureSet.PAPER)
+    past = {tuple(c) for c in np.argwhere(paper[Channel.HUMAN_PAST] == 1)}
+    assert past == {_cell(scene, p) for p in CROWD.reshape(-1, 2)}
+    west, north, standing = (_cell(scene, p) for p in CROWD[-1])
+    assert paper[Channel.HUMAN_HEADING][west] == pytest.approx(1.0)  # pi / pi
+    assert paper[Channel.HUMAN_HEADING][north] == pytest.approx(0.5)  # pi/2 / pi
+    assert paper[Channel.HUMAN_SPEED][west] == pytest.approx(1.0) and paper[Channel.HUMAN_SPEED][
+        north
+    ] == pytest.approx(1.0)
+    assert paper[Channel.HUMAN_SPEED][standing] == 0.0 and paper[Channel.HUMAN_HEADING][standing] == 0.0
+    assert (paper[Channel.HUMAN_SPEED] > 0).sum() == 2 * 21  # two disjoint 21-cell disks
+    improved = _channels(rasterize(scene, robot, CROWD, goal, 0.1, FeatureSet.IMPROVED), FeatureSet.IMPROVED)
+    assert improved[Channel.HUMAN_VX][west] == pytest.approx(-1.0) and improved[Channel.HUMAN_VY][
+        north
+    ] == pytest.approx(1.0)
+    for p in CROWD[-1]:
+        assert improved[Channel.HUMAN_RECENT][_cell(scene, p)] == pytest.approx(1.0)
+        assert improved[Channel.HUMAN_FUTURE][_cell(scene, p)] == pytest.approx(1.0)
+    assert improved[Channel.HUMAN_FUTURE][_cell(scene, [-1.0, -0.5])] > 0  # the walker north, ahead of it
+    assert improved[Channel.HUMAN_RECENT][_cell(scene, CROWD[0, 1])] == pytest.approx(np.exp(-0.1 / 2.0))
+
+
+def test_where_disks_overlap_the_nearest_human_wins(scene):
+    robot = np.array([[-2.0, 1.0], [-1.9, 1.0]])
+    east = np.array([[0.92, -1.5], [1.02, -1.5]])  # 1 m/s east
+    west = np.array([[1.37, -1.5], [1.27, -1.5]])  # 1 m/s west, 0.25 m to its east: the disks overlap
+    f = rasterize(scene, robot, np.stack([east, west], axis=1), np.array([2.0, 1.5]), 0.1, FeatureSet.IMPROVED)
+    vx = _channels(f, FeatureSet.IMPROVED)[Channel.HUMAN_VX]
+    row = _cell(scene, east[-1])[0]
+    shown = {col: vx[row, col] for col in range(_cell(scene, east[-1])[1] - 2, _cell(scene, west[-1])[1] + 3)}
+    centre = scene.window.x0 + (np.array(list(shown)) + 0.5) * scene.window.resolution
+    nearer_east = np.abs(centre - east[-1, 0]) <= np.abs(centre - west[-1, 0])  # ties: the lower index
+    assert np.allclose(list(shown.values()), np.where(nearer_east, 1.0, -1.0))
+    swapped = rasterize(scene, robot, np.stack([west, east], axis=1), np.array([2.0, 1.5]), 0.1, FeatureSet.IMPROVED)
+    ties = np.abs(centre - east[-1, 0]) == np.abs(centre - west[-1, 0])
+    assert not ties.any() and np.array_equal(swapped, f)  # without ties the order of the humans does not matter
+
+
+def test_a_human_outside_the_window_adds_nothing(scene):
+    robot = np.array([[-2.0, 1.0], [-1.9, 1.0]])
+    human = np.array([[[2.0, 0.5]], [[1.9, 0.5]]])
+    away = np.concatenate([human, np.full_like(human, 40.0)], axis=1)  # a second human far off the window
+    for fs in FeatureSet:
+        alone = rasterize(scene, robot, human, np.array([2.0, -1.5]), 0.1, fs)
+        assert np.array_equal(rasterize(scene, robot, away, np.array([2.0, -1.5]), 0.1, fs), alone)
+
+
+def test_human_history_must_be_steps_by_humans_by_two(scene):
+    robot = np.array([[-2.0, 1.0], [-1.9, 1.0]])
+    for bad in (np.zeros((2, 2)), np.zeros((2, 0, 2)), np.zeros((2, 1, 3))):
+        with pytest.raises(ValueError, match=r"\[S, N >= 1, 2\]"):
+            rasterize(scene, robot, bad, np.array([2.0, -1.5]), 0.1)
 
 
 def test_cell_steps_split_diagonals_through_free_cells():

@@ -11,8 +11,10 @@ from hypothesis import event, given
 from hypothesis import strategies as st
 
 from smedirl.episodes import (
+    HUMAN_MODELS,
     MAX_DELAY,
     MAX_HUMAN_SPEED,
+    MAX_HUMANS,
     EpisodeDistribution,
     load_suite,
     sample_episode,
@@ -35,28 +37,35 @@ point = st.one_of(st.lists(st.floats(-6, 6), min_size=2, max_size=2), st.lists(n
 
 @st.composite
 def episode(draw) -> dict:
-    """A shipped episode with some fields replaced, nudged or removed."""
-    ep = original = draw(st.sampled_from(SHIPPED))
+    """A shipped episode with 0 to 5 humans (copies of shipped ones, some with a model), some
+    fields replaced, nudged or removed."""
+    ep = draw(st.sampled_from(SHIPPED))
+    humans = [dict(draw(st.sampled_from(SHIPPED))["humans"][0]) for _ in range(draw(st.integers(0, 5)))]
+    for h in humans:
+        if draw(st.integers(0, 3)) == 0:
+            h["model"] = draw(st.one_of(st.sampled_from(["orca", "invisible", "social-force", "zombie"]), junk))
     ep = {
         "id": ep["id"],
         "robot": dict(ep["robot"]),
-        "human": dict(ep["human"]),
+        "humans": [dict(ep["humans"][0]), *humans][: draw(st.integers(0, 6))],
         **({"conflict": ep["conflict"]} if "conflict" in ep else {}),
     }
     for _ in range(draw(st.integers(0, 2))):
-        where = draw(st.sampled_from(["id", "robot", "human", "conflict", "extra"]))
+        where = draw(st.sampled_from(["id", "robot", "humans", "conflict", "extra"]))
+        agent = ep["robot"] if where == "robot" else draw(st.sampled_from(ep["humans"] or [{}]))
         if where == "id":
             ep["id"] = draw(ids)
-        elif where in ("robot", "human"):
+        elif where in ("robot", "humans"):
             key = draw(st.sampled_from(["start", "goal", "delay", "speed", "gaol"]))
             if draw(st.integers(0, 4)) == 0:
-                ep[where].pop(key, None)
+                agent.pop(key, None)
             elif key in ("delay", "speed"):
-                ep[where][key] = draw(st.one_of(numbers, st.floats(0, 5000), junk))
+                agent[key] = draw(st.one_of(numbers, st.floats(0, 5000), junk))
             else:
                 nudge = draw(st.floats(-0.5, 0.5))
-                base = original[where].get(key, [0.0, 0.0])
-                ep[where][key] = draw(st.one_of(st.just([base[0] + nudge, base[1] - nudge]), point))
+                base = agent.get(key, [0.0, 0.0])
+                base = base if isinstance(base, list) and len(base) == 2 else [0.0, 0.0]
+                agent[key] = draw(st.one_of(st.just([base[0] + nudge, base[1] - nudge]), point))
         else:
             ep[where] = draw(junk)
     return ep
@@ -65,7 +74,7 @@ def episode(draw) -> dict:
 @st.composite
 def suites(draw) -> dict:
     """A suite of hostile episodes; now and then a top-level field replaced or removed."""
-    doc = {"format": "smedirl-episodes", "version": 1, "scene": "doorway"}
+    doc = {"format": "smedirl-episodes", "version": 2, "scene": "doorway"}
     doc["episodes"] = draw(st.lists(episode(), min_size=1, max_size=6))
     if draw(st.integers(0, 3)) == 0:
         key = draw(st.sampled_from(["format", "version", "scene", "episodes", "extra"]))
@@ -86,7 +95,8 @@ def load_or_error(path):
     assert len(names) == len(episodes) and all(is_identifier(e.id) for e in episodes)
     for e in episodes:
         validate_episode(e, SCENE)
-        assert 0 <= e.human_delay <= MAX_DELAY and 0 < e.human_speed <= MAX_HUMAN_SPEED
+        assert 1 <= len(e.humans) <= MAX_HUMANS and all(m in HUMAN_MODELS for m in e.human_models())
+        assert all(0 <= h.delay <= MAX_DELAY and 0 < h.speed <= MAX_HUMAN_SPEED for h in e.humans)
     return episodes
 
 
@@ -104,7 +114,7 @@ def test_structured_suite(tmp_path, doc):
 @given(
     data=byte_mutations(
         yaml.safe_dump(
-            {"format": "smedirl-episodes", "version": 1, "scene": "doorway", "episodes": SHIPPED[:3]}
+            {"format": "smedirl-episodes", "version": 2, "scene": "doorway", "episodes": SHIPPED[:3]}
         ).encode()
     )
 )
@@ -123,6 +133,8 @@ distribution_fields = st.fixed_dictionaries(
         "human_speed": st.one_of(st.tuples(numbers, numbers), junk),
         "conflict_lag": st.tuples(numbers, numbers),
         "margin": st.one_of(numbers, junk),
+        "humans": st.one_of(st.tuples(st.integers(-1, 6), st.integers(-1, 6)), junk),
+        "goal_gap": st.one_of(numbers, junk),
     },
 )
 
@@ -143,13 +155,14 @@ def test_episode_distribution_and_sampling(fields, conflict):
         assert_one_error(err, SCENE.source)
         return
     validate_episode(ep, SCENE)
-    assert 0 <= ep.human_delay <= MAX_DELAY
+    assert dist.humans[0] <= len(ep.humans) <= dist.humans[1]
+    assert all(0 <= h.delay <= MAX_DELAY for h in ep.humans)
 
 
 def test_duplicate_keys_and_colliding_ids_are_never_accepted(tmp_path):
     path = tmp_path / "suite.yaml"
     two = [dict(SHIPPED[0]), dict(SHIPPED[1], id=SHIPPED[0]["id"].upper() + "_")]
-    path.write_text(yaml.safe_dump({"format": "smedirl-episodes", "version": 1, "scene": "doorway", "episodes": two}))
+    path.write_text(yaml.safe_dump({"format": "smedirl-episodes", "version": 2, "scene": "doorway", "episodes": two}))
     with pytest.raises(InputError, match="name the same log"):
         load_suite(path, SCENE)
     path.write_text("format: smedirl-episodes\nversion: 1\nversion: 1\nscene: doorway\nepisodes: []\n")

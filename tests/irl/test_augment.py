@@ -204,7 +204,7 @@ def test_augment_samples_cuts_only_counted_stops_and_appends_targets(samples):
 
 
 def test_near_human_marks_the_cells_within_the_clearance_of_its_path():
-    path = torch.tensor([[[5.0, 5.0], [5.0, 8.0]]])  # the human moves 3 cells along a row
+    path = torch.tensor([[[[5.0, 5.0]], [[5.0, 8.0]]]])  # [M = 1, T + 1 = 2, 1 human, 2]: 3 cells along a row
     m = near_human(path, (12, 14), 2.0)[0]
     rows, cols = torch.meshgrid(torch.arange(12), torch.arange(14), indexing="ij")
     d = torch.minimum(torch.hypot(rows - 5.0, cols - 5.0), torch.hypot(rows - 5.0, cols - 8.0))
@@ -212,12 +212,51 @@ def test_near_human_marks_the_cells_within_the_clearance_of_its_path():
     assert m[5, 5] and m[5, 8] and not m[5, 7 + 3] and not m[2, 6]
 
 
+def test_near_human_marks_every_human_and_skips_padding():
+    path = torch.tensor([[[[2.0, 2.0], [9.0, 10.0], [float("nan")] * 2]]])  # two humans, one padding slot
+    m = near_human(path, (12, 14), 1.5)[0]
+    rows, cols = torch.meshgrid(torch.arange(12), torch.arange(14), indexing="ij")
+    d = torch.minimum(torch.hypot(rows - 2.0, cols - 2.0), torch.hypot(rows - 9.0, cols - 10.0))
+    assert torch.equal(m, d < 1.5) and m[2, 2] and m[9, 10]
+    assert torch.equal(near_human(path[:, :, :1], (12, 14), 1.5)[0], torch.hypot(rows - 2.0, cols - 2.0) < 1.5)
+
+
+def test_human_aware_extrapolation_keeps_clear_of_every_human(samples):
+    """Human 0 in the wall's gap; human 1, per frame, where the walks aware of human 0 alone
+    start: aware of both, they avoid both. A NaN padding slot changes nothing."""
+    s = with_stops(samples)
+    h, w = s.grid
+    first = torch.tensor([h / 2 - 0.5, w // 2], dtype=torch.float32).expand(len(s), s.horizon + 1, 1, 2)
+    kwargs = dict(counter_stops=False, extrapolate_n=4, radius_cells=4.0, stop_threshold=3.0, human_clearance=2.0)
+    alone = augment_samples(
+        Samples(**s.tensors(), human_path=first.clone()), generator=torch.Generator().manual_seed(1), **kwargs
+    )
+    valid = alone.path_weight[:, 2] > 0
+    assert valid.any()
+    second = torch.where(valid.view(-1, 1), alone.paths[:, 2, 0].float(), torch.tensor([-100.0, -100.0]))
+    human = torch.cat([first, second.view(-1, 1, 1, 2).expand(len(s), s.horizon + 1, 1, 2)], dim=2)
+    both = augment_samples(
+        Samples(**s.tensors(), human_path=human.clone()), generator=torch.Generator().manual_seed(1), **kwargs
+    )
+    n = torch.arange(len(s)).view(-1, 1, 1)
+    used, cells = both.path_weight[:, 2:] > 0, both.paths[:, 2:]
+    assert used.any()
+    for k in range(2):
+        blocked = near_human(human[:, :, k : k + 1], s.grid, 2.0)
+        assert not blocked[n, cells[..., 0], cells[..., 1]][used].any()  # clear of human k
+    padded = torch.cat([first, torch.full_like(first, torch.nan)], dim=2)
+    again = augment_samples(
+        Samples(**s.tensors(), human_path=padded), generator=torch.Generator().manual_seed(1), **kwargs
+    )
+    assert torch.equal(again.paths, alone.paths) and torch.equal(again.path_weight, alone.path_weight)
+
+
 def test_human_aware_extrapolation_keeps_clear_of_the_human(samples):
     s = with_stops(samples)
     h, w = s.grid
     # the human stands in the wall's gap (the only way across) for the whole window
     gap = torch.tensor([h / 2 - 0.5, w // 2], dtype=torch.float32)
-    human = gap.expand(len(s), s.horizon + 1, 2).clone()
+    human = gap.expand(len(s), s.horizon + 1, 1, 2).clone()
     s = Samples(**s.tensors(), human_path=human)
     kwargs = dict(counter_stops=False, extrapolate_n=4, radius_cells=4.0, stop_threshold=3.0)
     blind = augment_samples(s, generator=torch.Generator().manual_seed(1), **kwargs)

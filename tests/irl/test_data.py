@@ -11,7 +11,7 @@ import torch
 from safetensors.torch import load_file, save_file
 
 from smedirl.errors import InputError
-from smedirl.irl.data import META_FILE, SAMPLES_FILE, DatasetMeta, read_dataset, write_dataset
+from smedirl.irl.data import META_FILE, SAMPLES_FILE, DatasetMeta, Samples, read_dataset, write_dataset
 
 from .conftest import CHANNELS, with_stops
 
@@ -24,7 +24,7 @@ def test_round_trip(dataset_dir, samples):
     assert ds.meta.input_hash == "test-hash" and ds.meta.provenance["made_by"]
     meta = json.loads((dataset_dir / META_FILE).read_text())
     assert meta["counts"] == {"samples": 24, "targets": 2, "demos": 4}
-    assert meta["grid"] == [10, 12] and meta["version"] == 1
+    assert meta["grid"] == [10, 12] and meta["version"] == 2
     assert sorted(p.name for p in dataset_dir.iterdir()) == [META_FILE, SAMPLES_FILE]  # no temp left
 
 
@@ -96,7 +96,7 @@ def test_meta_errors(dataset_dir):
     meta_path = dataset_dir / META_FILE
     original = json.loads(meta_path.read_text())
     for field, value, match in [
-        ("version", 2, "not supported"),
+        ("version", 3, "not supported"),
         ("format", "other", "expected"),
         ("horizon", 5, "says 5"),
         ("channels", ["a"], "says 1"),
@@ -179,3 +179,56 @@ def test_hostile_meta_file_is_one_error(dataset_dir, data, match):
     with pytest.raises(InputError, match=match) as err:
         read_dataset(dataset_dir)
     assert err.value.source == str(dataset_dir / META_FILE) and "\n" not in str(err.value)
+
+
+def _human_path(n: int, steps: int, humans: int) -> torch.Tensor:
+    """[n, steps, humans, 2]: human k of frame i at (i % 5 + k, k) for every tick."""
+    i = torch.arange(n, dtype=torch.float32).view(n, 1, 1)
+    k = torch.arange(humans, dtype=torch.float32).view(1, 1, humans)
+    rows = (i % 5 + k).expand(n, steps, humans)
+    return torch.stack([rows, k.expand(n, steps, humans)], dim=-1).contiguous()
+
+
+def test_human_path_of_several_humans_round_trips_with_nan_padding(tmp_path, samples):
+    path = _human_path(len(samples), samples.horizon + 1, 3)
+    path[::2, :, 1:] = torch.nan  # even frames: one human, two padding slots
+    crowd = Samples(**samples.tensors(), human_path=path)
+    write_dataset(tmp_path / "d", crowd, DatasetMeta(CHANNELS, samples.horizon, "crowd"))
+    back = read_dataset(tmp_path / "d").samples.human_path
+    assert back.shape == (24, 5, 3, 2) and torch.equal(back.isnan(), path.isnan())
+    assert torch.equal(back.nan_to_num(-1), path.nan_to_num(-1))
+
+
+@pytest.mark.parametrize(
+    "edit, match",
+    [
+        (lambda p: p.__setitem__((0, 2, 1, 0), torch.nan), "all finite or all NaN"),  # half a padding slot
+        (lambda p: p.__setitem__((3, slice(None), 0), torch.nan), "the first finite"),  # no human at all
+        (lambda p: p.__setitem__((1, 0, 2, 1), torch.inf), "all finite or all NaN"),
+    ],
+)
+def test_bad_human_path_names_the_field(tmp_path, samples, edit, match):
+    path = _human_path(len(samples), samples.horizon + 1, 3)
+    edit(path)
+    with pytest.raises(ValueError, match=f"human_path: .*{match}"):
+        Samples(**samples.tensors(), human_path=path)
+
+
+def test_human_path_holds_one_to_max_humans(samples):
+    for humans in (0, 5):
+        with pytest.raises(ValueError, match="human_path"):
+            Samples(**samples.tensors(), human_path=_human_path(len(samples), samples.horizon + 1, humans))
+    with pytest.raises(ValueError, match="human_path: must be torch.float32 with 4 dims"):
+        Samples(**samples.tensors(), human_path=_human_path(len(samples), samples.horizon + 1, 1)[:, :, 0])
+
+
+def test_a_version_1_dataset_loads_its_one_human_path(dataset_dir, samples):
+    path = _human_path(len(samples), samples.horizon + 1, 1)
+    _rewrite(dataset_dir, human_path=path[:, :, 0].contiguous())  # the version 1 layout [N, T + 1, 2]
+    meta = json.loads((dataset_dir / META_FILE).read_text())
+    meta["version"] = 1
+    (dataset_dir / META_FILE).write_text(json.dumps(meta))
+    assert torch.equal(read_dataset(dataset_dir).samples.human_path, path)
+    meta["version"] = 2  # the same tensor in a version 2 file is refused
+    (dataset_dir / META_FILE).write_text(json.dumps(meta))
+    _expect(dataset_dir, SAMPLES_FILE, "human_path", "4 dims")

@@ -12,29 +12,37 @@ from smedirl.sim.log import TrajectoryLog
 
 
 def _log(robot, human, status="success", robot_time=None, human_time=None, solo=2.0, delay=0.0, goals=None):
+    """A version 2 log of a hand-made run: `human` [S, 2] (one human) or [S, N, 2]; `human_time`,
+    `solo` and `delay` a value for every human or a list with one per human; `goals` (the
+    robot's, the human's or a list of the humans') default to the last positions."""
     robot, human = np.asarray(robot, float), np.asarray(human, float)
-    n = len(robot)
+    human = human[:, None] if human.ndim == 2 else human
+    n, k = len(robot), human.shape[1]
     rg, hg = goals if goals is not None else (robot[-1].tolist(), human[-1].tolist())
+    hg = hg if np.ndim(hg) == 2 else [hg] * k
+    each = lambda x: list(x) if isinstance(x, (list, tuple)) else [x] * k  # noqa: E731
+    humans = [
+        {"start": human[0, j].tolist(), "goal": list(hg[j]), "delay": d, "speed": 1.0}
+        for j, d in zip(range(k), each(delay))
+    ]
     meta = {
-        "episode": {
-            "id": "e",
-            "robot": {"start": robot[0].tolist(), "goal": rg},
-            "human": {"start": human[0].tolist(), "goal": hg, "delay": delay, "speed": 1.0},
-        },
+        "episode": {"id": "e", "robot": {"start": robot[0].tolist(), "goal": rg}, "humans": humans},
         "seed": 0,
         "run": 0,
         "scene": {"name": "doorway", "source": ""},
         "policy": "p",
-        "human_model": "orca",
+        "human_model": ["orca"] * k,
         "config": SimConfig().__dict__,
         "radii": {"robot": 0.3, "human": 0.3},
         "outcome": {"status": status, "steps": n - 1, "duration": (n - 1) * 0.1},
         "robot_goal_time": robot_time,
-        "human_goal_time": human_time,
-        "human_solo_time": solo,
+        "human_goal_time": each(human_time),
+        "human_solo_time": each(solo),
     }
     zeros = np.zeros((n, 2))
-    return TrajectoryLog(np.arange(n) * 0.1, robot, zeros, np.zeros(n), human, zeros, np.zeros(n), robot.copy(), meta)
+    return TrajectoryLog(
+        np.arange(n) * 0.1, robot, zeros, np.zeros(n), human, np.zeros((n, k, 2)), np.zeros((n, k)), robot.copy(), meta
+    )
 
 
 def test_straight_walk_figures():

@@ -47,7 +47,7 @@ def test_every_shipped_scene_and_its_suites_load(name):
                 continue
             route = [(a, b) for a, b in scene.routes if regions[a].contains(ep.robot_start[None])[0]]
             assert any(regions[b].contains(ep.robot_goal[None])[0] for _, b in route)
-            assert any(regions[b].contains(ep.human_start[None])[0] for _, b in route)
+            assert any(regions[b].contains(ep.humans[0].start[None])[0] for _, b in route)
 
 
 def test_regions_routes_and_passages_load(tmp_path):

@@ -1,5 +1,6 @@
-"""The Gymnasium env: API conformance with every human model, seeded determinism, termination,
-observation contents, rendering, vector envs and Stable-Baselines3 training through its id."""
+"""The Gymnasium env: API conformance with every human model and with several humans, seeded
+determinism, termination, observation contents (the humans' rows padded to the env's most),
+rendering, vector envs and Stable-Baselines3 training through its id."""
 
 from __future__ import annotations
 
@@ -10,15 +11,26 @@ import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
 
-from smedirl.episodes import Episode
+from smedirl.episodes import Episode, Human
 from smedirl.scene import load_scene
 from smedirl.sim import HUMAN_MODELS, SimConfig
+from smedirl.sim.core import POSITION, VELOCITY
 from smedirl.sim.env import ENV_ID, DoorCrossingEnv, register_env  # importing it registers the env
 from smedirl.viz import HUMAN_COLOR, ROBOT_COLOR
+from smedirl.viz.animate import HUMAN_COLORS
 
 #: The robot crosses first and parks out of the way; the human starts 8 s later.
-FREE = Episode("free", [-3.5, -0.8], [3.5, 0.8], [3.5, -1.0], [-3.5, 0.8], 8.0, 1.0, False)
-HEAD_ON = Episode("head-on", [-2.5, 0.0], [2.5, 0.0], [2.5, 0.0], [-2.5, 0.0], 0.0, 1.0, True)
+FREE = Episode("free", [-3.5, -0.8], [3.5, 0.8], (Human([3.5, -1.0], [-3.5, 0.8], 8.0, 1.0),), False)
+HEAD_ON = Episode("head-on", [-2.5, 0.0], [2.5, 0.0], (Human([2.5, 0.0], [-2.5, 0.0], 0.0, 1.0),), True)
+#: Two humans cross against the robot, one through the door at once, one later from the north east.
+PAIR = Episode(
+    "pair",
+    [-3.5, -0.8],
+    [3.5, 0.8],
+    (Human([3.5, -1.0], [-3.5, 0.8], 0.0, 1.0), Human([3.5, 2.5], [-3.0, -1.5], 1.0, 1.1)),
+)
+#: Three humans, the third walking south on the robot's side of the wall.
+TRIO = Episode("trio", [-3.5, -0.8], [3.5, 0.8], (*PAIR.humans, Human([-1.0, 3.0], [-1.0, -3.0], 0.5, 0.9)))
 #: The only checker warning tolerated: waypoints are metres, not a normalised [-1, 1] box.
 ADVISORY = "recommend using a symmetric and normalized space"
 
@@ -38,6 +50,11 @@ def make(scene, **kwargs) -> gym.Env:
 @pytest.mark.parametrize("human_model", HUMAN_MODELS)
 def test_env_checker_passes(scene, human_model):
     env = make(scene, config=SimConfig(timeout=40.0, human_model=human_model), render_mode="rgb_array")
+    _check(env)
+
+
+def _check(env) -> None:
+    """Gymnasium's checker passes with only the advisory warning."""
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         check_env(env.unwrapped)
@@ -54,11 +71,11 @@ def test_registration_is_idempotent():
 def rollout(env, seed: int, waypoints: np.ndarray):
     """Reset with `seed`, step the waypoints: (positions, rewards, last info)."""
     obs, info = env.reset(seed=seed)
-    trace = [obs["robot_position"], obs["human_position"]]
+    trace = [obs["robot_position"], *obs["human_position"]]
     rewards = []
     for w in waypoints:
         obs, reward, terminated, truncated, info = env.step(w)
-        trace += [obs["robot_position"], obs["human_position"]]
+        trace += [obs["robot_position"], *obs["human_position"]]
         rewards.append(reward)
         if terminated or truncated:
             break
@@ -73,7 +90,7 @@ def test_same_seed_same_trajectory(scene):
     np.testing.assert_array_equal(a[0], b[0])
     np.testing.assert_array_equal(a[1], b[1])
     assert a[2] == b[2]
-    starts = {tuple(env.reset(seed=s)[0]["human_position"]) for s in range(6)}
+    starts = {tuple(env.reset(seed=s)[0]["human_position"].ravel()) for s in range(6)}
     assert len(starts) > 1  # other seeds jitter the starts (or pick the other episode)
 
 
@@ -159,11 +176,83 @@ def test_rgb_array_render_draws_both_agents_and_the_goals(scene):
     frame = env.render()
     assert frame.dtype == np.uint8 and frame.shape == (512, 640, 3)
     assert shows(pixel(frame, scene, obs["robot_position"]), ROBOT_COLOR)
-    assert shows(pixel(frame, scene, obs["human_position"]), HUMAN_COLOR)
+    assert shows(pixel(frame, scene, obs["human_position"][0]), HUMAN_COLOR)
     assert shows(pixel(frame, scene, FREE.robot_goal), ROBOT_COLOR)  # the goals' stars
-    assert shows(pixel(frame, scene, FREE.human_goal), HUMAN_COLOR)
+    assert shows(pixel(frame, scene, FREE.humans[0].goal), HUMAN_COLOR)
     assert not shows(pixel(frame, scene, FREE.robot_start), ROBOT_COLOR)  # the robot moved on
     assert env.metadata["render_fps"] == 5 and env.metadata["render_modes"] == ["rgb_array"]
+
+
+def test_one_human_observation_keeps_its_values_with_a_row_axis(scene):
+    env = DoorCrossingEnv(scene, [FREE], jitter=0.0)
+    obs, _ = env.reset(seed=0)
+    obs, *_ = env.step(np.array(FREE.robot_goal, np.float32))
+    space = env.observation_space
+    assert space["human_position"].shape == space["human_velocity"].shape == (1, 2)
+    assert space["human_present"].shape == (1,) and obs["human_present"].tolist() == [1.0]
+    state = env.sim.human_states[env.sim.step_index]  # the simulator's own numbers, as float32
+    np.testing.assert_array_equal(obs["human_position"], state[None, 0, POSITION].astype(np.float32))
+    np.testing.assert_array_equal(obs["robot_velocity"], env.sim.robot_states[2, VELOCITY].astype(np.float32))
+
+
+def test_several_humans_pass_the_checker_and_pad_to_the_most(scene):
+    _check(make(scene, episodes=[FREE, PAIR, TRIO], render_mode="rgb_array"))
+    env = DoorCrossingEnv(scene, [FREE, PAIR, TRIO], SimConfig(timeout=20.0))
+    assert env.max_humans == 3 and env.observation_space["human_position"].shape == (3, 2)
+    for index, episode in enumerate((FREE, PAIR, TRIO)):
+        obs, info = env.reset(seed=1, options={"episode_index": index})
+        for _ in range(8):
+            obs, _, _, _, info = env.step(obs["robot_goal"])
+        n = len(episode.humans)
+        assert obs["human_present"].tolist() == [1.0] * n + [0.0] * (3 - n)
+        state = env.sim.human_states[env.sim.step_index]
+        np.testing.assert_array_equal(obs["human_position"][:n], state[:, POSITION].astype(np.float32))
+        np.testing.assert_array_equal(obs["human_velocity"][:n], state[:, VELOCITY].astype(np.float32))
+        assert np.all(obs["human_position"][n:] == 0) and np.all(obs["human_velocity"][n:] == 0)  # (0, 0): in the box
+        assert len(info["human_goal_times"]) == n and obs in env.observation_space
+    moved = np.linalg.norm(obs["human_position"][:3] - np.array([h.start for h in TRIO.humans]), axis=1)
+    assert np.all(moved > 0.2)  # every human walks (the second from about 1 s on)
+
+
+def test_info_has_every_humans_goal_time(scene):
+    env = DoorCrossingEnv(scene, [PAIR], SimConfig(timeout=40.0), jitter=0.0)
+    obs, info = env.reset(seed=0)
+    assert info["human_goal_times"] == [None, None] and info["human_goal_time"] is None
+    arrivals: list[list] = []
+    done = False
+    while not done:
+        obs, _, terminated, truncated, info = env.step(np.array(PAIR.robot_start, np.float32))  # stay out of the way
+        arrivals.append(info["human_goal_times"])
+        done = terminated or truncated
+    first = next(k for k, times in enumerate(arrivals) if any(t is not None for t in times))
+    assert sum(t is not None for t in arrivals[first]) == 1  # one arrives before the other
+    times = info["human_goal_times"]
+    assert all(t is not None for t in times) and info["human_goal_time"] == max(times)
+    assert times == pytest.approx(env.sim.human_goal_times)
+
+
+def test_max_humans_fixes_the_space(scene):
+    env = DoorCrossingEnv(scene, [FREE], max_humans=4)
+    obs, _ = env.reset(seed=0)
+    assert obs["human_position"].shape == (4, 2) and obs["human_present"].tolist() == [1.0, 0.0, 0.0, 0.0]
+    for bad in (0, 5, 1.5, True):
+        with pytest.raises(ValueError, match="max_humans"):
+            DoorCrossingEnv(scene, [FREE], max_humans=bad)
+    with pytest.raises(ValueError, match=r"max_humans must be in \[2, 4\]"):
+        DoorCrossingEnv(scene, [PAIR], max_humans=1)
+
+
+def test_render_draws_every_human(scene):
+    env = DoorCrossingEnv(scene, [PAIR], jitter=0.0, render_mode="rgb_array")
+    obs, _ = env.reset(seed=0)
+    for _ in range(10):
+        obs, *_ = env.step(np.array(PAIR.robot_start, np.float32))
+    frame = env.render()
+    positions = obs["human_position"]
+    assert np.linalg.norm(positions[0] - positions[1]) > 1.0
+    for k, human in enumerate(PAIR.humans):
+        assert shows(pixel(frame, scene, positions[k]), HUMAN_COLORS[k]), k
+        assert shows(pixel(frame, scene, human.goal), HUMAN_COLORS[k]), k  # its goal's star
 
 
 def test_render_modes(scene):
@@ -175,23 +264,29 @@ def test_render_modes(scene):
 @pytest.mark.parametrize("mode", ["sync", "async"])
 def test_vector_envs_match_single_envs(scene, mode):
     config = SimConfig(timeout=3.0)
-    vec = gym.make_vec(ENV_ID, num_envs=2, vectorization_mode=mode, episodes=[FREE, HEAD_ON], config=config)
+    episodes = [HEAD_ON, PAIR]  # one human or two: the sub-envs' spaces are alike all the same
+    vec = gym.make_vec(ENV_ID, num_envs=2, vectorization_mode=mode, episodes=episodes, config=config)
     try:
-        obs, info = vec.reset(seed=[3, 4])
+        obs, info = vec.reset(seed=[3, 6])  # seed 3 draws the pair, seed 6 head-on
         goals = obs["robot_goal"]
         for _ in range(4):
             obs, reward, terminated, truncated, info = vec.step(goals)
     finally:
         vec.close()
     assert obs["robot_position"].shape == (2, 2) and obs["free"].shape == (2, scene.window_cells, scene.window_cells)
-    for k, seed in enumerate((3, 4)):  # each sub-env runs exactly as a single env seeded alike
-        single = DoorCrossingEnv(scene, [FREE, HEAD_ON], config)
+    assert obs["human_position"].shape == (2, 2, 2)
+    shown = set()
+    for k, seed in enumerate((3, 6)):  # each sub-env runs exactly as a single env seeded alike
+        single = DoorCrossingEnv(scene, episodes, config)
         single.reset(seed=seed)
+        shown.add(single.sim.episode.id)
         for _ in range(4):
             expected, single_reward, *_ = single.step(goals[k])
         np.testing.assert_array_equal(obs["robot_position"][k], expected["robot_position"])
         np.testing.assert_array_equal(obs["human_position"][k], expected["human_position"])
+        np.testing.assert_array_equal(obs["human_present"][k], expected["human_present"])
         assert reward[k] == pytest.approx(single_reward)
+    assert shown == {"head-on", "pair"}
 
 
 def test_stable_baselines3_ppo_trains_through_the_env_id():

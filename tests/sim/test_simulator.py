@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from smedirl.agents import OrcaBackoffPolicy, OrcaPolicy
-from smedirl.episodes import Episode, load_suite
+from smedirl.episodes import Episode, Human, load_suite
 from smedirl.errors import InputError
 from smedirl.metrics import episode_metrics
 from smedirl.scene import load_scene
@@ -12,8 +12,8 @@ from smedirl.sim import SimConfig, Simulation, load_log, run_episode, save_log
 from smedirl.sim.rvo import AgentParams, RVOWorld
 from standing import Stand
 
-HEAD_ON = Episode("head-on", [-2.5, 0.0], [2.5, 0.0], [2.5, 0.0], [-2.5, 0.0], 0.0, 1.0)
-FREE = Episode("free", [-2.5, 1.0], [2.5, 0.5], [2.5, -0.6], [-2.5, -0.6], 6.0, 1.0)
+HEAD_ON = Episode("head-on", [-2.5, 0.0], [2.5, 0.0], (Human([2.5, 0.0], [-2.5, 0.0], 0.0, 1.0),))
+FREE = Episode("free", [-2.5, 1.0], [2.5, 0.5], (Human([2.5, -0.6], [-2.5, -0.6], 6.0, 1.0),))
 
 
 @pytest.fixture(scope="module")
@@ -54,13 +54,13 @@ def test_orca_deadlocks_head_on_and_backoff_resolves_it(scene):
 def test_human_never_gives_ground(scene):
     """Against its preferred direction (towards the west) the human never moves east."""
     log = run_episode(scene, HEAD_ON, OrcaPolicy(), SimConfig(timeout=20), jitter=0)
-    assert np.all(np.diff(log.human_position[:, 0]) <= 1e-6)
+    assert np.all(np.diff(log.human_position[:, 0, 0]) <= 1e-6)
 
 
 def test_invisible_human_walks_into_the_robot(scene):
     """A human that ignores the robot collides with a robot standing in its way."""
 
-    ep = Episode("block", [0.7, 0.0], [2.5, 0.0], [2.5, 0.0], [-2.5, 0.0], 0.0, 1.0)
+    ep = Episode("block", [0.7, 0.0], [2.5, 0.0], (Human([2.5, 0.0], [-2.5, 0.0], 0.0, 1.0),))
     log = run_episode(scene, ep, Stand(), SimConfig(human_model="invisible"), jitter=0)
     m = episode_metrics(log)
     assert m.collision and m.min_distance < -0.05
@@ -71,7 +71,7 @@ def test_policy_waypoint_at_own_position_holds_still(scene):
     start = tuple(FREE.robot_start)
     for _ in range(10):
         sim.advance(start)
-    assert np.linalg.norm(sim.states[sim.step_index, 0:2] - FREE.robot_start) < 1e-6
+    assert np.linalg.norm(sim.robot_states[sim.step_index, 0:2] - FREE.robot_start) < 1e-6
 
 
 def test_log_round_trip_and_errors(scene, tmp_path):

@@ -5,10 +5,10 @@ import math
 import numpy as np
 import pytest
 
-from smedirl.episodes import Episode, load_suite
+from smedirl.episodes import Episode, Human, load_suite
 from smedirl.metrics import episode_metrics
 from smedirl.scene import load_scene
-from smedirl.sim import SimConfig, Simulation, human_solo_time, run_episode
+from smedirl.sim import SimConfig, Simulation, human_solo_times, run_episode
 from smedirl.sim import socialforce as sf
 from standing import Stand
 
@@ -92,24 +92,24 @@ def test_it_walks_around_a_standing_robot(scene):
     """A robot standing in its lane, in the open room: the social force human steps round it
     without touching and still arrives."""
 
-    ep = Episode("block", [-2.0, -0.3], [-2.0, -0.3], [-3.4, -0.3], [-0.9, -0.3], 0.0, 1.0)
+    ep = Episode("block", [-2.0, -0.3], [-2.0, -0.3], (Human([-3.4, -0.3], [-0.9, -0.3], 0.0, 1.0),))
     log = run_episode(scene, ep, Stand(), SimConfig(human_model="social-force", timeout=15), jitter=0)
     m = episode_metrics(log)
     assert not m.collision and m.min_distance > 0.0
-    assert np.abs(log.human_position[:, 1] + 0.3).max() > 0.1  # it stepped aside
-    assert log.human_position[-1] == pytest.approx([-0.9, -0.3], abs=0.2)
+    assert np.abs(log.human_position[:, 0, 1] + 0.3).max() > 0.1  # it stepped aside
+    assert log.human_position[-1, 0] == pytest.approx([-0.9, -0.3], abs=0.2)
 
 
 def test_every_shipped_human_reaches_its_goal_alone(scene):
     """Through the 1.0 m door, with the walls' push: the train configurations."""
     for ep in load_suite("train", scene):
-        assert math.isfinite(human_solo_time(scene, ep, SimConfig(human_model="social-force")))
+        assert all(map(math.isfinite, human_solo_times(scene, ep, SimConfig(human_model="social-force"))))
 
 
 def test_the_robot_sees_it_in_the_rvo_world(scene):
-    free = Episode("free", [-2.5, 1.0], [2.5, 0.5], [2.5, -0.6], [-2.5, -0.6], 0.0, 1.0)
+    free = Episode("free", [-2.5, 1.0], [2.5, 0.5], (Human([2.5, -0.6], [-2.5, -0.6], 0.0, 1.0),))
     sim = Simulation(scene, free, SimConfig(human_model="social-force"))
     for _ in range(5):
         sim.advance(tuple(sim.episode.robot_start))
-    hx, hy, hvx, hvy = sim.world.state(sim.human)
-    assert (hx, hy) == pytest.approx(tuple(sim.states[sim.step_index, 4:6]))
+    hx, hy, hvx, hvy = sim.world.state(sim.walkers[0].index)
+    assert (hx, hy, hvx, hvy) == pytest.approx(tuple(sim.human_states[sim.step_index, 0]))

@@ -1,4 +1,4 @@
-"""Animations and time-lapses of real runs, and `smedirl render` end to end."""
+"""Animations and time-lapses of real runs with one to four humans, and `smedirl render` end to end."""
 
 from __future__ import annotations
 
@@ -13,16 +13,30 @@ import pytest
 from smedirl.agents import OrcaPolicy
 from smedirl.cli import main
 from smedirl.cli.render import MAX_AUTO_FRAMES, auto_stride
-from smedirl.episodes import Episode
+from smedirl.episodes import MAX_HUMANS, Episode, Human, validate_episode
 from smedirl.errors import InputError, SmedirlError
 from smedirl.scene import load_scene
-from smedirl.sim import SimConfig, run_episode, save_log
+from smedirl.sim import SimConfig, load_log, run_episode, save_log
 from smedirl.sim.log import ARRAYS
 from smedirl.viz import HUMAN_COLOR, ROBOT_COLOR, frame_rows, plot_timelapse, render_log
+from smedirl.viz.animate import HUMAN_COLORS, _FramePainter, render_frame
 from smedirl.viz.timelapse import snapshot_rows, timelapse_figure
 
 #: The human walks from the start (no delay) while the robot crosses: both move in every frame.
-CROSSING = Episode("crossing", [-3.5, -0.8], [3.5, 0.8], [3.5, -1.0], [-3.5, 0.8], 4.0, 1.0, False)
+CROSSING = Episode("crossing", [-3.5, -0.8], [3.5, 0.8], (Human([3.5, -1.0], [-3.5, 0.8], 4.0, 1.0),), False)
+#: Four humans crossing the robot's way: through the door, from the north east, and north-south
+#: on either side of the wall.
+CROWD = Episode(
+    "crowd",
+    [-3.5, -0.8],
+    [3.5, 0.8],
+    (
+        Human([3.5, -1.0], [-3.5, 0.8], 0.0, 1.0),
+        Human([3.5, 2.5], [-3.0, -1.5], 0.5, 1.1),
+        Human([-1.0, 3.0], [-1.0, -3.0], 0.0, 0.9),
+        Human([2.0, -3.0], [2.0, 3.0], 0.0, 1.0),
+    ),
+)
 TOLERANCE = 8  # uint8 levels: Agg's rounding plus the GIF palette
 FIFTHS = (0.0, 0.25, 0.5, 0.75, 1.0)
 
@@ -68,7 +82,7 @@ def test_gif_shows_agents_with_their_radii(tmp_path, scene, log):
     r = log.meta["radii"]["robot"]
     for k in (0, len(rows) // 2, len(rows) - 1):
         i = rows[k]
-        robot, human = log.robot_position[i], log.human_position[i]
+        robot, human = log.robot_position[i], log.human_position[i, 0]
         assert is_color(pixel(frames[k], scene, robot), ROBOT_COLOR), k
         assert is_color(pixel(frames[k], scene, human), HUMAN_COLOR), k
         # the disc's true radius: inside at 0.8 r across the heading, floor beyond 1.3 r
@@ -85,7 +99,7 @@ def test_gif_shows_agents_with_their_radii(tmp_path, scene, log):
 def test_waypoint_and_goals_are_drawn(tmp_path, scene, log):
     frames = iio.imread(render_log(log, scene, tmp_path / "run.gif", stride=30), index=None)
     robot_goal = np.array(log.meta["episode"]["robot"]["goal"])
-    human_goal = np.array(log.meta["episode"]["human"]["goal"])
+    human_goal = np.array(log.meta["episode"]["humans"][0]["goal"])
     assert is_color(pixel(frames[0], scene, robot_goal), ROBOT_COLOR)  # star centres
     assert is_color(pixel(frames[0], scene, human_goal), HUMAN_COLOR)
     k = 1  # row 30: the waypoint lies ahead of the robot, outside its disc
@@ -241,8 +255,6 @@ def test_cli_render_bad_scene_option(tmp_path, capsys, log):
 
 
 def test_frames_and_timelapses_say_which_disc_is_the_robot(scene, log):
-    from smedirl.viz.animate import _FramePainter
-
     names = ["robot", "human", "goals", "robot's waypoint"]
     legend = _FramePainter(log, scene).ax.get_legend()
     assert [t.get_text() for t in legend.get_texts()] == names
@@ -255,3 +267,99 @@ def test_frames_and_timelapses_say_which_disc_is_the_robot(scene, log):
     assert fig.bbox.containsy(box.y1)
     titles = [ax.title.get_window_extent() for ax in fig.axes] + [ax.get_window_extent() for ax in fig.axes]
     assert not any(box.overlaps(other) for other in titles)  # above the panels and their titles
+
+
+@pytest.fixture(scope="module")
+def crowd_log(scene):
+    """A real 5 s ORCA run among the four humans of CROWD (51 rows)."""
+    validate_episode(CROWD, scene)
+    return run_episode(scene, CROWD, OrcaPolicy(), SimConfig(timeout=5.0), seed=1)
+
+
+def _apart(log, i: int, k: int) -> bool:
+    """Whether human k's disc at row i touches no other agent's (its centre shows its colour)."""
+    others = [log.robot_position[i], *(log.human_position[i, m] for m in range(log.humans) if m != k)]
+    return all(np.linalg.norm(log.human_position[i, k] - p) > 0.7 for p in others)
+
+
+def test_human_colors_are_distinct_and_enough():
+    assert len(HUMAN_COLORS) == MAX_HUMANS and HUMAN_COLORS[0] == HUMAN_COLOR
+    colors = np.array([ROBOT_COLOR, *HUMAN_COLORS]) * 255
+    gaps = np.abs(colors[:, None] - colors[None]).max(axis=-1) + 1000 * np.eye(len(colors))
+    assert gaps.min() > 60  # far beyond the drawing's rounding
+
+
+def test_every_human_is_drawn_in_its_colour_with_its_goal(tmp_path, scene, crowd_log):
+    log = crowd_log
+    frames = iio.imread(render_log(log, scene, tmp_path / "crowd.gif", stride=10), index=None)
+    rows = frame_rows(len(log.time), 10)
+    checked = 0
+    for frame, i in zip(frames, rows):
+        assert is_color(pixel(frame, scene, log.robot_position[i]), ROBOT_COLOR), i
+        for k in range(log.humans):
+            if _apart(log, i, k):
+                assert is_color(pixel(frame, scene, log.human_position[i, k]), HUMAN_COLORS[k]), (i, k)
+                checked += 1
+    assert checked >= 3 * len(rows)
+    for k, human in enumerate(CROWD.humans):  # the goals' stars, in the human's colour
+        assert is_color(pixel(frames[0], scene, human.goal), HUMAN_COLORS[k]), k
+    legend = _FramePainter(log, scene).ax.get_legend()
+    assert [t.get_text() for t in legend.get_texts()] == [
+        "robot",
+        "human 0",
+        "human 1",
+        "human 2",
+        "human 3",
+        "goals",
+        "robot's waypoint",
+    ]
+    assert [h.get_color() for h in legend.legend_handles[1:5]] == list(HUMAN_COLORS)
+
+
+def test_every_human_moves_along_its_own_path(scene, crowd_log):
+    log = crowd_log
+    first, last = render_frame(log, scene, 0), render_frame(log, scene, -1)
+    for k in range(log.humans):
+        start, end = log.human_position[0, k], log.human_position[-1, k]
+        assert np.linalg.norm(end - start) > 1.0, k
+        if _apart(log, 0, k):
+            assert is_color(pixel(first, scene, start), HUMAN_COLORS[k]), k
+        if _apart(log, len(log.time) - 1, k):
+            assert not is_color(pixel(last, scene, start), HUMAN_COLORS[k]), k  # only its trail is left there
+
+
+def test_a_version_1_episode_meta_draws_alike(scene, log, tmp_path):
+    meta = dict(log.meta)
+    episode = dict(meta["episode"])
+    (episode["human"],) = episode.pop("humans")  # as a version 1 log holds it
+    old = dataclasses.replace(log, meta=meta | {"episode": episode})
+    np.testing.assert_array_equal(render_frame(old, scene, 30), render_frame(log, scene, 30))
+    save_log(dataclasses.replace(log, meta=meta | {"episode": CROWD.to_dict()}), tmp_path / "wrong.npz")
+    with pytest.raises(InputError, match=r"meta.episode.humans.*4 humans, but the log's arrays have 1"):
+        load_log(tmp_path / "wrong.npz")
+
+
+def test_timelapse_of_several_humans_names_each_and_fits(tmp_path, scene, log, crowd_log):
+    fig = timelapse_figure({"crowd": crowd_log, "single": log}, scene, FIFTHS, dpi=100)
+    fig.canvas.draw()
+    (legend,) = fig.legends
+    names = ["robot", "human 0", "human 1", "human 2", "human 3", "goals", "robot's waypoint"]
+    assert [t.get_text() for t in legend.get_texts()] == names
+    renderer = fig.canvas.get_renderer()
+    box = legend.get_window_extent(renderer)
+    assert fig.bbox.containsy(box.y1) and fig.bbox.containsy(box.y0)
+    panels = [ax.title.get_window_extent(renderer) for ax in fig.axes] + [ax.get_window_extent() for ax in fig.axes]
+    assert not any(box.overlaps(other) for other in panels)  # both legend lines above the panels
+    image = iio.imread(plot_timelapse({"crowd": crowd_log}, scene, FIFTHS, tmp_path / "crowd.png"))[..., :3]
+    near = lambda color: np.all(np.abs(image.astype(int) - np.round(np.array(color) * 255)) <= 3, axis=-1)  # noqa: E731
+    assert all(near(color).sum() > 200 for color in HUMAN_COLORS)
+
+
+def test_cli_render_of_a_crowd(tmp_path, crowd_log):
+    save_log(crowd_log, tmp_path / "crowd.npz")
+    out = tmp_path / "crowd.gif"
+    assert main(["render", str(tmp_path / "crowd.npz"), "--out", str(out), "--stride", "25"]) == 0
+    first = iio.imread(out, index=0)
+    scene = load_scene("doorway")
+    for k in range(crowd_log.humans):  # every human at its start, in its colour
+        assert is_color(pixel(first, scene, crowd_log.human_position[0, k]), HUMAN_COLORS[k]), k

@@ -12,7 +12,7 @@ import torch
 from smedirl.agents import ExpertPolicy
 from smedirl.dataset import DatasetOptions, build_dataset, demo_samples
 from smedirl.demos import record_demos
-from smedirl.episodes import load_suite
+from smedirl.episodes import Episode, Human, load_suite
 from smedirl.irl.config import TrainConfig
 from smedirl.irl.data import Samples, read_dataset
 from smedirl.irl.net import RewardNetConfig
@@ -93,3 +93,21 @@ def test_reward_maps_from_a_log_use_the_scenes_colours(scene, log, tmp_path):
     image = iio.imread(out)[..., :3].astype(int)
     floor = np.all(np.abs(image - np.round(np.array(scene.floor_color) * 255)) <= 2, axis=-1)
     assert floor.sum() > 0.2 * image.shape[0] * image.shape[1] / 3  # the floor fills the first panel
+
+
+def test_every_human_of_the_frame_is_drawn_and_padding_is_not(scene):
+    """A two-human frame padded to three slots: two humans on every panel, each at its cell."""
+    ep = load_suite("test", scene)[0]
+    crowd = Episode("crowd", ep.robot_start, ep.robot_goal, (*ep.humans, Human([-1.5, 2.8], [-1.5, 1.6])))
+    tensors = demo_samples(scene, run_episode(scene, crowd, ExpertPolicy(), seed=0), 0, OPTIONS)
+    path = tensors["human_path"]
+    tensors["human_path"] = torch.cat([path, torch.full_like(path[:, :, :1], torch.nan)], dim=2)
+    frame = Samples(**tensors).select(torch.tensor([3]))
+    fig = reward_figure(
+        frame, CHANNELS, [("a", torch.zeros(frame.free.shape[1:])), ("b", torch.ones(frame.free.shape[1:]))], scene
+    )
+    now = frame.human_path[0, 0, :2].numpy()  # (row, col) of the two humans
+    for ax in fig.axes[:3]:
+        dots = [line for line in ax.lines if line.get_marker() == "o" and line.get_color() == "tab:red"]
+        drawn = sorted((float(d.get_ydata()[0]), float(d.get_xdata()[0])) for d in dots)
+        assert np.allclose(drawn, sorted(map(tuple, now)))

@@ -1,4 +1,5 @@
-"""Web test helpers: a one-episode suite, servers in a thread, and a headless chromium."""
+"""Web test helpers: a one-episode suite (one human) and one of two humans, servers in a
+thread, and a headless chromium."""
 
 from __future__ import annotations
 
@@ -27,6 +28,18 @@ episodes:
   human: {start: [-1.5, 0.0], goal: [2.0, -0.6], delay: 0.0, speed: 1.0}
 """
 
+#: The easy crossing with a second human walking east along the north wall, in the version 2 form.
+PAIR_SUITE = """format: smedirl-episodes
+version: 2
+scene: doorway
+episodes:
+- id: pair-01
+  robot: {start: [2.0, 0.8], goal: [-2.0, 0.0]}
+  humans:
+  - {start: [-1.5, 0.0], goal: [2.0, -0.6], delay: 0.0, speed: 1.0}
+  - {start: [-3.0, 3.0], goal: [3.5, 2.8], delay: 0.0, speed: 1.0}
+"""
+
 
 @pytest.fixture(scope="session")
 def scene():
@@ -39,6 +52,14 @@ def suite(tmp_path: Path) -> Path:
     """The one-episode suite file."""
     path = tmp_path / "easy.yaml"
     path.write_text(SUITE)
+    return path
+
+
+@pytest.fixture
+def pair_suite(tmp_path: Path) -> Path:
+    """The two-human suite file."""
+    path = tmp_path / "pair.yaml"
+    path.write_text(PAIR_SUITE)
     return path
 
 

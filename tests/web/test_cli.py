@@ -11,7 +11,7 @@ import subprocess
 import sys
 
 import aiohttp
-from web_person import HUMAN_THROUGH, ROUTE
+from web_person import ROUTE, humans_through
 
 from smedirl.cli import main
 from smedirl.demos import read_demos
@@ -29,7 +29,7 @@ async def _record(url: str) -> list[dict]:
             state = await ws.receive_json(timeout=10)
             if state["phase"] == "finished":
                 break
-            if not sent and state["human"][0] > HUMAN_THROUGH:
+            if not sent and humans_through(state):
                 for x, y in ROUTE:
                     await ws.send_json({"type": "waypoint", "x": x, "y": y})
                 sent = True

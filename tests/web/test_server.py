@@ -8,7 +8,7 @@ import json
 
 import aiohttp
 import pytest
-from web_person import HUMAN_THROUGH, ROUTE
+from web_person import ROUTE, humans_through
 
 from smedirl.demos import read_demos
 from smedirl.episodes import load_suite
@@ -149,7 +149,7 @@ def test_accept_takes_only_a_finished_successful_run_and_resume_skips_it(scene, 
     session.handle({"type": "start"})
     route = list(ROUTE)
     while session.phase == "running":
-        if session.state()["human"][0] > HUMAN_THROUGH and route:
+        if humans_through(session.state()) and route:
             session.handle({"type": "waypoint", "x": route[0][0], "y": route.pop(0)[1]})
         session.tick()
     with folder_lock(tmp_path / "demos"), pytest.raises(MessageError, match="in use by another smedirl process"):

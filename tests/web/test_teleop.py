@@ -1,19 +1,30 @@
 """The teleop page in a real headless chromium: a scripted person drives the robot through the
-door after the human with the arrow keys, accepts, and the demonstration trains."""
+door after the human with the arrow keys, accepts, and the demonstration trains; with two
+humans the page draws each in its own colour and a page joining mid-run gets every trail."""
 
 from __future__ import annotations
 
+import asyncio
 import time
+from concurrent.futures import ThreadPoolExecutor
 
+import aiohttp
+import numpy as np
 import pytest
-from web_person import HUMAN_THROUGH, ROUTE, next_target, wanted_keys
+from web_person import ROUTE, humans_through, next_target, wanted_keys
+from webpage import canvas_pixel, page_colors
 
 from smedirl.dataset import DatasetOptions, build_dataset
 from smedirl.demos import read_demos
+from smedirl.episodes import load_suite
 from smedirl.irl.config import TrainConfig
 from smedirl.irl.data import read_dataset
 from smedirl.irl.net import RewardNetConfig
 from smedirl.irl.trainer import Trainer
+from smedirl.sim import SimConfig
+from smedirl.web.server import ServerThread
+from smedirl.web.session import DemoFolder, TeleopSession
+from smedirl.web.teleop import TeleopServer
 
 
 def _state(page) -> dict:
@@ -26,7 +37,7 @@ def _drive(page, deadline: float) -> dict:
     route = list(ROUTE)
     state = _state(page)
     while state["phase"] == "running" and time.monotonic() < deadline:
-        if state["human"][0] > HUMAN_THROUGH:
+        if humans_through(state):
             want = wanted_keys(state["robot"], next_target(state["robot"], route))
             for key in held - want:
                 page.keyboard.up(key)
@@ -103,3 +114,46 @@ def test_a_gamepad_stick_drives_the_robot(browser, teleop):
     assert page.inner_text("#input") == "gamepad"
     assert state["robot"][0] < 2.0 - 0.8 and abs(state["robot"][1] - 0.8) < 0.2  # about 1.3 m/s due west
     page.close()
+
+
+async def _hello(url: str) -> dict:
+    """The state a page gets when it connects (with the run's trail so far)."""
+    async with aiohttp.ClientSession() as http, http.ws_connect(url + "ws", origin=url.rstrip("/")) as ws:
+        return await ws.receive_json(timeout=10)
+
+
+def test_the_page_draws_every_human_and_a_late_page_gets_every_trail(browser, scene, pair_suite, tmp_path):
+    episodes = load_suite(pair_suite, scene)
+    folder = DemoFolder(tmp_path / "demos", scene, resume=False)
+    server = ServerThread(TeleopServer(TeleopSession(scene, episodes, folder, 1, 0, SimConfig(timeout=30.0)), 2.0))
+    page = browser.new_page()
+    try:
+        page.goto(server.url)
+        page.wait_for_function("window.teleop.state && window.teleop.scene")
+        state, view = _state(page), page.evaluate("window.teleop.scene")
+        assert [g for g in state["human_goals"]] == [h.goal.tolist() for h in episodes[0].humans]
+        colors = page_colors(page)
+        page.wait_for_timeout(100)  # a frame or more drawn
+        starts = state["humans"]
+        assert [canvas_pixel(page, view, p)[:3] for p in starts] == colors[:2]
+        assert page.inner_text("#legend").split() == ["robot", "human", "0", "human", "1", "×", "goals"]
+        page.click("#start")
+        page.wait_for_function("window.teleop.state.time >= 1.0")
+        page.click("#pause")
+        page.wait_for_function("window.teleop.state.phase === 'paused'")
+        page.wait_for_timeout(100)
+        state = _state(page)
+        assert np.all(np.linalg.norm(np.subtract(state["humans"], starts), axis=1) > 0.5)  # both walk
+        assert [canvas_pixel(page, view, p)[:3] for p in state["humans"]] == colors[:2]
+        with ThreadPoolExecutor(1) as pool:  # playwright's loop runs in this thread
+            hello = pool.submit(asyncio.run, _hello(server.url)).result()
+        trail = hello["trail"]
+        assert len(trail["humans"]) == 2 and len(trail["robot"]) == state["step"] + 1
+        for k, points in enumerate(trail["humans"]):
+            assert len(points) == state["step"] + 1
+            assert points[0] == pytest.approx(starts[k], abs=1e-3) and points[-1] == pytest.approx(
+                state["humans"][k], abs=1e-3
+            )
+    finally:
+        page.close()
+        server.close()

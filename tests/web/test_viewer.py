@@ -1,5 +1,6 @@
 """The replay page in a real headless chromium: runs listed with their outcome, the timeline
-plays and scrubs, failures filter, and an IRL run's reward map is drawn where the log has it."""
+plays and scrubs, failures filter, an IRL run's reward map is drawn where the log has it, and
+every human of a two-human run is drawn in its own colour."""
 
 from __future__ import annotations
 
@@ -7,6 +8,7 @@ import dataclasses
 
 import numpy as np
 import pytest
+from webpage import canvas_pixel, page_colors
 
 from smedirl.agents import make_policy
 from smedirl.cli import main
@@ -45,12 +47,7 @@ def runs_folder(scene, suite, tmp_path):
 
 
 def _pixel(page, world) -> list[int]:
-    return page.evaluate(
-        """([x, y]) => { const v = makeView(document.getElementById('scene'), window.viewer.current.scene);
-           const [px, py] = v.toPixel(x, y);
-           return Array.from(document.getElementById('scene').getContext('2d').getImageData(px, py, 1, 1).data); }""",
-        list(world),
-    )
+    return canvas_pixel(page, page.evaluate("window.viewer.current.scene"), world)
 
 
 def test_the_viewer_lists_plays_scrubs_and_draws_the_reward_map(browser, scene, runs_folder):
@@ -97,3 +94,31 @@ def test_view_refuses_what_it_cannot_show(tmp_path, capsys):
     (tmp_path / "bad.npz").write_bytes(b"not a zip")
     assert main(["view", str(tmp_path / "bad.npz")]) == 2
     assert "not a readable trajectory log" in capsys.readouterr().err
+
+
+def test_the_viewer_draws_every_human_in_its_colour(browser, scene, pair_suite, tmp_path):
+    episode = load_suite(pair_suite, scene)[0]
+    log = run_episode(scene, episode, make_policy("orca"), SimConfig(timeout=3.0))
+    assert log.humans == 2
+    save_log(log, tmp_path / "sim" / "logs" / "orca" / "pair-01_run0.npz")
+    runs = find_runs(tmp_path / "sim")
+    assert runs[0].summary(0)["humans"] == 2
+    server = ServerThread(ViewerServer(runs, "pair"))
+    page = browser.new_page()
+    try:
+        page.goto(server.url)
+        page.wait_for_function("window.viewer.current")
+        current = page.evaluate("window.viewer.current")
+        assert np.allclose(current["humans"], log.human_position.transpose(1, 0, 2), atol=1e-4)
+        assert current["human_goals"] == [h.goal.tolist() for h in episode.humans]
+        colors = page_colors(page, "HUMAN_COLORS")
+        assert colors[0] != colors[1]
+        for i in (0, 20):
+            page.locator("#timeline").fill(str(i))
+            for k in range(2):  # each human's disc at its row-i position, in its own colour
+                assert _pixel(page, log.human_position[i, k])[:3] == colors[k], (i, k)
+        assert page.inner_text("#legend").split() == ["robot", "human", "0", "human", "1", "×", "goals"]
+        assert "(2 humans)" in page.inner_text("#runs")
+    finally:
+        page.close()
+        server.close()

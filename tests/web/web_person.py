@@ -1,12 +1,17 @@
-"""A scripted person: wait for the human to pass the door, then drive through it to the goal."""
+"""A scripted person: wait for the humans to pass the door, then drive through it to the goal."""
 
 from __future__ import annotations
 
 #: Where the robot of the easy suite goes once the human is through: before, through and past
 #: the door, then its goal.
 ROUTE = [(0.8, 0.0), (-0.8, 0.0), (-2.0, 0.0)]
-#: The human counts as through once it is this far east (m).
+#: A human counts as through once it is this far east (m).
 HUMAN_THROUGH = 1.0
+
+
+def humans_through(state: dict) -> bool:
+    """Whether every human of a page state (`humans`, [N][2]) is through the door."""
+    return all(x > HUMAN_THROUGH for x, _ in state["humans"])
 
 
 def wanted_keys(robot, target, deadband: float = 0.08) -> set[str]:

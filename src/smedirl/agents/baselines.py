@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from smedirl.scene import path_field
 from smedirl.sim import Observation, Task
 
@@ -30,18 +32,23 @@ class OrcaPolicy:
         return self.to_goal.waypoint(*obs.robot_position)
 
 
-def both_still(obs: Observation, steps: int = STILL_STEPS, distance: float = STILL_DISTANCE) -> bool:
-    """Whether both agents moved less than `distance` over the last `steps` steps."""
+def nearest_human(obs: Observation) -> int:
+    """The index of the human nearest the robot now."""
+    return int(np.argmin(np.linalg.norm(obs.human_position - obs.robot_position, axis=1)))
+
+
+def both_still(obs: Observation, human: int, steps: int = STILL_STEPS, distance: float = STILL_DISTANCE) -> bool:
+    """Whether the robot and human `human` moved less than `distance` over the last `steps` steps."""
     if obs.step < steps:
         return False
-    r, h = obs.robot_history, obs.human_history
+    r, h = obs.robot_history, obs.human_history[:, human]
     return math.dist(r[-1], r[-1 - steps]) < distance and math.dist(h[-1], h[-1 - steps]) < distance
 
 
 class OrcaBackoffPolicy(OrcaPolicy):
-    """`orca` plus the paper's rule: when both agents are stuck (less than 0.1 m in 50 steps),
-    retreat towards the robot's start, wait there until the human has cleared the door, then
-    go to the goal again."""
+    """`orca` plus the paper's rule: when the robot and the human nearest it are both stuck
+    (less than 0.1 m in 50 steps), retreat towards the robot's start, wait there until that
+    human has cleared the door, then go to the goal again."""
 
     name = "orca-backoff"
 
@@ -52,20 +59,23 @@ class OrcaBackoffPolicy(OrcaPolicy):
         self.door = task.scene.door
         self.start_side = self.door.side(task.robot_start)
         self.mode = "go"
+        self.blocker = 0  # the human the robot backs off for
 
     def _human_cleared(self, obs: Observation) -> bool:
-        h = obs.human_position
+        h = obs.human_position[self.blocker]
         if self.door.side(h) != self.start_side:
             return False
         far = math.dist(h, self.door.center) >= CLEAR_DISTANCE
-        settled = obs.step >= 10 and math.dist(h, obs.human_history[-11]) < STILL_DISTANCE
+        settled = obs.step >= 10 and math.dist(h, obs.human_history[-11, self.blocker]) < STILL_DISTANCE
         return far or settled
 
     def act(self, obs: Observation) -> tuple[float, float]:
         """Go, or retreat and wait while the human passes."""
         at_goal = math.dist(obs.robot_position, self.task.robot_goal) < 0.2
-        if self.mode == "go" and not at_goal and both_still(obs):
-            self.mode = "back"
+        if self.mode == "go" and not at_goal:
+            nearest = nearest_human(obs)
+            if both_still(obs, nearest):
+                self.mode, self.blocker = "back", nearest
         if self.mode == "back" and self._human_cleared(obs):
             self.mode = "go"
         if self.mode == "back":

@@ -1,8 +1,8 @@
-"""The privileged `expert`: space-time planning against the human's predicted occupancy.
+"""The privileged `expert`: space-time planning against the humans' predicted occupancy.
 
-Every policy period it predicts the human along its shortest path at its preferred speed
-(standing at its start until its start time), prices each space-time cell with the
-`PersonalSpace` cost of that prediction, and runs the backward dynamic program of
+Every policy period it predicts each human along its shortest path at its preferred speed
+(standing at its start until its start time), prices each space-time cell with the sum of
+the `PersonalSpace` costs of those predictions, and runs the backward dynamic program of
 `smedirl.agents.spacetime` (cost = time + a little distance + a small price on motion +
 personal space, terminal value = the static cost-to-go). The waypoint is the plan's point
 one period ahead. Whether to move is the grid plan's first move: "stay" returns the robot's
@@ -131,6 +131,15 @@ def clearance_at(scene: Scene, points: np.ndarray) -> np.ndarray:
     return out
 
 
+def sum_over_humans(personal: PersonalSpace, points: np.ndarray, humans: np.ndarray) -> np.ndarray:
+    """The personal-space cost [L, ...] of `points` [..., 2] summed over the humans, whose
+    positions per layer are `humans` [N, L, 2]."""
+    total = personal.cost(points, humans[0])
+    for layers in humans[1:]:
+        total = total + personal.cost(points, layers)
+    return total
+
+
 class ExpertPolicy:
     """Privileged space-time planner (see the module docstring); replans at every `act`."""
 
@@ -156,7 +165,7 @@ class ExpertPolicy:
         self.terminal = cost_to_go(self.st)
         self.layers = int(round(c.horizon / task.policy_period))
         self.candidates = self._candidate_offsets()
-        self.human_field: PathField | None = None
+        self.human_fields: list[PathField] | None = None
         self.personal: PersonalSpace | None = None
 
     def _candidate_offsets(self) -> np.ndarray:
@@ -172,40 +181,39 @@ class ExpertPolicy:
         goal, here = self.task.robot_goal, obs.robot_position
         if math.dist(here, goal) <= self.reach:
             return float(goal[0]), float(goal[1])
-        humans = self._predict(obs)
+        humans = self._predict(obs)  # [N, L + 1, 2]
         personal = self.personal
-        assert personal is not None  # _predict builds it with the human's path field
-        costs = personal.cost(self.centres, humans[1:])  # layers 1..L
+        assert personal is not None  # _predict builds it with the humans' path fields
+        costs = sum_over_humans(personal, self.centres, humans[:, 1:])  # layers 1..L
         values = backward_values(self.st, self.terminal, costs[1:])  # values[0] is V_1
         cell = np.clip(self.st.grid.to_cell(here), 0, np.array(self.st.grid.shape) - 1)
         if not self.st.offsets[best_move(self.st, cell, costs[0] + values[0])].any():
             return float(here[0]), float(here[1])  # the plan waits: stand still
-        return self._first_move(here, values[0], humans[1], personal)
+        return self._first_move(here, values[0], humans[:, 1:2], personal)
 
     def _predict(self, obs: Observation) -> np.ndarray:
-        info = obs.privileged
-        if info is None:
+        """Each human's predicted positions [N, layers + 1, 2]."""
+        infos = obs.privileged
+        if infos is None:
             raise ValueError("the expert is privileged: it needs obs.privileged")
-        if self.human_field is None:
-            task, c = self.task, self.config
-            self.human_field = path_field(task.scene, info.radius, info.goal)
-            self.personal = PersonalSpace(
-                task.robot_radius + info.radius, c.personal_weight, c.personal_sigma, c.overlap, c.overlap_penalty
-            )
         task = self.task
-        return predict_human(
-            self.human_field,
-            obs.human_position,
-            info.speed,
-            info.start_time,
-            obs.time,
-            task.dt,
-            task.policy_period,
-            self.layers,
+        if self.human_fields is None:
+            c = self.config
+            self.human_fields = [path_field(task.scene, info.radius, info.goal) for info in infos]
+            self.personal = PersonalSpace(
+                task.robot_radius + infos[0].radius, c.personal_weight, c.personal_sigma, c.overlap, c.overlap_penalty
+            )
+        return np.stack(
+            [
+                predict_human(
+                    field, position, info.speed, info.start_time, obs.time, task.dt, task.policy_period, self.layers
+                )
+                for field, position, info in zip(self.human_fields, obs.human_position, infos)
+            ]
         )
 
     def _first_move(
-        self, here: np.ndarray, next_values: np.ndarray, human: np.ndarray, personal: PersonalSpace
+        self, here: np.ndarray, next_values: np.ndarray, humans: np.ndarray, personal: PersonalSpace
     ) -> tuple[float, float]:
         """The plan moves: the best point on the rings, by move cost + personal space + V_1.
 
@@ -218,7 +226,7 @@ class ExpertPolicy:
         length = np.linalg.norm(self.candidates, axis=1)
         score = (
             c.distance_weight * length
-            + personal.cost(points, human[None])[0]
+            + sum_over_humans(personal, points, humans)[0]
             + interpolate(self.st.grid, next_values, points)
         )
         off_grid = ~self.st.grid.contains(self.st.grid.to_cell(points))  # where the plan has no values

@@ -1,6 +1,7 @@
 """The learned robot: a reward map from a trained net, a plan on it, a waypoint for ORCA.
 
-Every policy period (0.2 s) it builds the feature stack of the moment with the same
+Every policy period (0.2 s) it builds the feature stack of the moment (the robot's and every
+human's history so far, `Observation.human_history` [S, N, 2]) with the same
 `smedirl.features.rasterize` the training samples came from, predicts the reward map,
 extracts a T-step path on the window grid from the robot's cell (the most likely path of the
 finite-horizon MaxEnt policy by default; a path sampled with a seeded generator as an option)
@@ -122,7 +123,8 @@ class IRLPolicy:
         return float(wx), float(wy)
 
     def plan_path(self, obs: Observation, cell: np.ndarray) -> np.ndarray:
-        """The T-step plan [T + 1, 2] from `cell` on the reward of this moment."""
+        """The T-step plan [T + 1, 2] from `cell` on the reward of this moment (features of every
+        human of the observation)."""
         m = self.model
         feats = rasterize(
             self.scene, obs.robot_history, obs.human_history, self.task.robot_goal, self.task.dt, self.feature_set

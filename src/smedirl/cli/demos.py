@@ -45,7 +45,12 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="import a CSV demonstration into a demo folder",
         epilog=example("smedirl demos import walk.csv --episodes train --episode train-01 --out demos"),
     )
-    imp.add_argument("csv", type=Path, help="the demonstration (docs/formats.md)")
+    imp.add_argument(
+        "csv",
+        type=Path,
+        help="the demonstration: time, robot_x, robot_y, then human_x, human_y for one human or "
+        "human1_x, human1_y, ..., humanN_x, humanN_y for N (docs/formats.md)",
+    )
     imp.add_argument("--scene", default="doorway", help="shipped scene name or scene file")
     imp.add_argument("--episodes", default="train", help="the suite holding the episode")
     imp.add_argument("--episode", required=True, help="the id of the demonstrated episode")

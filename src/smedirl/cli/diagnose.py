@@ -1,12 +1,13 @@
-"""`smedirl diagnose`: where a policy loses its distance to the human, with pictures.
+"""`smedirl diagnose`: where a policy loses its distance to the humans, with pictures.
 
     smedirl diagnose --policy irl-sample:RUN?horizon=20 --episodes test --runs 5 --out DIR
 
 Simulates the policy on the suite, takes its `--worst` runs by min surface distance and
-replays each (`smedirl.diagnose`): the closest approach, the point of no return (the latest
-moment from which the expert, taking over, still keeps out of the intimate zone), the cause
-(waiting spot, timing or ORCA). Writes DIR/diagnosis.md and diagnosis.csv (one row per
-diagnosed run), DIR/closest_approaches.png (the first `--figure` of them), and the
+replays each (`smedirl.diagnose`): the closest approach (to the nearest human; diagnosis.csv's
+`human` column is that human's index in the episode's `humans` list, from 0), the point of no
+return (the latest moment from which the expert, taking over, still keeps every human out of
+the intimate zone), the cause (waiting spot, timing or ORCA). Writes DIR/diagnosis.md and
+diagnosis.csv (one row per diagnosed run), DIR/closest_approaches.png (the first `--figure` of them), and the
 simulation's metrics.csv, summary.json, summary.md and logs/.
 """
 
@@ -28,7 +29,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     """Add the `diagnose` sub-command."""
     p = sub.add_parser(
         "diagnose",
-        help="explain a policy's closest approaches to the human",
+        help="explain a policy's closest approaches to the humans",
         description=__doc__,
         epilog=example(
             "smedirl diagnose --policy irl-sample:runs/s-medirl?horizon=20 --episodes test --out runs/diagnose"
@@ -65,6 +66,7 @@ def run(args: argparse.Namespace) -> int:
                     "run": run_index,
                     "min_distance": round(gap, 3),
                     "closest_time": d.closest,
+                    "human": d.human,
                     "no_return_time": d.no_return,
                     "lead_time": None if d.no_return is None else round(d.closest - d.no_return, 1),
                     "cause": d.cause,

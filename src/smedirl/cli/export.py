@@ -3,7 +3,8 @@
     smedirl export PATH --to mcap|rosbag2 --out FILE [--overwrite]
 
 PATH is one log (.npz), a simulate / evaluate folder or a demo folder; every run goes into
-the one output, under its own topic namespace (docs/formats.md, "Export: MCAP and rosbag2").
+the one output, under its own topic namespace, with topics and a frame per agent: `robot`,
+`human0`, `human1`, ... (docs/formats.md, "Export: MCAP and rosbag2").
 Needs the `export` extra: pip install 'smedirl[export]'.
 """
 

@@ -1,5 +1,8 @@
 """`smedirl simulate` and `smedirl evaluate`: run policies on a suite, write metrics and logs.
 
+DIR/metrics.csv holds one row per run, DIR/humans.csv one row per human of each run (see
+docs/metrics.md), beside summary.json, summary.md and logs/.
+
 `evaluate` also draws the paper's figures into DIR/figures: success rate per episode, robot
 and human time on the conflict episodes, a time-lapse of one conflict episode for every policy
 side by side, and one animation per policy.
@@ -54,5 +57,5 @@ def run(args: argparse.Namespace) -> int:
 
             draw_evaluation_figures(tmp, scene, episodes, args.policy, metrics, config.timeout)
     print((args.out / "summary.md").read_text(), end="")
-    print(f"wrote {args.out}/metrics.csv, summary.json, summary.md and logs/")
+    print(f"wrote {args.out}/metrics.csv, humans.csv, summary.json, summary.md and logs/")
     return 0

@@ -1,9 +1,11 @@
 """MCAP export: Foxglove protobuf messages (`foxglove-schemas-protobuf`), one namespace per run.
 
 Topics, frames and times: docs/formats.md, "Export: MCAP and rosbag2". Foxglove's 3D panel
-draws the map and reward `Grid`s, the agents (`SceneUpdate` cylinders locked to their frames,
-moved by `FrameTransforms`), the poses (`PoseInFrame`) and the plan (a `SceneUpdate` line);
-its Plot panel reads the velocities off the `Odometry` topics and its Log panel the episode.
+draws the map and reward `Grid`s, the robot and every human (`SceneUpdate` cylinders locked to
+their frames, moved by `FrameTransforms`; human k in `HUMAN_COLORS[k]`), the poses
+(`PoseInFrame`) and the plan (a `SceneUpdate` line); its Plot panel reads the velocities off
+the `Odometry` topics and its Log panel the episode. Agents are named as `Run.agents` says:
+"robot", "human0", "human1", ...
 """
 
 from __future__ import annotations
@@ -49,7 +51,13 @@ from smedirl.export.runs import (
 from smedirl.scene import Grid
 
 ROBOT_COLOR = Color(r=0.12, g=0.47, b=0.71, a=0.9)
-HUMAN_COLOR = Color(r=1.0, g=0.5, b=0.05, a=0.9)
+#: Human k's colour (the animations' hues: orange, magenta, violet, gold).
+HUMAN_COLORS = (
+    Color(r=1.0, g=0.5, b=0.05, a=0.9),
+    Color(r=0.85, g=0.1, b=0.55, a=0.9),
+    Color(r=0.55, g=0.25, b=0.85, a=0.9),
+    Color(r=0.9, g=0.75, b=0.0, a=0.9),
+)
 PLAN_COLOR = Color(r=0.17, g=0.63, b=0.17, a=1.0)
 AGENT_HEIGHT = 0.3  # m, of the agents' cylinders
 
@@ -83,26 +91,21 @@ def _static(run: Run) -> Iterator[Message]:
     t0 = stamp(log.time[0])
     cells = occupancy_cells(scene).astype(np.uint8)
     yield run.topic("map"), t0, grid_message(t0, scene.grid, cells.tobytes(), "occupancy", PackedElementField.UINT8, 1)
-    episode = log.meta["episode"]
-    entities = [
-        _disk(t0, "robot", run.frame("robot"), log.meta["radii"]["robot"], ROBOT_COLOR),
-        _disk(t0, "human", run.frame("human"), log.meta["radii"]["human"], HUMAN_COLOR),
-        _goal(t0, "robot_goal", episode["robot"]["goal"], ROBOT_COLOR),
-        _goal(t0, "human_goal", episode["human"]["goal"], HUMAN_COLOR),
-    ]
+    radii = log.meta["radii"]
+    looks = [(radii["robot"], ROBOT_COLOR), *((radii["human"], color) for color in HUMAN_COLORS[: log.humans])]
+    goals = run.goals()
+    entities = [_disk(t0, agent, run.frame(agent), radius, color) for agent, (radius, color) in zip(run.agents, looks)]
+    entities += [_goal(t0, f"{agent}_goal", goals[agent], color) for agent, (_, color) in zip(run.agents, looks)]
     yield run.topic("scene"), t0, SceneUpdate(entities=entities)
     info = json.dumps(episode_info(run))
     yield run.topic("episode"), t0, Log(timestamp=timestamp(t0), level=Log.INFO, message=info, name=run.namespace)
 
 
 def _step(run: Run, i: int) -> list[Message]:
-    """Row `i`: both agents' transforms, poses and odometry, and the robot's waypoint."""
+    """Row `i`: every agent's transform, pose and odometry, and the robot's waypoint."""
     log = run.log
     ns = stamp(log.time[i])
-    agents = {
-        "robot": (log.robot_position[i], log.robot_velocity[i], log.robot_heading[i]),
-        "human": (log.human_position[i], log.human_velocity[i], log.human_heading[i]),
-    }
+    agents = run.states(i)
     transforms = [
         FrameTransform(
             timestamp=timestamp(ns),

@@ -2,7 +2,8 @@
 
 Topics, frames and times: docs/formats.md, "Export: MCAP and rosbag2". The storage is SQLite
 (``NAME/NAME.db3``), which ROS 2 reads without a storage plugin; all transforms go on ``/tf``, the
-one topic tf2 listens to, with per-run child frames.
+one topic tf2 listens to, with per-run child frames. Agents are named as `Run.agents` says:
+"robot", "human0", "human1", ...
 """
 
 from __future__ import annotations
@@ -61,13 +62,10 @@ def run_messages(run: Run) -> Iterator[Message]:
 
 
 def _step(run: Run, i: int) -> list[Message]:
-    """Row `i`: both agents' transforms (on /tf), poses and velocities, and the robot's waypoint."""
+    """Row `i`: every agent's transform (on /tf), pose and velocity, and the robot's waypoint."""
     log = run.log
     ns = stamp(log.time[i])
-    agents = {
-        "robot": (log.robot_position[i], log.robot_velocity[i], log.robot_heading[i]),
-        "human": (log.human_position[i], log.human_velocity[i], log.human_heading[i]),
-    }
+    agents = run.states(i)
     transforms = [
         T["geometry_msgs/msg/TransformStamped"](
             header=header(ns),

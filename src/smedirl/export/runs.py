@@ -6,6 +6,10 @@ demo folder (``manifest.json`` + its logs). The namespace of a run is its log's 
 than letters, digits and ``_`` become ``_``, and a token starting with a digit gets a ``_``
 in front ("orca/test-01_run0.npz" -> "orca/test_01_run0"); two runs whose names collide get
 ``_2``, ``_3`` ... in the order found.
+
+The agents of a run are named ``robot`` and ``human0``, ``human1``, ... (human k of the log and
+its episode), in every run alike, one human or four: a run's topics and frames carry these
+names (`Run.agents`).
 """
 
 from __future__ import annotations
@@ -22,6 +26,7 @@ import numpy as np
 
 from smedirl.dataset import log_scene
 from smedirl.demos import MANIFEST, check_log, read_demos
+from smedirl.episodes import Episode
 from smedirl.errors import InputError
 from smedirl.fields import Fields, is_file
 from smedirl.scene import Scene
@@ -33,23 +38,50 @@ WORLD_FRAME = "map"
 Message = tuple[str, int, Any]
 
 
+#: What `Run.states` gives of each agent at a row: position [2] m, velocity [2] m/s, heading rad.
+AgentState = tuple[np.ndarray, np.ndarray, float]
+
+
+def human_name(k: int) -> str:
+    """The export's name of human k ("human0"): its topics' and frame's part."""
+    return f"human{k}"
+
+
 @dataclass(frozen=True)
 class Run:
     """One log to export: its namespace ("orca/test_01_run0", no slashes around), its file
-    (relative to the exported path), the log and its scene."""
+    (relative to the exported path), the log, its scene and its episode (`meta.episode`)."""
 
     namespace: str
     file: str
     log: TrajectoryLog
     scene: Scene
+    episode: Episode
 
     def topic(self, name: str) -> str:
         """The run's topic `name` ("robot/pose" -> "/orca/test_01_run0/robot/pose")."""
         return f"/{self.namespace}/{name}"
 
     def frame(self, agent: str) -> str:
-        """The frame id of `agent` ("robot", "human") in this run."""
+        """The frame id of `agent` ("robot", "human0", ...) in this run."""
         return f"{self.namespace}/{agent}"
+
+    @property
+    def agents(self) -> list[str]:
+        """The run's agents: "robot", then "human0", "human1", ... one per human of the log."""
+        return ["robot", *(human_name(k) for k in range(self.log.humans))]
+
+    def goals(self) -> dict[str, np.ndarray]:
+        """Each agent's goal (m), by agent name."""
+        return dict(zip(self.agents, [self.episode.robot_goal, *(h.goal for h in self.episode.humans)]))
+
+    def states(self, i: int) -> dict[str, AgentState]:
+        """Each agent's (position, velocity, heading) at row `i`, by agent name."""
+        log = self.log
+        out = {"robot": (log.robot_position[i], log.robot_velocity[i], float(log.robot_heading[i]))}
+        for k in range(log.humans):
+            out[human_name(k)] = (log.human_position[i, k], log.human_velocity[i, k], float(log.human_heading[i, k]))
+        return out
 
 
 def find_runs(path: Path) -> list[Run]:
@@ -77,12 +109,13 @@ def find_runs(path: Path) -> list[Run]:
     for name, file, log in found:
         source = path / file if _is_dir(path) else path
         check_meta(source, log.meta)
+        episode = log.episode
         key = (log.meta["scene"]["source"], log.meta["scene"]["name"])
         if key not in scenes:
             scenes[key] = log_scene(log)
         namespace = _unique(ros_name(name), taken)
         taken.add(namespace)
-        runs.append(Run(namespace, file, log, scenes[key]))
+        runs.append(Run(namespace, file, log, scenes[key], episode))
     return runs
 
 
@@ -145,13 +178,14 @@ def occupancy_cells(scene: Scene) -> np.ndarray:
 
 
 def episode_info(run: Run) -> dict:
-    """The episode metadata of a run: namespace, log file, episode id, policy, seed, run and
-    outcome (and takeover, if any)."""
+    """The episode metadata of a run: namespace, log file, episode id, its number of humans,
+    policy, seed, run and outcome (and takeover, if any)."""
     meta = run.log.meta
     head = {
         "namespace": run.namespace,
         "log": run.file,
-        "episode": meta["episode"]["id"],
+        "episode": run.episode.id,
+        "humans": run.log.humans,
         "policy": meta["policy"],
         "seed": meta["seed"],
         "run": meta["run"],

@@ -170,15 +170,17 @@ def _descend(dist: torch.Tensor, start: torch.Tensor, horizon: int, generator: t
 
 
 def near_human(human_path: torch.Tensor, grid: tuple[int, int], clearance: float) -> torch.Tensor:
-    """bool [M, H, W]: cells whose centre lies within `clearance` cells of any of the human's
-    positions human_path [M, T + 1, 2] (window cell coordinates)."""
+    """bool [M, H, W]: cells whose centre lies within `clearance` cells of any human's position
+    at any tick, human_path [M, T + 1, P, 2] (window cell coordinates; a NaN slot, padding, is
+    near no cell: NaN compares False)."""
     h, w = grid
     rows = torch.arange(h, dtype=torch.float32).view(1, h, 1)
     cols = torch.arange(w, dtype=torch.float32).view(1, 1, w)
     out = torch.zeros((human_path.shape[0], h, w), dtype=torch.bool)
-    for k in range(human_path.shape[1]):  # one [M, H, W] test per tick keeps memory small
-        r, c = human_path[:, k, 0].view(-1, 1, 1), human_path[:, k, 1].view(-1, 1, 1)
-        out |= (rows - r) ** 2 + (cols - c) ** 2 < clearance**2
+    for k in range(human_path.shape[1]):  # one [M, H, W] test per tick and human keeps memory small
+        for p in range(human_path.shape[2]):
+            r, c = human_path[:, k, p, 0].view(-1, 1, 1), human_path[:, k, p, 1].view(-1, 1, 1)
+            out |= (rows - r) ** 2 + (cols - c) ** 2 < clearance**2
     return out
 
 
@@ -236,7 +238,7 @@ def augment_samples(
     demonstrations (`extrapolate`, towards the counted stop's cell, else towards goal_cell)
     are appended with weight 1 (0 where invalid), so K grows by `extrapolate_n`. With
     `human_clearance` > 0 (cells) they are human-aware: they start and walk only on free cells
-    outside `near_human` of the frame's human_path. Needs the optional stop tensors, goal_cell
+    outside `near_human` of every human of the frame's human_path. Needs the optional stop tensors, goal_cell
     for extrapolation and human_path for human-aware extrapolation (`smedirl.irl.data`).
     """
     paths, weight = samples.paths, samples.path_weight

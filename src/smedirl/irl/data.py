@@ -25,9 +25,14 @@ augmentations (`smedirl.irl.augment`) on and off without a rebuild; a dataset ma
 - ``goal_cell`` [N, 2] int64: the fallback goal of extrapolated demonstrations when no stop
   follows: the window cell the robot is in 10 or more ticks later (along the demonstration's
   direction), clipped to the window.
-- ``human_path`` [N, T + 1, 2] float32: where the human is at the frame's tick and the T ticks
-  after it (held at the last tick), in window cell coordinates (row, col; cell centres at
-  integers, may lie off the window): what human-aware extrapolated demonstrations keep clear of.
+- ``human_path`` [N, T + 1, M, 2] float32: where each of the frame's humans is at the frame's
+  tick and the T ticks after it (held at the last tick), in window cell coordinates (row, col;
+  cell centres at integers, may lie off the window): what human-aware extrapolated
+  demonstrations keep clear of. M (1 to MAX_HUMANS) is the dataset's largest human count; a
+  frame with fewer humans fills the slots after its own with NaN (a slot is wholly finite or
+  wholly NaN, and the first is always finite).
+
+Version 1 datasets (one human: ``human_path`` [N, T + 1, 2]) load as version 2 with M = 1.
 
 Reading validates everything (shapes, dtypes, missing or unknown tensors, version, paths
 inside the grid, 4-connected and on free cells, the optional tensors' ranges) and every error
@@ -42,12 +47,15 @@ from pathlib import Path
 
 import torch
 
+from smedirl.episodes import MAX_HUMANS
 from smedirl.errors import InputError
 from smedirl.fields import read_json
-from smedirl.irl._io import read_tensors, require, require_format, save_json_atomic, save_tensors_atomic
+from smedirl.irl._io import read_tensors, require, save_json_atomic, save_tensors_atomic
 
 FORMAT = "smedirl-irl-dataset"
-VERSION = 1
+VERSION = 2
+#: The versions read; version 1's human_path is upgraded (module docstring).
+READ_VERSIONS = (1, 2)
 SAMPLES_FILE = "samples.safetensors"
 META_FILE = "dataset.json"
 
@@ -66,7 +74,7 @@ OPTIONAL = {
     "stop_step": (torch.int64, 1),
     "stop_duration": (torch.float32, 1),
     "goal_cell": (torch.int64, 2),
-    "human_path": (torch.float32, 3),
+    "human_path": (torch.float32, 4),
 }
 #: Optional tensors that only come together.
 STOP_TENSORS = ("stop_cell", "stop_step", "stop_duration")
@@ -86,7 +94,7 @@ class Samples:
     stop_step: torch.Tensor | None = None  # [N] int64 ticks until it begins; 0 inside; -1 none
     stop_duration: torch.Tensor | None = None  # [N] float32 seconds it lasts; 0 none
     goal_cell: torch.Tensor | None = None  # [N, 2] int64 (row, col) fallback extrapolation goal
-    human_path: torch.Tensor | None = None  # [N, T + 1, 2] float32 the human's cells over the window
+    human_path: torch.Tensor | None = None  # [N, T + 1, M, 2] float32 each human's cells over the window; NaN pads
 
     def __post_init__(self) -> None:
         check_samples(self.tensors(), source=None)
@@ -165,7 +173,7 @@ def _check_layout(t: dict[str, torch.Tensor], source) -> None:
         "stop_step": (n,),
         "stop_duration": (n,),
         "goal_cell": (n, 2),
-        "human_path": (n, steps, 2),
+        "human_path": (n, steps, t["human_path"].shape[2] if "human_path" in t else 0, 2),
     }
     expect = {name: shape for name, shape in expect.items() if name in t}
     for name, shape in expect.items():
@@ -192,8 +200,8 @@ def _check_optional(t: dict[str, torch.Tensor], source) -> None:
         _fail(source, missing, f"missing tensor ({', '.join(STOP_TENSORS)} come together)")
     if "goal_cell" in t and not _inside(t["goal_cell"], h, w).all():
         _fail(source, "goal_cell", f"cells must lie inside the {h}x{w} grid")
-    if "human_path" in t and not torch.isfinite(t["human_path"]).all():
-        _fail(source, "human_path", "holds NaN or inf")
+    if "human_path" in t:
+        _check_human_path(t["human_path"], source)
     if not present:
         return
     cell, step, duration = (t[name] for name in STOP_TENSORS)
@@ -206,6 +214,16 @@ def _check_optional(t: dict[str, torch.Tensor], source) -> None:
         )
     if not torch.isfinite(duration).all() or (duration[none] != 0).any() or (duration[~none] <= 0).any():
         _fail(source, "stop_duration", "must be > 0 where a stop follows and 0 where stop_step is -1")
+
+
+def _check_human_path(path: torch.Tensor, source) -> None:
+    """Each (frame, human) slot of human_path [N, T + 1, M, 2] wholly finite or wholly NaN
+    (padding), the first slot of every frame finite."""
+    if not 1 <= path.shape[2] <= MAX_HUMANS:
+        _fail(source, "human_path", f"holds {path.shape[2]} humans per frame, expected 1 to {MAX_HUMANS}")
+    finite, nan = torch.isfinite(path).all(dim=(1, 3)), torch.isnan(path).all(dim=(1, 3))  # [N, M]
+    if not (finite | nan).all() or not finite[:, 0].all():
+        _fail(source, "human_path", "each human's slot must be all finite or all NaN (padding), the first finite")
 
 
 def check_samples(t: dict[str, torch.Tensor], source: Path | None) -> None:
@@ -281,7 +299,10 @@ def _read_meta(path: Path) -> tuple[DatasetMeta, dict]:
     obj = read_json(path)
     if not isinstance(obj, dict):
         raise InputError(path, None, "must hold a JSON object")
-    require_format(obj, path, FORMAT, VERSION)
+    if require(obj, path, "format", str) != FORMAT:
+        raise InputError(path, "format", f"is {obj['format']!r}, expected {FORMAT!r}")
+    if require(obj, path, "version", int) not in READ_VERSIONS:
+        raise InputError(path, "version", f"{obj['version']} is not supported (this smedirl reads versions 1 and 2)")
     channels = require(obj, path, "channels", list)
     if not channels or not all(isinstance(c, str) for c in channels) or len(set(channels)) < len(channels):
         raise InputError(path, "channels", "must be a non-empty list of distinct names")
@@ -309,6 +330,8 @@ def read_dataset(directory: str | Path) -> Dataset:
     meta_path, samples_path = directory / META_FILE, directory / SAMPLES_FILE
     meta, obj = _read_meta(meta_path)
     tensors = read_tensors(samples_path, sha256=obj["samples_sha256"])
+    if obj["version"] == 1 and "human_path" in tensors:
+        tensors["human_path"] = tensors["human_path"].unsqueeze(2)  # one human
     check_samples(tensors, samples_path)
     n, c, h, w = tensors["features"].shape
     k, steps = tensors["paths"].shape[1:3]

@@ -8,7 +8,7 @@ those names, registers `smedirl/DoorCrossing-v0` with Gymnasium (once).
 
 from typing import Any
 
-from smedirl.sim.core import HUMAN_MODELS, SimConfig, Simulation, human_solo_time
+from smedirl.sim.core import HUMAN_MODELS, SimConfig, Simulation, human_solo_times
 from smedirl.sim.interface import Observation, Policy, Privileged, Task
 from smedirl.sim.log import TrajectoryLog, load_log, save_log
 from smedirl.sim.run import Takeover, make_log, run_episode
@@ -37,7 +37,7 @@ __all__ = [
     "Takeover",
     "Task",
     "TrajectoryLog",
-    "human_solo_time",
+    "human_solo_times",
     "load_log",
     "make_log",
     "register_env",

@@ -1,17 +1,23 @@
-"""The doorway simulator: RVO2 agents, the human model, termination and logging.
+"""The simulator: RVO2 agents, the human models, termination and logging.
 
-One `Simulation` is one episode run. The robot is a holonomic ORCA agent whose preferred
-velocity points at its policy's waypoint; the human walks its shortest path at its preferred
-speed. Human model "orca": an ORCA agent with right of way that never gives ground: after
-each step the part of its velocity pointing back against its preferred direction is removed
-(sideways sliding stays). Nor does it walk into a robot that blocks it: within
-`human_stop_gap` of the robot the part of its velocity towards the robot is removed too, so
-it stands and waits. (With the first rule alone ORCA's reciprocity lets the human push the
-robot back out of the door, and face-to-face deadlocks almost never form.) A correction that
-would put the human into a wall keeps it in place instead. Human model "invisible": the
-human ignores the robot altogether. Human model "social-force": Helbing & Molnár's social
-force walker (`smedirl.sim.socialforce`) on the same route, seeing the robot as another
-walker; it stays in the RVO2 world only so that the robot's ORCA sees it.
+One `Simulation` is one episode run, with a robot and 1 to 4 humans. The robot is a
+holonomic ORCA agent whose preferred velocity points at its policy's waypoint; each human
+walks its shortest path at its preferred speed, moved by its own model (the episode's, or
+`SimConfig.human_model` for all). Human model "orca": an ORCA agent with right of way that
+never gives ground: after each step the part of its velocity pointing back against its
+preferred direction is removed (sideways sliding stays). Nor does it walk into a robot that
+blocks it: within `human_stop_gap` of the robot the part of its velocity towards the robot
+is removed too, so it stands and waits. (With the first rule alone ORCA's reciprocity lets the
+human push the robot back out of the door, and face-to-face deadlocks almost never form.) A
+correction that would put the human into a wall keeps it in place instead. Among themselves
+orca humans avoid each other as ORCA agents do. Human model "invisible": the human ignores the
+robot and the other humans. Human model "social-force": Helbing & Molnár's social force
+walker (`smedirl.sim.socialforce`) on the same route, seeing the robot and the other humans as
+walkers; it stays in the RVO2 world only so that the others' ORCA sees it.
+
+The run ends in success when the robot and every human are at their goals, in collision when
+the robot touches a human or a wall or a human a wall (humans brushing each other is theirs to
+sort out), else at the timeout.
 """
 
 from __future__ import annotations
@@ -22,21 +28,17 @@ from dataclasses import dataclass
 import numpy as np
 
 from smedirl.configs import check_settings, setting
-from smedirl.episodes import Episode
-from smedirl.scene import Scene, path_field
+from smedirl.episodes import HUMAN_MODELS, Episode, Human
+from smedirl.scene import PathField, Scene, path_field
 from smedirl.sim import socialforce
 from smedirl.sim.interface import Observation, Privileged, Task
 from smedirl.sim.rvo import AgentParams, RVOWorld
 
-HUMAN_MODELS = ("orca", "invisible", "social-force")
 #: The "social-force" human's constants (Helbing & Molnar's, see `smedirl.sim.socialforce`).
 SOCIAL_FORCE = socialforce.SocialForceParams()
-#: Columns of the per-step state buffer `Simulation.states`, and the named ranges of them that
-#: the simulator, its logs and the Gymnasium env read: positions (m), velocities (m/s) and the
-#: waypoint the robot headed for during the step.
-COLUMNS = ("rx", "ry", "rvx", "rvy", "hx", "hy", "hvx", "hvy", "wx", "wy")
-ROBOT_POSITION, ROBOT_VELOCITY, ROBOT_STATE = slice(0, 2), slice(2, 4), slice(0, 4)
-HUMAN_POSITION, HUMAN_VELOCITY, WAYPOINT = slice(4, 6), slice(6, 8), slice(8, 10)
+#: The last axis of the state buffers `Simulation.robot_states` [S, 4] and
+#: `Simulation.human_states` [S, N, 4]: position (m), then velocity (m/s).
+POSITION, VELOCITY = slice(0, 2), slice(2, 4)
 
 
 @dataclass(frozen=True)
@@ -47,7 +49,7 @@ class SimConfig:
     policy_period: float = setting(0.2, "s, how often the robot's policy is asked", within="[0.01, 10]", flag=False)
     timeout: float = setting(120.0, "s per run", within="(0, 3600]")
     goal_tolerance: float = setting(
-        0.2, "m, success when both agents are this close to their goals", within="(0, 10]", flag=False
+        0.2, "m, success when every agent is this close to its goal", within="(0, 10]", flag=False
     )
     collision_tolerance: float = setting(
         0.05, "m, overlap tolerated (a non-yielding human pushes ~4.5 cm)", within="[0, 1]", flag=False
@@ -57,7 +59,9 @@ class SimConfig:
     robot_time_horizon: float = setting(4.0, "s, ORCA's horizon for the robot", within="(0, 100]", flag=False)
     human_time_horizon: float = setting(4.0, "s, ORCA's horizon for the human", within="(0, 100]", flag=False)
     time_horizon_obst: float = setting(1.0, "s, ORCA's horizon for walls", within="(0, 100]", flag=False)
-    human_model: str = setting("orca", "how the human moves", choices=HUMAN_MODELS)
+    human_model: str | None = setting(
+        None, "how every human moves (default: each its episode's model, else orca)", choices=HUMAN_MODELS
+    )
     human_stop_gap: float = setting(
         0.15, "m; the orca human stops closing in on a robot this near (0: it pushes)", within="[0, 5]"
     )
@@ -77,6 +81,17 @@ class SimConfig:
     def max_steps(self) -> int:
         """Steps before the timeout."""
         return int(round(self.timeout / self.dt))
+
+
+@dataclass(frozen=True)
+class _Walker:
+    """One human as the simulator moves it: its RVO2 index, route, model and timing."""
+
+    index: int
+    field: PathField
+    model: str
+    speed: float
+    delay: float
 
 
 def human_preferred_velocity(field, x: float, y: float, speed: float, dt: float) -> tuple[float, float]:
@@ -106,27 +121,40 @@ class Simulation:
                     scene.robot_radius, c.robot_max_speed, c.neighbor_dist, 5, c.robot_time_horizon, c.time_horizon_obst
                 ),
             )
-        self.human = self.world.add_agent(
-            episode.human_start,
-            AgentParams(
-                scene.human_radius, episode.human_speed, c.neighbor_dist, 5, c.human_time_horizon, c.time_horizon_obst
-            ),
-        )
-        if c.human_model == "invisible":
-            self.world.set_max_neighbors(self.human, 0)
-        self.human_field = path_field(scene, scene.human_radius, episode.human_goal)
-        self.states = np.zeros((c.max_steps + 1, len(COLUMNS)))
-        self.states[0, ROBOT_POSITION] = episode.robot_start
-        self.states[0, HUMAN_POSITION] = episode.human_start
-        self.states[0, WAYPOINT] = episode.robot_start
+        self.models = episode.human_models(c.human_model)
+        self.walkers = tuple(self._add_human(h, m) for h, m in zip(episode.humans, self.models))
+        n = len(self.walkers)
+        self.robot_states = np.zeros((c.max_steps + 1, 4))
+        self.human_states = np.zeros((c.max_steps + 1, n, 4))
+        self.waypoints = np.zeros((c.max_steps + 1, 2))
+        self.robot_states[0, POSITION] = episode.robot_start
+        self.human_states[0, :, POSITION] = [h.start for h in episode.humans]
+        self.waypoints[0] = episode.robot_start
         self.step_index = 0
         self.status = "running"
         self.robot_goal_time = math.nan
-        self.human_goal_time = math.nan
+        self.human_goal_times = [math.nan] * n
         self._contact = scene.robot_radius + scene.human_radius + c.human_stop_gap
         self._min_gap = scene.robot_radius + scene.human_radius - c.collision_tolerance
         self._fine = scene.fine_grid
         self._fine_clear = scene.fine_clearance
+        # The state of the current step as Python floats (the buffers above keep the history):
+        # the per-step arithmetic on numpy scalars costs several times more.
+        self._robot: tuple[float, ...] = tuple(float(v) for v in self.robot_states[0])
+        self._humans: list[tuple[float, ...]] = [tuple(float(v) for v in row) for row in self.human_states[0]]
+        self._pushed = [n for n, h in enumerate(self.walkers) if h.model == "social-force"]
+        self._goals = [(float(h.goal[0]), float(h.goal[1])) for h in episode.humans]
+        self._robot_goal = (float(episode.robot_goal[0]), float(episode.robot_goal[1]))
+
+    def _add_human(self, human: Human, model: str) -> _Walker:
+        c, scene = self.config, self.scene
+        index = self.world.add_agent(
+            human.start,
+            AgentParams(scene.human_radius, human.speed, c.neighbor_dist, 5, c.human_time_horizon, c.time_horizon_obst),
+        )
+        if model == "invisible":
+            self.world.set_max_neighbors(index, 0)
+        return _Walker(index, path_field(scene, scene.human_radius, human.goal), model, human.speed, human.delay)
 
     @property
     def time(self) -> float:
@@ -137,6 +165,12 @@ class Simulation:
     def done(self) -> bool:
         """Whether the episode has ended (success, collision or timeout)."""
         return self.status != "running"
+
+    @property
+    def human_goal_time(self) -> float:
+        """When the last human reached its goal (s; NaN until every one has)."""
+        times = self.human_goal_times
+        return math.nan if any(math.isnan(x) for x in times) else max(times)
 
     def task(self, seed: int = 0) -> Task:
         """What the robot's policy is told at the start (`seed` for its own generator)."""
@@ -153,22 +187,22 @@ class Simulation:
         )
 
     def observation(self, privileged: bool = False) -> Observation:
-        """The current observation (histories are views of the state buffer, not copies)."""
-        s = self.states[: self.step_index + 1]
-        now = s[-1]
+        """The current observation (histories are views of the state buffers, not copies)."""
+        k = self.step_index
+        robot, humans = self.robot_states[k], self.human_states[k]
         extra = None
         if privileged:
-            ep = self.episode
-            extra = Privileged(ep.human_goal, ep.human_speed, ep.human_delay, self.scene.human_radius)
+            radius = self.scene.human_radius
+            extra = tuple(Privileged(h.goal, h.speed, h.delay, radius) for h in self.episode.humans)
         return Observation(
             self.time,
-            self.step_index,
-            now[ROBOT_POSITION].copy(),
-            now[ROBOT_VELOCITY].copy(),
-            now[HUMAN_POSITION].copy(),
-            now[HUMAN_VELOCITY].copy(),
-            s[:, ROBOT_POSITION],
-            s[:, HUMAN_POSITION],
+            k,
+            robot[POSITION].copy(),
+            robot[VELOCITY].copy(),
+            humans[:, POSITION].copy(),
+            humans[:, VELOCITY].copy(),
+            self.robot_states[: k + 1, POSITION],
+            self.human_states[: k + 1, :, POSITION],
             extra,
         )
 
@@ -179,9 +213,8 @@ class Simulation:
         waypoint at the speed that reaches it by the period's end, capped at the max speed.
         """
         c = self.config
-        row = self.states[self.step_index]
         wx, wy = float(waypoint[0]), float(waypoint[1])
-        rx, ry = row[ROBOT_POSITION]
+        rx, ry = self.robot_states[self.step_index, POSITION]
         dx, dy = wx - rx, wy - ry
         d = math.hypot(dx, dy)
         s = min(c.robot_max_speed, d / c.policy_period) / d if d > 1e-9 else 0.0
@@ -191,41 +224,52 @@ class Simulation:
             self._step(dx * s, dy * s, wx, wy)
 
     def _step(self, vx: float, vy: float, wx: float, wy: float) -> None:
-        c, ep, w = self.config, self.episode, self.world
-        prev = self.states[self.step_index]
-        (rx, ry), (hx, hy) = prev[ROBOT_POSITION], prev[HUMAN_POSITION]
+        c, w = self.config, self.world
+        k, robot, humans = self.step_index, self._robot, self._humans
         if self.robot >= 0:
             w.set_pref_velocity(self.robot, vx, vy)
-        walking = self.time >= ep.human_delay - 1e-9
-        px, py = human_preferred_velocity(self.human_field, hx, hy, ep.human_speed, c.dt) if walking else (0.0, 0.0)
-        w.set_pref_velocity(self.human, px, py)
-        if c.human_model == "social-force":
-            (hx2, hy2), (hvx, hvy) = self._social_force(prev, px, py)
-            w.step()
-            w.set_state(self.human, hx2, hy2, hvx, hvy)
-        else:
-            w.step()
-            hx2, hy2, hvx, hvy = self._orca_human(rx, ry, hx, hy, px, py)
-        self.step_index += 1
-        row = self.states[self.step_index]
+        t = self.time
+        preferred = []
+        for h, (x, y, _, _) in zip(self.walkers, humans):
+            p = human_preferred_velocity(h.field, x, y, h.speed, c.dt) if t >= h.delay - 1e-9 else (0.0, 0.0)
+            w.set_pref_velocity(h.index, *p)
+            preferred.append(p)
+        pushed = {n: self._social_force(n, preferred[n]) for n in self._pushed}
+        w.step()
+        new: list[tuple[float, ...]] = []
+        for n, (h, row, p) in enumerate(zip(self.walkers, humans, preferred)):
+            if n in pushed:
+                state = pushed[n]
+                w.set_state(h.index, *state)
+            else:
+                state = self._orca_human(h, robot, row, p)
+            new.append(state)
+        self._humans = new
+        self.step_index = k + 1
+        self.human_states[k + 1] = new
         if self.robot >= 0:
-            row[ROBOT_STATE] = w.state(self.robot)
-        row[HUMAN_POSITION], row[HUMAN_VELOCITY], row[WAYPOINT] = (hx2, hy2), (hvx, hvy), (wx, wy)
-        self._check_end(row)
+            self._robot = w.state(self.robot)
+            self.robot_states[k + 1] = self._robot
+        self.waypoints[k + 1] = wx, wy
+        self._check_end()
 
-    def _orca_human(self, rx: float, ry: float, hx: float, hy: float, px: float, py: float) -> tuple[float, ...]:
-        """The human's RVO2 step with the "orca" model's corrections (see the module); returns
-        its new (x, y, vx, vy)."""
+    def _orca_human(
+        self, h: _Walker, robot: tuple[float, ...], row: tuple[float, ...], preferred: tuple[float, float]
+    ) -> tuple[float, float, float, float]:
+        """Human `h`'s RVO2 step with the "orca" model's corrections (see the module), from its
+        state `row` and the robot's `robot` before the step; returns its new (x, y, vx, vy)."""
         c, w = self.config, self.world
-        hx2, hy2, hvx, hvy = w.state(self.human)
+        px, py = preferred
+        hx, hy = row[0], row[1]
+        hx2, hy2, hvx, hvy = w.state(h.index)
         back = hvx * px + hvy * py
         changed = False
         if back < 0:  # never give ground: drop the component against the preferred direction
             k = back / (px * px + py * py)
             hvx, hvy = hvx - k * px, hvy - k * py
             changed = True
-        if self.robot >= 0 and c.human_model == "orca" and c.human_stop_gap > 0:
-            ex, ey = rx - hx, ry - hy
+        if self.robot >= 0 and h.model == "orca" and c.human_stop_gap > 0:
+            ex, ey = robot[0] - hx, robot[1] - hy
             gap = math.hypot(ex, ey)
             toward = (hvx * ex + hvy * ey) / gap if gap > 0 else 0.0
             if gap < self._contact and toward > 0:
@@ -235,36 +279,42 @@ class Simulation:
             hx2, hy2 = hx + hvx * c.dt, hy + hvy * c.dt
             if self._clear(hx2, hy2) < self.scene.human_radius:  # the correction met a wall
                 hx2, hy2, hvx, hvy = hx, hy, 0.0, 0.0
-            w.set_state(self.human, hx2, hy2, hvx, hvy)
+            w.set_state(h.index, hx2, hy2, hvx, hvy)
         return hx2, hy2, hvx, hvy
 
-    def _social_force(self, prev: np.ndarray, px: float, py: float) -> tuple[np.ndarray, np.ndarray]:
-        """The "social-force" human's next position and velocity from the state `prev`, with
-        desired velocity (px, py) and the robot (if any) as the other walker."""
-        others = [(prev[ROBOT_POSITION], prev[ROBOT_VELOCITY])] if self.robot >= 0 else []
-        position, velocity = prev[HUMAN_POSITION], prev[HUMAN_VELOCITY]
-        p = SOCIAL_FORCE
-        radius = self.scene.human_radius
-        f = socialforce.acceleration(position, velocity, np.array([px, py]), others, self._clear, radius, p)
-        top = p.max_speed_factor * self.episode.human_speed
-        return socialforce.step(position, velocity, f, top, self.config.dt, self._clear, radius)
+    def _social_force(self, n: int, preferred: tuple[float, float]) -> tuple[float, float, float, float]:
+        """Social-force human n's next (x, y, vx, vy) from the current states, with desired
+        velocity `preferred`; the robot (if any) and the other humans are the walkers."""
+        k = self.step_index
+        humans = self.human_states[k]
+        others = [(self.robot_states[k, POSITION], self.robot_states[k, VELOCITY])] if self.robot >= 0 else []
+        others += [(row[POSITION], row[VELOCITY]) for m, row in enumerate(humans) if m != n]
+        position, velocity = humans[n, POSITION], humans[n, VELOCITY]
+        p, radius = SOCIAL_FORCE, self.scene.human_radius
+        f = socialforce.acceleration(position, velocity, np.array(preferred), others, self._clear, radius, p)
+        top = p.max_speed_factor * self.walkers[n].speed
+        (x, y), (vx, vy) = socialforce.step(position, velocity, f, top, self.config.dt, self._clear, radius)
+        return float(x), float(y), float(vx), float(vy)
 
-    def _check_end(self, row: np.ndarray) -> None:
-        c, ep, t = self.config, self.episode, self.time
-        hx, hy = row[HUMAN_POSITION]
-        at_goals = math.hypot(hx - ep.human_goal[0], hy - ep.human_goal[1]) <= c.goal_tolerance
-        if at_goals and math.isnan(self.human_goal_time):
-            self.human_goal_time = t
+    def _check_end(self) -> None:
+        c, t = self.config, self.time
+        at_goals = True
+        times = self.human_goal_times
+        for n, ((gx, gy), (x, y, _, _)) in enumerate(zip(self._goals, self._humans)):
+            there = math.hypot(x - gx, y - gy) <= c.goal_tolerance
+            if there and math.isnan(times[n]):
+                times[n] = t
+            at_goals = at_goals and there
         if self.robot >= 0:
-            rx, ry = row[ROBOT_POSITION]
-            robot_ok = math.hypot(rx - ep.robot_goal[0], ry - ep.robot_goal[1]) <= c.goal_tolerance
+            rx, ry = self._robot[0], self._robot[1]
+            robot_ok = math.hypot(rx - self._robot_goal[0], ry - self._robot_goal[1]) <= c.goal_tolerance
             if robot_ok and math.isnan(self.robot_goal_time):
                 self.robot_goal_time = t
             at_goals = at_goals and robot_ok
-            if (
-                math.hypot(rx - hx, ry - hy) < self._min_gap
-                or self._clear(rx, ry) < self.scene.robot_radius - c.collision_tolerance
-                or self._clear(hx, hy) < self.scene.human_radius - c.collision_tolerance
+            human_wall = self.scene.human_radius - c.collision_tolerance
+            if self._clear(rx, ry) < self.scene.robot_radius - c.collision_tolerance or any(
+                math.hypot(rx - x, ry - y) < self._min_gap or self._clear(x, y) < human_wall
+                for x, y, _, _ in self._humans
             ):
                 self.status = "collision"
                 return
@@ -282,9 +332,10 @@ class Simulation:
         return -1.0
 
 
-def human_solo_time(scene: Scene, episode: Episode, config: SimConfig = SimConfig()) -> float:
-    """Time the same human needs to reach its goal with no robot in the scene (s)."""
+def human_solo_times(scene: Scene, episode: Episode, config: SimConfig = SimConfig()) -> list[float]:
+    """The time each human needs to reach its goal with no robot in the scene (s; NaN for
+    one that never arrives), the other humans walking as in the episode."""
     sim = Simulation(scene, episode, config, with_robot=False)
     while not sim.done:
         sim.advance((0.0, 0.0))
-    return sim.human_goal_time
+    return list(sim.human_goal_times)

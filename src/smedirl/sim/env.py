@@ -1,32 +1,43 @@
-"""`DoorCrossingEnv`: the doorway simulator as a Gymnasium env (`smedirl/DoorCrossing-v0`).
+"""`DoorCrossingEnv`: the crossing simulator as a Gymnasium env (`smedirl/DoorCrossing-v0`).
 
-Each `reset` draws an episode from a suite (or takes `options["episode_index"]`), jitters it
-with the env's generator (seeded by `reset(seed=...)`) and builds a fresh `Simulation`. Each
-`step` takes a waypoint and runs one policy period (0.2 s, two simulator steps) with the
-robot heading for it, exactly like a policy in `run_episode`.
+Any scene (default the doorway) and any episodes, each with 1 to `MAX_HUMANS` humans. Each
+`reset` draws an episode from a suite (or takes `options["episode_index"]`), jitters it with
+the env's generator (seeded by `reset(seed=...)`) and builds a fresh `Simulation`. Each `step`
+takes a waypoint and runs one policy period (0.2 s, two simulator steps) with the robot
+heading for it, exactly like a policy in `run_episode`.
 
 Action: Box(2,) float32, the waypoint (x, y) in world metres inside the scene's bounds
 (Gymnasium's checker recommends [-1, 1] actions; metres keep the policy protocol's meaning).
 
-Observation (a `spaces.Dict`, every Box float32):
-    robot_position, human_position, robot_goal  [2] m, inside the scene bounds
-    robot_velocity, human_velocity              [2] m/s, within +-MAX_SPEED
-    time                                        [1] s since the start, in [0, timeout]
+Observation (a `spaces.Dict`, every Box float32). The space is fixed per env: H =
+`max_humans`, by default the most humans of any of the env's episodes. Row k of the human
+arrays is human k of the episode; an episode with fewer humans pads the rows after its last
+with zeros (clipped into the box) and marks them absent in `human_present`:
+    robot_position, robot_goal  [2] m, inside the scene bounds
+    robot_velocity              [2] m/s, within +-MAX_SPEED
+    human_position              [H, 2] m, inside the scene bounds
+    human_velocity              [H, 2] m/s, within +-MAX_SPEED
+    human_present               [H] 1 for the episode's humans, 0 for padding
+    time                        [1] s since the start, in [0, timeout]
     free      [N, N]    1 where the robot's disc fits, in the IRL window (N = window_cells)
     costmap   [N, N]    the inflated costmap in the window (1 = lethal), outside counts 1
     rgb       [N, N, 3] the top-down image in the window, outside black
-Rows of the window maps grow with y, as everywhere in `smedirl.scene`.
+Rows of the window maps grow with y, as everywhere in `smedirl.scene`. (Before episodes had
+several humans, `human_position` and `human_velocity` were [2]: a one-human env's are now
+[1, 2] with the same values, and `human_present` is [1.0].)
 
 Reward, a simple shaping for RL experiments (the paper's reward is learnt, not this one):
     -policy_period per step (time), + the step's progress along the robot's shortest path to
-    its goal (m), and COLLISION_PENALTY on collision.
-Terminated on success or collision; truncated on timeout. `info` holds status, time,
-episode_id, robot_goal_time / human_goal_time (s, None until reached), distance_to_goal (m).
-The human moves as `config.human_model` says (any of `HUMAN_MODELS`).
+    its goal (m), and COLLISION_PENALTY on collision (the robot touching any human or a wall).
+Terminated on success (the robot and every human at their goals) or collision; truncated on
+timeout. `info` holds status, time, episode_id, robot_goal_time, human_goal_times (each of the
+episode's humans' first arrival, s, None until reached; not padded), human_goal_time (the last
+human's arrival, None until every one has arrived) and distance_to_goal (m). Each human moves
+by its own model: its episode's, or `config.human_model` for all (any of `HUMAN_MODELS`).
 
 Rendering: `render_mode="rgb_array"` makes `render()` return the scene now as an [H, W, 3]
-uint8 frame (robot, human, their paths so far, the waypoint, both goals, the time), drawn by
-the animations' painter (`smedirl.viz.animate`), at `render_fps` = 1 / policy period.
+uint8 frame (the robot, every human, their paths so far, the waypoint, every goal, the time),
+drawn by the animations' painter (`smedirl.viz.animate`), at `render_fps` = 1 / policy period.
 
 Importing this module registers `smedirl/DoorCrossing-v0` with Gymnasium, so that
 `gymnasium.make` and Stable-Baselines3's `make_vec_env` find it by name.
@@ -42,9 +53,9 @@ import numpy as np
 from gymnasium import spaces
 from scipy import ndimage
 
-from smedirl.episodes import Episode, jittered, load_suite, validate_episode
+from smedirl.episodes import MAX_HUMANS, Episode, jittered, load_suite, validate_episode
 from smedirl.scene import Scene, load_scene, path_field
-from smedirl.sim.core import HUMAN_POSITION, HUMAN_VELOCITY, ROBOT_POSITION, ROBOT_VELOCITY, SimConfig, Simulation
+from smedirl.sim.core import POSITION, VELOCITY, SimConfig, Simulation
 from smedirl.sim.log import TrajectoryLog
 from smedirl.sim.run import finite_or_none, make_log
 
@@ -87,11 +98,15 @@ class DoorCrossingEnv(gym.Env):
         config: SimConfig = SimConfig(),
         jitter: float = 1.0,
         render_mode: str | None = None,
+        max_humans: int | None = None,
     ):
+        """The env on `scene` and `episodes` (a suite name or file, or episodes); `max_humans`
+        fixes H of the human arrays (default: the most humans of any episode)."""
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be None or one of {self.metadata['render_modes']}, got {render_mode!r}")
         self.scene = scene if isinstance(scene, Scene) else load_scene(scene)
         self.episodes = self._episodes(episodes)
+        self.max_humans = self._max_humans(max_humans)
         self.config, self.jitter = config, float(jitter)
         self.render_mode = render_mode
         self._maps = self._window_maps()
@@ -122,6 +137,17 @@ class DoorCrossingEnv(gym.Env):
             validate_episode(ep, self.scene, prefix=f"episode {ep.id}")
         return episodes
 
+    def _max_humans(self, max_humans: int | None) -> int:
+        """H, the rows of the human arrays: `max_humans`, else the most humans of an episode."""
+        most = max(len(ep.humans) for ep in self.episodes)
+        if max_humans is None:
+            return most
+        if isinstance(max_humans, bool) or not isinstance(max_humans, (int, np.integer)):
+            raise ValueError(f"max_humans must be an integer, got {max_humans!r}")
+        if not most <= max_humans <= MAX_HUMANS:
+            raise ValueError(f"max_humans must be in [{most}, {MAX_HUMANS}] (an episode has {most}), got {max_humans}")
+        return int(max_humans)
+
     def _window_maps(self) -> dict[str, np.ndarray]:
         s = self.scene
         return {
@@ -135,8 +161,12 @@ class DoorCrossingEnv(gym.Env):
         xmin, xmax, ymin, ymax = self.scene.bounds
         lo, hi = np.array([xmin, ymin], np.float32), np.array([xmax, ymax], np.float32)
         v = np.full(2, MAX_SPEED, np.float32)
-        box = {k: spaces.Box(lo, hi, dtype=np.float32) for k in ("robot_position", "human_position", "robot_goal")}
-        box |= {k: spaces.Box(-v, v, dtype=np.float32) for k in ("robot_velocity", "human_velocity")}
+        rows = (self.max_humans, 1)
+        box = {k: spaces.Box(lo, hi, dtype=np.float32) for k in ("robot_position", "robot_goal")}
+        box["human_position"] = spaces.Box(np.tile(lo, rows), np.tile(hi, rows), dtype=np.float32)
+        box["robot_velocity"] = spaces.Box(-v, v, dtype=np.float32)
+        box["human_velocity"] = spaces.Box(np.tile(-v, rows), np.tile(v, rows), dtype=np.float32)
+        box["human_present"] = spaces.Box(0.0, 1.0, (self.max_humans,), np.float32)
         box["time"] = spaces.Box(0.0, np.float32(self.config.timeout), (1,), np.float32)
         for name, m in self._maps.items():
             box[name] = spaces.Box(0.0, 1.0, m.shape, np.float32)
@@ -182,17 +212,23 @@ class DoorCrossingEnv(gym.Env):
         key = (float(ep.robot_goal[0]), float(ep.robot_goal[1]))
         if key not in self._distances:
             self._distances[key] = filled_distance(self.scene, self.scene.robot_radius, ep.robot_goal)
-        i, j = grid.to_cell(sim.states[sim.step_index, ROBOT_POSITION])
+        i, j = grid.to_cell(sim.robot_states[sim.step_index, POSITION])
         return float(self._distances[key][np.clip(i, 0, grid.rows - 1), np.clip(j, 0, grid.cols - 1)])
 
     def _observation(self) -> dict[str, np.ndarray]:
+        """The observation now (see the module docstring): the humans' rows padded to H."""
         sim, space = self._current, self._boxes
-        row = sim.states[sim.step_index]
+        k = sim.step_index
+        humans = np.zeros((self.max_humans, 4))
+        present = np.zeros(self.max_humans)
+        n = sim.human_states.shape[1]
+        humans[:n], present[:n] = sim.human_states[k], 1.0
         values = {
-            "robot_position": row[ROBOT_POSITION],
-            "robot_velocity": row[ROBOT_VELOCITY],
-            "human_position": row[HUMAN_POSITION],
-            "human_velocity": row[HUMAN_VELOCITY],
+            "robot_position": sim.robot_states[k, POSITION],
+            "robot_velocity": sim.robot_states[k, VELOCITY],
+            "human_position": humans[:, POSITION],
+            "human_velocity": humans[:, VELOCITY],
+            "human_present": present,
             "robot_goal": sim.episode.robot_goal,
             "time": np.array([sim.time]),
         }
@@ -207,6 +243,7 @@ class DoorCrossingEnv(gym.Env):
             "time": float(sim.time),
             "episode_id": sim.episode.id,
             "robot_goal_time": finite_or_none(sim.robot_goal_time),
+            "human_goal_times": [finite_or_none(t) for t in sim.human_goal_times],
             "human_goal_time": finite_or_none(sim.human_goal_time),
             "distance_to_goal": self._distance_now,
         }

@@ -32,7 +32,7 @@ class Task:
 
 @dataclass(frozen=True)
 class Privileged:
-    """What only privileged policies (the expert) may know about the human."""
+    """What only privileged policies (the expert) may know about one human."""
 
     goal: np.ndarray  # [2] metres
     speed: float  # m/s, preferred
@@ -42,17 +42,17 @@ class Privileged:
 
 @dataclass(frozen=True)
 class Observation:
-    """Both agents' states, their histories so far and the elapsed time."""
+    """The robot's and the N humans' states, their histories so far and the elapsed time."""
 
     time: float  # s since the episode started
     step: int  # simulator steps since the start
     robot_position: np.ndarray  # [2] metres
     robot_velocity: np.ndarray  # [2] m/s
-    human_position: np.ndarray  # [2] metres
-    human_velocity: np.ndarray  # [2] m/s
+    human_position: np.ndarray  # [N, 2] metres, each human's
+    human_velocity: np.ndarray  # [N, 2] m/s
     robot_history: np.ndarray  # [step+1, 2] metres, robot position at every step so far
-    human_history: np.ndarray  # [step+1, 2] metres, human position at every step so far
-    privileged: Privileged | None = None  # set only for policies with `privileged = True`
+    human_history: np.ndarray  # [step+1, N, 2] metres, each human's position at every step so far
+    privileged: tuple[Privileged, ...] | None = None  # per human; only for policies with `privileged = True`
 
 
 @runtime_checkable

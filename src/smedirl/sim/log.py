@@ -1,15 +1,21 @@
 """Trajectory logs: one run's per-step states plus what produced them (see docs/formats.md).
 
 On disk a log is a NumPy `.npz` (no pickle) holding `format` / `version` strings, one array per
-column below and `meta`, a JSON document. Version 1 arrays, S = steps + 1 rows at dt spacing:
+column below and `meta`, a JSON document. Version 2 arrays, S = steps + 1 rows at dt spacing,
+N humans:
 
-    time [S] s; robot_position, human_position [S, 2] m; robot_velocity, human_velocity
-    [S, 2] m/s; robot_heading, human_heading [S] rad; waypoint [S, 2] m (the robot's waypoint
-    in force during the step that ended at that row; row 0: the start).
+    time [S] s; robot_position [S, 2] m, robot_velocity [S, 2] m/s, robot_heading [S] rad;
+    human_position [S, N, 2] m, human_velocity [S, N, 2] m/s, human_heading [S, N] rad;
+    waypoint [S, 2] m (the robot's waypoint in force during the step that ended at that row;
+    row 0: the start).
 
-`meta` holds: episode (the run's jittered episode), seed, run, scene (name, source), policy,
-human_model, config (the SimConfig), radii, outcome (status, steps, duration), robot_goal_time
-and human_goal_time (first arrival, null if never) and human_solo_time (the same human alone).
+`meta` holds: episode (the run's jittered episode, as in a version 2 suite), seed, run, scene
+(name, source), policy, human_model (each human's), config (the SimConfig), radii, outcome
+(status, steps, duration), robot_goal_time, human_goal_time (each human's first arrival, null
+if never) and human_solo_time (each human's, with no robot in the scene).
+
+Version 1 logs (one human: [S, 2] and [S] human arrays, scalar human_model, human_goal_time and
+human_solo_time, an episode with `human:`) load as version 2 logs of one human.
 
 Optional (a planning policy's replans, `Plans`; written only when the policy logged them, all
 four or none), P replans of K-cell paths on an H x W reward grid:
@@ -25,26 +31,32 @@ import json
 import zipfile
 import zlib
 from dataclasses import dataclass
+from functools import cached_property
 from pathlib import Path
 
 import numpy as np
 
+from smedirl.episodes import Episode, episode_from_dict
 from smedirl.errors import InputError
 from smedirl.io_utils import write_atomic
 from smedirl.scene.grid import Grid
 
 LOG_FORMAT = "smedirl-trajectory"
-LOG_VERSION = 1
-ARRAYS = {
+LOG_VERSION = 2
+#: Each array's shape: None is the number of rows, "N" the number of humans.
+ARRAYS: dict[str, tuple[int | str | None, ...]] = {
     "time": (None,),
     "robot_position": (None, 2),
     "robot_velocity": (None, 2),
     "robot_heading": (None,),
-    "human_position": (None, 2),
-    "human_velocity": (None, 2),
-    "human_heading": (None,),
+    "human_position": (None, "N", 2),
+    "human_velocity": (None, "N", 2),
+    "human_heading": (None, "N"),
     "waypoint": (None, 2),
 }
+HUMAN_ARRAYS = ("human_position", "human_velocity", "human_heading")
+#: Meta fields that hold one entry per human (a scalar in version 1 logs).
+HUMAN_META = ("human_model", "human_goal_time", "human_solo_time")
 PLAN_ARRAYS = ("plan_time", "plan_path", "plan_reward", "plan_grid")
 META_KEYS = (
     "episode",
@@ -120,11 +132,28 @@ class TrajectoryLog:
     plans: Plans | None = None
 
     def __post_init__(self) -> None:
-        n = len(self.time)
+        n, humans = len(self.time), self.human_position.shape[1] if self.human_position.ndim == 3 else 0
         for name, shape in ARRAYS.items():
             arr = getattr(self, name)
-            if arr.shape[0] != n or arr.shape[1:] != shape[1:]:
-                raise ValueError(f"log array {name} has shape {arr.shape}, expected [{n}, ...]")
+            expected = tuple(n if s is None else humans if s == "N" else s for s in shape)
+            if arr.shape != expected or (name == "human_position" and humans < 1):
+                raise ValueError(f"log array {name} has shape {list(arr.shape)}, expected {list(expected)}")
+
+    @property
+    def humans(self) -> int:
+        """How many humans the run had."""
+        return int(self.human_position.shape[1])
+
+    @cached_property
+    def episode(self) -> Episode:
+        """The run's (jittered) episode, read from `meta.episode` (either episode version); an
+        InputError where it is malformed or holds other humans than the arrays."""
+        episode = episode_from_dict(self.meta["episode"], None, "meta.episode")
+        if len(episode.humans) != self.humans:
+            raise InputError(
+                None, "meta.episode.humans", f"{len(episode.humans)} humans, but the log's arrays have {self.humans}"
+            )
+        return episode
 
     @property
     def dt(self) -> float:
@@ -185,9 +214,14 @@ def load_log(path: str | Path) -> TrajectoryLog:
     except (OSError, ValueError, EOFError, NotImplementedError, zipfile.BadZipFile, zlib.error):
         raise InputError(path, None, "not a readable trajectory log (.npz)") from None
     try:
-        return TrajectoryLog(meta=meta, **arrays)
+        log = TrajectoryLog(meta=meta, **arrays)
     except ValueError as err:
         raise InputError(path, None, str(err)) from None
+    try:
+        log.episode  # noqa: B018 (parsed and checked once, here, where the file is known)
+    except InputError as err:
+        raise InputError(path, err.field, err.reason) from None
+    return log
 
 
 def _read_npz(path: Path, data) -> tuple[dict, dict]:
@@ -196,18 +230,41 @@ def _read_npz(path: Path, data) -> tuple[dict, dict]:
             raise InputError(path, key, "missing")
     if str(data["format"]) != LOG_FORMAT:
         raise InputError(path, "format", f"expected {LOG_FORMAT!r}, got {str(data['format'])!r}")
-    if int(data["version"]) != LOG_VERSION:
-        raise InputError(path, "version", f"unsupported version {int(data['version'])}")
+    version = int(data["version"])
+    if version not in (1, LOG_VERSION):
+        raise InputError(path, "version", f"unsupported version {version}")
     try:
         meta = json.loads(str(data["meta"]))
     except json.JSONDecodeError:
         raise InputError(path, "meta", "not valid JSON") from None
+    if not isinstance(meta, dict):
+        raise InputError(path, "meta", "expected a JSON object")
     missing = [k for k in META_KEYS if k not in meta]
     if missing:
         raise InputError(path, f"meta.{missing[0]}", "missing")
     arrays = {name: data[name].astype(np.float64) for name in ARRAYS}
+    if version == 1:
+        _upgrade_version_1(path, meta, arrays)
+    humans = arrays["human_position"].shape[1] if arrays["human_position"].ndim == 3 else None
+    for key in HUMAN_META if humans is not None else ():  # (a bad shape is TrajectoryLog's error)
+        if not isinstance(meta[key], list) or len(meta[key]) != humans:
+            raise InputError(path, f"meta.{key}", f"expected one entry per human ({humans})")
     arrays["plans"] = _read_plans(path, data)
     return meta, arrays
+
+
+def _upgrade_version_1(path: Path, meta: dict, arrays: dict) -> None:
+    """A version 1 log's one human as a version 2 log's (in place): an axis of one human on
+    its arrays, one-entry lists in its meta, and the episode's `human` as `humans`."""
+    for name in HUMAN_ARRAYS:
+        if arrays[name].ndim != len(ARRAYS[name]) - 1:
+            raise InputError(path, name, f"expected {len(ARRAYS[name]) - 1} axes in a version 1 log")
+    arrays |= {name: arrays[name][:, None] for name in HUMAN_ARRAYS}
+    meta |= {key: [meta[key]] for key in HUMAN_META}
+    episode = meta["episode"]
+    if not isinstance(episode, dict) or "human" not in episode:
+        raise InputError(path, "meta.episode.human", "missing")
+    meta["episode"] = {("humans" if k == "human" else k): ([v] if k == "human" else v) for k, v in episode.items()}
 
 
 def _read_plans(path: Path, data) -> Plans | None:

@@ -11,16 +11,7 @@ import numpy as np
 
 from smedirl.episodes import Episode, jittered, run_rng, run_seed
 from smedirl.scene import Scene
-from smedirl.sim.core import (
-    HUMAN_POSITION,
-    HUMAN_VELOCITY,
-    ROBOT_POSITION,
-    ROBOT_VELOCITY,
-    WAYPOINT,
-    SimConfig,
-    Simulation,
-    human_solo_time,
-)
+from smedirl.sim.core import POSITION, VELOCITY, SimConfig, Simulation, human_solo_times
 from smedirl.sim.interface import Observation, Policy
 from smedirl.sim.log import Plans, TrajectoryLog, headings
 
@@ -77,37 +68,43 @@ def run_episode(
 
 
 def make_log(sim: Simulation, policy_name: str, seed: int, run: int, plans: Plans | None = None) -> TrajectoryLog:
-    """Package a finished simulation's state buffer and outcome (and the policy's `plans`) as a log."""
-    s = sim.states[: sim.step_index + 1]
+    """Package a finished simulation's state buffers and outcome (and the policy's `plans`) as a log."""
+    n = sim.step_index + 1
+    robot, humans = sim.robot_states[:n], sim.human_states[:n]
     ep, scene = sim.episode, sim.scene
     dt = sim.config.dt
-    goal_dir = lambda a, b: math.atan2(b[1] - a[1], b[0] - a[0])  # noqa: E731
     meta = {
         "episode": ep.to_dict(),
         "seed": seed,
         "run": run,
         "scene": {"name": scene.name, "source": scene.source},
         "policy": policy_name,
-        "human_model": sim.config.human_model,
+        "human_model": list(sim.models),
         "config": dataclasses.asdict(sim.config),
         "radii": {"robot": scene.robot_radius, "human": scene.human_radius},
         "outcome": {"status": sim.status, "steps": sim.step_index, "duration": sim.time},
         "robot_goal_time": finite_or_none(sim.robot_goal_time),
-        "human_goal_time": finite_or_none(sim.human_goal_time),
-        "human_solo_time": finite_or_none(human_solo_time(scene, ep, sim.config)),
+        "human_goal_time": [finite_or_none(t) for t in sim.human_goal_times],
+        "human_solo_time": [finite_or_none(t) for t in human_solo_times(scene, ep, sim.config)],
     }
+    human_heading = [headings(humans[:, k, VELOCITY], _direction(h.start, h.goal)) for k, h in enumerate(ep.humans)]
     return TrajectoryLog(
-        time=np.arange(len(s)) * dt,
-        robot_position=s[:, ROBOT_POSITION].copy(),
-        robot_velocity=s[:, ROBOT_VELOCITY].copy(),
-        robot_heading=headings(s[:, ROBOT_VELOCITY], goal_dir(ep.robot_start, ep.robot_goal)),
-        human_position=s[:, HUMAN_POSITION].copy(),
-        human_velocity=s[:, HUMAN_VELOCITY].copy(),
-        human_heading=headings(s[:, HUMAN_VELOCITY], goal_dir(ep.human_start, ep.human_goal)),
-        waypoint=s[:, WAYPOINT].copy(),
+        time=np.arange(n) * dt,
+        robot_position=robot[:, POSITION].copy(),
+        robot_velocity=robot[:, VELOCITY].copy(),
+        robot_heading=headings(robot[:, VELOCITY], _direction(ep.robot_start, ep.robot_goal)),
+        human_position=humans[:, :, POSITION].copy(),
+        human_velocity=humans[:, :, VELOCITY].copy(),
+        human_heading=np.stack(human_heading, axis=1),
+        waypoint=sim.waypoints[:n].copy(),
         meta=meta,
         plans=plans,
     )
+
+
+def _direction(start: np.ndarray, goal: np.ndarray) -> float:
+    """The heading (rad) from `start` to `goal`."""
+    return math.atan2(goal[1] - start[1], goal[0] - start[0])
 
 
 def finite_or_none(x: float) -> float | None:

@@ -1,10 +1,13 @@
 """Animations of trajectory logs, drawn with Matplotlib's Agg backend (time-lapses: `timelapse`).
 
-An animation frame shows the scene's top-down image, both agents as discs of their true radii
-with a heading tick, their past paths, the robot's current waypoint, both goals as stars, the
-time and a legend saying which disc is the robot and which the human. The axes fill the
-whole frame, so world point (x, y) lands on pixel column (x - xmin) / (xmax - xmin) * width
-and row (ymax - y) / (ymax - ymin) * height.
+An animation frame shows the scene's top-down image, the robot and every human as discs of
+their true radii with a heading tick, their past paths, the robot's current waypoint, every
+agent's goal as a star in its colour, the time and a legend saying which disc is whose. Human
+k is drawn in `HUMAN_COLORS[k]` (human 0 in `HUMAN_COLOR`, so that a one-human run looks as
+it always did); with several humans the legend names them "human 0", "human 1", ... (their
+index in the log and the episode), with one just "human". The axes fill the whole frame, so
+world point (x, y) lands on pixel column (x - xmin) / (xmax - xmin) * width and row
+(ymax - y) / (ymax - ymin) * height.
 
 Only `matplotlib.figure.Figure` with `FigureCanvasAgg` is used, never pyplot: no global state,
 no display. The static layer is drawn once per animation; each frame restores it and draws
@@ -34,7 +37,9 @@ from smedirl.scene import Scene
 from smedirl.sim.log import TrajectoryLog
 
 ROBOT_COLOR = (0.00, 0.60, 0.90)
-HUMAN_COLOR = (0.95, 0.50, 0.05)
+#: Human k's colour (one per human an episode may have, `MAX_HUMANS`): orange, magenta, violet, gold.
+HUMAN_COLORS = ((0.95, 0.50, 0.05), (0.85, 0.10, 0.55), (0.55, 0.25, 0.85), (0.90, 0.75, 0.00))
+HUMAN_COLOR = HUMAN_COLORS[0]
 #: Width of an animation frame in pixels (the height follows the scene's aspect, kept even).
 FRAME_WIDTH = 640
 _DPI = 100
@@ -70,14 +75,11 @@ def draw_background(ax, scene: Scene, view=None) -> None:
     ax.set_yticks([])
 
 
-def _goals(log: TrajectoryLog) -> tuple[np.ndarray, np.ndarray]:
-    ep = log.meta["episode"]
-    return np.asarray(ep["robot"]["goal"], float), np.asarray(ep["human"]["goal"], float)
-
-
 def draw_goals(ax, log: TrajectoryLog, size: float) -> None:
-    """Both agents' goals as stars in their colours."""
-    for goal, color in zip(_goals(log), (ROBOT_COLOR, HUMAN_COLOR)):
+    """The robot's goal, then every human's, as stars in their agent's colour."""
+    episode = log.episode
+    goals = [episode.robot_goal, *(h.goal for h in episode.humans)]
+    for goal, color in zip(goals, (ROBOT_COLOR, *HUMAN_COLORS)):
         ax.plot(
             [goal[0]],
             [goal[1]],
@@ -91,8 +93,13 @@ def draw_goals(ax, log: TrajectoryLog, size: float) -> None:
         )
 
 
-def legend_handles() -> list[Line2D]:
-    """Legend entries of the drawn marks: the robot's and the human's discs, the goals' stars
+def human_labels(humans: int) -> list[str]:
+    """The legend's names of `humans` humans: "human" for one, else "human 0", "human 1", ..."""
+    return ["human"] if humans == 1 else [f"human {k}" for k in range(humans)]
+
+
+def legend_handles(humans: int = 1) -> list[Line2D]:
+    """Legend entries of the drawn marks: the robot's and each human's discs, the goals' stars
     (in their agent's colour) and the robot's waypoint."""
 
     def mark(label: str, marker: str, color, edge: str = "black") -> Line2D:
@@ -100,14 +107,14 @@ def legend_handles() -> list[Line2D]:
 
     return [
         mark("robot", "o", ROBOT_COLOR),
-        mark("human", "o", HUMAN_COLOR),
+        *(mark(label, "o", color) for label, color in zip(human_labels(humans), HUMAN_COLORS)),
         mark("goals", "*", "white"),
         mark("robot's waypoint", "X", ROBOT_COLOR, edge="white"),
     ]
 
 
 def agent_radii(log: TrajectoryLog) -> tuple[float, float]:
-    """The robot's and the human's radius (m) recorded in the log."""
+    """The robot's and the humans' radius (m) recorded in the log (every human has the scene's)."""
     radii = log.meta["radii"]
     return float(radii["robot"]), float(radii["human"])
 
@@ -136,21 +143,28 @@ class _FramePainter:
         draw_goals(ax, log, size=16)
         title = f"{log.meta.get('policy', '?')}  |  {log.meta['episode'].get('id', '?')}  |  {log.status}"
         ax.text(0.99, 0.98, title, transform=ax.transAxes, ha="right", va="top", fontsize=9, bbox=_TEXT_BOX, zorder=8)
-        ax.legend(handles=legend_handles(), loc="lower left", fontsize=8, framealpha=0.75).set_zorder(8)
+        legend = ax.legend(handles=legend_handles(log.humans), loc="lower left", fontsize=8, framealpha=0.75)
+        legend.set_zorder(8)
         self._add_moving_artists(agent_radii(log))
         self.canvas.draw()
         self.background = self.canvas.copy_from_bbox(self.fig.bbox)
 
-    def _add_moving_artists(self, radii: tuple[float, float]) -> None:
-        """The animated artists, each frame drawn in the order of `self.moving`."""
+    def _agent_artists(self, color, radius: float) -> _AgentArtists:
+        """An agent's path, disc and heading tick, added to the axes."""
         ax = self.ax
-        self.agents: dict[str, _AgentArtists] = {}
-        for who, color, radius in (("robot", ROBOT_COLOR, radii[0]), ("human", HUMAN_COLOR, radii[1])):
-            path = ax.add_line(Line2D([], [], color=color, lw=1.6, alpha=0.8, zorder=3, animated=True))
-            disc = Circle((0, 0), radius, facecolor=color, edgecolor="black", lw=1.0, zorder=6, animated=True)
-            ax.add_patch(disc)
-            tick = ax.add_line(Line2D([], [], color="white", lw=1.5, zorder=7, animated=True))
-            self.agents[who] = _AgentArtists(path, disc, tick)
+        path = ax.add_line(Line2D([], [], color=color, lw=1.6, alpha=0.8, zorder=3, animated=True))
+        disc = Circle((0, 0), radius, facecolor=color, edgecolor="black", lw=1.0, zorder=6, animated=True)
+        ax.add_patch(disc)
+        tick = ax.add_line(Line2D([], [], color="white", lw=1.5, zorder=7, animated=True))
+        return _AgentArtists(path, disc, tick)
+
+    def _add_moving_artists(self, radii: tuple[float, float]) -> None:
+        """The animated artists, each frame drawn in the order of `self.moving`: every agent's
+        path, then each agent's disc and heading tick (the robot's, then each human's), then
+        the robot's waypoint and the clock on top."""
+        ax = self.ax
+        self.robot = self._agent_artists(ROBOT_COLOR, radii[0])
+        self.humans = [self._agent_artists(color, radii[1]) for color in HUMAN_COLORS[: self.log.humans]]
         self.waypoint_link = ax.add_line(Line2D([], [], color=ROBOT_COLOR, lw=0.8, ls="--", zorder=4, animated=True))
         self.waypoint = ax.add_line(
             Line2D(
@@ -178,15 +192,18 @@ class _FramePainter:
             zorder=8,
             animated=True,
         )
+        agents = (self.robot, *self.humans)
         self.moving: list[Artist] = [
-            *(artist for a in self.agents.values() for artist in (a.path, a.disc, a.tick)),
+            *(a.path for a in agents),
+            *(artist for a in agents for artist in (a.disc, a.tick)),
             self.waypoint_link,
             self.waypoint,
             self.clock,
         ]
 
-    def _place_agent(self, who: str, positions: np.ndarray, heading: float, i: int) -> None:
-        a = self.agents[who]
+    @staticmethod
+    def _place_agent(a: _AgentArtists, positions: np.ndarray, heading: float, i: int) -> None:
+        """Put agent `a` at row `i` of its `positions` [S, 2], its path up to there."""
         x, y = positions[i]
         a.path.set_data(positions[: i + 1, 0], positions[: i + 1, 1])
         a.disc.set_center((x, y))
@@ -197,8 +214,9 @@ class _FramePainter:
     def frame(self, i: int) -> np.ndarray:
         """[H, W, 3] uint8 RGB of log row `i`."""
         log = self.log
-        self._place_agent("robot", log.robot_position, log.robot_heading[i], i)
-        self._place_agent("human", log.human_position, log.human_heading[i], i)
+        self._place_agent(self.robot, log.robot_position, log.robot_heading[i], i)
+        for k, human in enumerate(self.humans):
+            self._place_agent(human, log.human_position[:, k], log.human_heading[i, k], i)
         (rx, ry), (wx, wy) = log.robot_position[i], log.waypoint[i]
         self.waypoint.set_data([wx], [wy])
         self.waypoint_link.set_data([rx, wx], [ry, wy])

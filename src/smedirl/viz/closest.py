@@ -1,11 +1,13 @@
 """The closest-approach figure: one row per diagnosed run (`smedirl.diagnose.Diagnosis`).
 
 Panels, left to right: the learner's reward map and plan at the point of no return, and at the
-closest approach (walls grey, world orientation), each with both agents' next 2 s as they
-happened and, at the point of no return, the expert's correction from the same state; the
-scene with the learner's run and the expert's own run of the same (episode, seed, run), where
-each robot was at the closest approach; the surface distance over time of all three runs.
-matplotlib's Figure and Agg canvas only, never pyplot.
+closest approach (walls grey, world orientation), each with the robot's and every human's next
+2 s as they happened and, at the point of no return, the expert's correction from the same
+state; the scene with the learner's run, the expert's own run of the same (episode, seed, run)
+and every human's path, disks where each agent was at the closest approach; the surface
+distance to the nearest human over time of all three runs. The human of the closest approach
+(`Diagnosis.human`) is drawn bold, the others thin. matplotlib's Figure and Agg canvas only,
+never pyplot.
 """
 
 from __future__ import annotations
@@ -31,8 +33,25 @@ def _window_extent(scene: Scene) -> tuple[float, float, float, float]:
 
 
 def _segment(log: TrajectoryLog, who: str, t0: float, t1: float) -> np.ndarray:
+    """The robot's ([R, 2]) or the humans' ([R, N, 2]) positions from `t0` to `t1`."""
     rows = (log.time >= t0 - 1e-9) & (log.time <= t1 + 1e-9)
     return getattr(log, f"{who}_position")[rows]
+
+
+def _human_width(d: Diagnosis, k: int, width: float) -> float:
+    """Line width of human k: `width` for the human of the closest approach, half for the others."""
+    return width if k == d.human else width / 2
+
+
+def _human_label(d: Diagnosis, k: int, suffix: str = "") -> str | None:
+    """Legend entry of human k: "human" in a one-human run; else "human k (closest)" for the
+    human of the closest approach and "other humans" once for the rest."""
+    if d.log.humans == 1:
+        return "human" + suffix
+    if k == d.human:
+        return f"human {k} (closest){suffix}"
+    others = [j for j in range(d.log.humans) if j != d.human]
+    return "other humans" + suffix if k == others[0] else None
 
 
 def _reward_panel(ax, scene: Scene, d: Diagnosis, t: float, title: str, vlim) -> None:
@@ -53,10 +72,15 @@ def _reward_panel(ax, scene: Scene, d: Diagnosis, t: float, title: str, vlim) ->
     if m.plan is not None:
         plan = scene.window.to_world(m.plan)
         ax.plot(plan[:, 0], plan[:, 1], "--", color="k", lw=1.4, label="learner's plan")
-    for who in ("robot", "human"):
-        seg = _segment(d.log, who, m.time, m.time + AHEAD)
-        ax.plot(seg[:, 0], seg[:, 1], "-", color=COLOURS[who], lw=1.5, label=f"{who}, next {AHEAD:g} s")
-        ax.add_patch(_disk(getattr(m, who), d.log.meta["radii"][who], COLOURS[who]))
+    radii = d.log.meta["radii"]
+    seg = _segment(d.log, "robot", m.time, m.time + AHEAD)
+    ax.plot(seg[:, 0], seg[:, 1], "-", color=COLOURS["robot"], lw=1.5, label=f"robot, next {AHEAD:g} s")
+    ax.add_patch(_disk(m.robot, radii["robot"], COLOURS["robot"]))
+    humans = _segment(d.log, "human", m.time, m.time + AHEAD)
+    for k, position in enumerate(m.humans):
+        label = _human_label(d, k, f", next {AHEAD:g} s")
+        ax.plot(humans[:, k, 0], humans[:, k, 1], "-", color=COLOURS["human"], lw=_human_width(d, k, 1.5), label=label)
+        ax.add_patch(_disk(position, radii["human"], COLOURS["human"]))
     if d.correction is not None and d.no_return is not None and abs(t - d.no_return) < 1e-9:
         seg = _segment(d.correction, "robot", m.time, m.time + AHEAD)
         ax.plot(seg[:, 0], seg[:, 1], "-", color=COLOURS["expert"], lw=1.5, label="expert from here")
@@ -76,14 +100,15 @@ def _disk(centre: np.ndarray, radius: float, colour: str):
 def _scene_panel(ax, scene: Scene, d: Diagnosis) -> None:
     draw_background(ax, scene, _window_extent(scene))
     at = lambda log: int(np.argmin(np.abs(log.time - d.closest)))  # noqa: E731
-    for log, who, colour, label in (
-        (d.log, "robot", COLOURS["robot"], "learner"),
-        (d.expert, "robot", COLOURS["expert"], "expert's own run"),
-        (d.log, "human", COLOURS["human"], "human"),
-    ):
-        p = getattr(log, f"{who}_position")
+    radii = d.log.meta["radii"]
+    for log, colour, label in ((d.log, COLOURS["robot"], "learner"), (d.expert, COLOURS["expert"], "expert's own run")):
+        p = log.robot_position
         ax.plot(p[:, 0], p[:, 1], "-", color=colour, lw=1.2, label=label)
-        ax.add_patch(_disk(p[at(log)], log.meta["radii"][who], colour))
+        ax.add_patch(_disk(p[at(log)], radii["robot"], colour))
+    for k in range(d.log.humans):
+        p = d.log.human_position[:, k]
+        ax.plot(p[:, 0], p[:, 1], "-", color=COLOURS["human"], lw=_human_width(d, k, 1.2), label=_human_label(d, k))
+        ax.add_patch(_disk(p[at(d.log)], radii["human"], COLOURS["human"]))
     ax.set_title(f"runs; disks at the closest approach ({d.closest:.1f} s)", fontsize=8)
     ax.legend(loc="lower left", fontsize=6)
 
@@ -102,10 +127,11 @@ def _distance_panel(ax, d: Diagnosis) -> None:
         ax.axvline(d.no_return, color="k", lw=0.8, ls="--")
     ax.set_ylim(-0.1, 3.0)
     ax.set_xlabel("time (s)", fontsize=7)
-    ax.set_ylabel("surface distance (m)", fontsize=7)
+    ax.set_ylabel("surface distance to the nearest human (m)", fontsize=7)
     ax.tick_params(labelsize=6)
     ax.legend(fontsize=6, loc="upper right")
-    ax.set_title(f"cause: {d.cause}", fontsize=8)
+    closest = f", closest to human {d.human}" if d.log.humans > 1 else ""
+    ax.set_title(f"cause: {d.cause}{closest}", fontsize=8)
 
 
 def plot_closest_approaches(scene: Scene, diagnoses: list[tuple[str, Diagnosis]], out: Path) -> None:

@@ -2,12 +2,14 @@
 
 Panels: the frame's context (the scene's own top-down image in its real colours when the
 caller passes the frame's scene, as `plot_reward_maps_from_log` does; else the rescaled R, G,
-B feature channels when the dataset names them, else the free mask; the human's and robot's
+B feature channels when the dataset names them, else the free mask; the humans' and robot's
 past trajectories when named), then each model's reward over the free cells on one shared
 colour scale (walls grey), its number of strict local maxima and total variation
 (`smedirl.irl.smoothing`) in the title. Every panel shows the frame's
-demonstrated target (solid), its other weighted targets (thin) and, on the rewards, the most
-likely path under that reward (dashed). matplotlib's Figure and Agg canvas only, never pyplot.
+demonstrated target (solid), its other weighted targets (thin), every human of the frame (a
+dot where it is and its next T ticks, from the frame's `human_path` when it has one; NaN
+padding slots are skipped) and, on the rewards, the most likely path under that reward
+(dashed). matplotlib's Figure and Agg canvas only, never pyplot.
 """
 
 from __future__ import annotations
@@ -76,6 +78,19 @@ def _context(ax, frame: Samples, channels: tuple[str, ...], scene=None) -> None:
         ax.legend(loc="lower left", fontsize=6)
 
 
+def _humans(ax, frame: Samples) -> None:
+    """Each human of the frame (`human_path`, where given): a dot where it is, a line over its
+    next T ticks; padding (NaN) slots are skipped."""
+    if frame.human_path is None:
+        return
+    paths = frame.human_path[0].numpy()  # [T + 1, M, 2] (row, col)
+    real = [k for k in range(paths.shape[1]) if np.isfinite(paths[:, k]).all()]
+    for n, k in enumerate(real):
+        label = ("human" if len(real) == 1 else "humans") + ", next moves" if n == 0 else None
+        ax.plot(paths[:, k, 1], paths[:, k, 0], "-", color="tab:red", lw=1.2, label=label)
+        ax.plot(paths[0, k, 1], paths[0, k, 0], "o", color="tab:red", ms=5)
+
+
 def _paths(ax, frame: Samples, plan: torch.Tensor | None) -> None:
     """Target 0 (solid, start dot), the other weighted targets (thin), the plan (dashed)."""
     for k in range(1, frame.paths.shape[1]):
@@ -103,6 +118,7 @@ def reward_figure(frame: Samples, channels: tuple[str, ...], rewards: list[tuple
     axes = fig.subplots(1, 1 + len(rewards), squeeze=False)[0]
     _context(axes[0], frame, channels, scene)
     _paths(axes[0], frame, None)
+    _humans(axes[0], frame)
     for ax, (label, reward) in zip(axes[1:], rewards):
         ax.set_facecolor("0.55")  # walls show through the mask
         image = ax.imshow(
@@ -110,6 +126,7 @@ def reward_figure(frame: Samples, channels: tuple[str, ...], rewards: list[tuple
         )
         plan = most_likely_path(reward[None], free[None], frame.paths[0, 0, 0][None], frame.horizon)[0]
         _paths(ax, frame, plan)
+        _humans(ax, frame)
         maxima = count_local_maxima(reward[None], free[None]).item()
         tv = total_variation(reward[None], free[None]).item()
         ax.set_title(f"{label}\nlocal maxima {maxima}, total variation {tv:.3f}", fontsize=8)

@@ -2,11 +2,13 @@
 
 Each row's moments are fractions of its own run, so a run that ended early is not shown
 ended several times over. A legend above the panels says which disc is the robot and which
-the human. matplotlib's Figure and Agg canvas only, never pyplot.
+each human (in the animations' colours, `smedirl.viz.animate.HUMAN_COLORS`; the most humans of
+any row's run are named). matplotlib's Figure and Agg canvas only, never pyplot.
 """
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import numpy as np
@@ -19,7 +21,7 @@ from smedirl.errors import InputError, SmedirlError
 from smedirl.io_utils import save_figure
 from smedirl.scene import Scene
 from smedirl.sim.log import TrajectoryLog
-from smedirl.viz.animate import HUMAN_COLOR, ROBOT_COLOR, agent_radii, draw_background, draw_goals, legend_handles
+from smedirl.viz.animate import HUMAN_COLORS, ROBOT_COLOR, agent_radii, draw_background, draw_goals, legend_handles
 
 
 def _fading_path(ax, positions: np.ndarray, color, zorder: int) -> None:
@@ -33,12 +35,11 @@ def _fading_path(ax, positions: np.ndarray, color, zorder: int) -> None:
 
 
 def _draw_snapshot(ax, log: TrajectoryLog, i: int) -> None:
-    """Both agents at log row `i`, their paths so far fading into the past, the waypoint."""
+    """The robot and every human at log row `i`, their paths so far fading into the past, the waypoint."""
     radii = agent_radii(log)
-    for positions, color, radius in (
-        (log.robot_position, ROBOT_COLOR, radii[0]),
-        (log.human_position, HUMAN_COLOR, radii[1]),
-    ):
+    agents = [(log.robot_position, ROBOT_COLOR, radii[0])]
+    agents += [(log.human_position[:, k], HUMAN_COLORS[k], radii[1]) for k in range(log.humans)]
+    for positions, color, radius in agents:
         _fading_path(ax, positions[: i + 1], color, zorder=3)
         ax.add_patch(Circle(tuple(positions[i]), radius, facecolor=color, edgecolor="black", lw=0.8, zorder=6))
     ax.plot(
@@ -80,9 +81,10 @@ def _wrapped(name: str, width: int = 14) -> str:
 
 #: Time-lapse layout, in inches: the gap between panels, the room above each row for its
 #: panels' titles, the outer margin, the gap between a row's label and its first panel, and
-#: the room for the legend above the first row.
+#: the room for each line of the legend above the first row (of `_LEGEND_COLUMNS` entries).
 _GAP, _TITLE_ROOM, _MARGIN, _LABEL_PAD, _LEGEND_ROOM = 0.06, 0.32, 0.08, 0.12, 0.3
 _LABEL_SIZE, _TITLE_SIZE = 9, 8
+_LEGEND_COLUMNS = 4
 
 
 def _label_width(fig: Figure, canvas: FigureCanvasAgg, labels: list[str]) -> float:
@@ -96,13 +98,14 @@ def _label_width(fig: Figure, canvas: FigureCanvasAgg, labels: list[str]) -> flo
     return max(widths)
 
 
-def _grid_axes(fig: Figure, rows: int, cols: int, left: float, panel: tuple[float, float]):
+def _grid_axes(fig: Figure, rows: int, cols: int, left: float, panel: tuple[float, float], legend_lines: int):
     """Size `fig` for rows x cols panels of `panel` (w, h) inches with a `left` margin for
-    the row labels, room above every row for titles and above them for the legend; returns
-    the [rows, cols] axes."""
+    the row labels, room above every row for titles and above them for `legend_lines` lines
+    of legend; returns the [rows, cols] axes."""
     pw, ph = panel
     width = left + cols * pw + (cols - 1) * _GAP + _MARGIN
-    height = _LEGEND_ROOM + rows * (ph + _TITLE_ROOM) + _MARGIN
+    legend = _LEGEND_ROOM * legend_lines
+    height = legend + rows * (ph + _TITLE_ROOM) + _MARGIN
     fig.set_size_inches(width, height)
     return fig.subplots(
         rows,
@@ -112,7 +115,7 @@ def _grid_axes(fig: Figure, rows: int, cols: int, left: float, panel: tuple[floa
             left=left / width,
             right=1 - _MARGIN / width,
             bottom=_MARGIN / height,
-            top=1 - (_LEGEND_ROOM + _TITLE_ROOM) / height,
+            top=1 - (legend + _TITLE_ROOM) / height,
             wspace=_GAP / pw,
             hspace=_TITLE_ROOM / ph,
         ),
@@ -145,7 +148,9 @@ def timelapse_figure(
     labels = [_wrapped(name) for name in logs]
     left = _MARGIN + _label_width(fig, canvas, labels) + _LABEL_PAD
     panel = (panel_width, panel_width * (view[3] - view[2]) / (view[1] - view[0]))
-    axes = _grid_axes(fig, len(logs), max(len(r) for r in shown.values()), left, panel)
+    handles = legend_handles(max(log.humans for log in logs.values()))
+    lines = math.ceil(len(handles) / _LEGEND_COLUMNS)
+    axes = _grid_axes(fig, len(logs), max(len(r) for r in shown.values()), left, panel, lines)
     for r, ((name, log), label) in enumerate(zip(logs.items(), labels)):
         axes[r, 0].annotate(
             label,
@@ -159,7 +164,7 @@ def timelapse_figure(
             gid="row-label",
         )
         _draw_row(axes[r], log, scene, shown[name], view)
-    fig.legend(handles=legend_handles(), loc="upper center", ncol=4, fontsize=_TITLE_SIZE, frameon=False)
+    fig.legend(handles=handles, loc="upper center", ncol=_LEGEND_COLUMNS, fontsize=_TITLE_SIZE, frameon=False)
     return fig
 
 
@@ -176,8 +181,9 @@ def plot_timelapse(
 
     `fractions` (in [0, 1], e.g. (0, 0.25, 0.5, 0.75, 1)) are taken of each row's own run, so
     a run that ended early is not shown ended several times over; each panel is titled with
-    its own time, a run's last moment with "(end: <status>)". Each panel shows both agents
-    with their paths so far fading into the past, the robot's waypoint and both goals. `view`
+    its own time, a run's last moment with "(end: <status>)". Each panel shows the robot and
+    every human with their paths so far fading into the past, the robot's waypoint and every
+    agent's goal. `view`
     = (xmin, xmax, ymin, ymax) crops every panel (default: the whole scene). The format
     follows `out`'s suffix (.png, .pdf, .svg); written atomically. Returns `out`.
     """

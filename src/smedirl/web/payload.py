@@ -1,9 +1,15 @@
-"""What the pages are told as JSON: a scene's geometry and a log's arrays."""
+"""What the pages are told as JSON: a scene's geometry and a log's arrays.
+
+Every human is sent, in the log's order: `humans` [N][S][2] (human k's positions, row by row)
+and `human_goals` [N][2], so that a page draws human k in its colour k (`HUMAN_COLORS` in
+static/common.js) with its own trail and goal.
+"""
 
 from __future__ import annotations
 
 import numpy as np
 
+from smedirl.episodes import Episode
 from smedirl.scene import Scene
 from smedirl.sim import TrajectoryLog
 
@@ -40,12 +46,15 @@ def scene_payload(scene: Scene) -> dict:
     }
 
 
-def log_payload(log: TrajectoryLog) -> dict:
-    """A log's rows (time, both agents' positions, the waypoint) and its meta, for replay."""
+def log_payload(log: TrajectoryLog, episode: Episode) -> dict:
+    """A log's rows (time, the robot's and each human's positions, the waypoint), every agent's
+    goal (from `episode`, the log's own) and its meta, for replay."""
     return {
         "time": rounded(log.time),
         "robot": rounded(log.robot_position),
-        "human": rounded(log.human_position),
+        "humans": [rounded(log.human_position[:, k]) for k in range(log.humans)],
+        "robot_goal": rounded(episode.robot_goal),
+        "human_goals": [rounded(h.goal) for h in episode.humans],
         "waypoint": rounded(log.waypoint),
         "meta": log.meta,
     }

@@ -1,8 +1,9 @@
 """The runs a replay page shows: found in a simulate/evaluate folder, a demo folder or one log.
 
-Every log is read once, when the server starts; nothing outside the given folder (or the one
-log) is ever read: a log that resolves elsewhere (a symbolic link) is skipped. Metrics come
-from the folder's `metrics.csv` where it has a row for the run, else from the log itself.
+Every log is read once, when the server starts, and its episode (`meta.episode`, with one
+human per human of its arrays) checked; nothing outside the given folder (or the one log) is
+ever read: a log that resolves elsewhere (a symbolic link) is skipped. Metrics come from the
+folder's `metrics.csv` where it has a row for the run, else from the log itself.
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ import numpy as np
 
 from smedirl.dataset import log_scene
 from smedirl.demos import MANIFEST, read_demos
+from smedirl.episodes import Episode
 from smedirl.errors import InputError
 from smedirl.fields import read_text
 from smedirl.metrics import episode_metrics
@@ -31,11 +33,13 @@ REWARD_LEVELS = 255
 
 @dataclass(frozen=True)
 class Run:
-    """One log to replay: where it lies (relative to the served folder), the log, its metrics."""
+    """One log to replay: where it lies (relative to the served folder), the log, its metrics
+    and its episode."""
 
     name: str
     log: TrajectoryLog
     metrics: dict
+    episode: Episode
 
     def summary(self, index: int) -> dict:
         """The run as the page lists it."""
@@ -44,8 +48,9 @@ class Run:
             "index": index,
             "name": self.name,
             "policy": meta["policy"],
-            "episode": meta["episode"]["id"],
+            "episode": self.episode.id,
             "run": meta["run"],
+            "humans": self.log.humans,
             "status": self.log.status,
             "plans": plans_of(self.log) is not None,
         }
@@ -61,7 +66,7 @@ def find_runs(target: Path) -> list[Run]:
     evaluate folder (its `logs/`, sorted); anything else is an InputError."""
     target = Path(target)
     if target.is_file():
-        return [_run(target.name, load_log(target), {}, {})]
+        return [_run(target, target.name, load_log(target), {}, {})]
     pairs: list[tuple[Path, TrajectoryLog | None]]
     if (target / MANIFEST).is_file():
         pairs = [(target / d.file, log) for d, log in read_demos(target)]
@@ -81,21 +86,22 @@ def find_runs(target: Path) -> list[Run]:
     for path, log in inside:
         log = log or load_log(path)
         key = (str(log.meta["policy"]), str(log.meta["episode"]["id"]), str(log.meta["run"]))
-        runs.append(_run(path.relative_to(target).as_posix(), log, rows.get(key, {}), scenes))
+        runs.append(_run(path, path.relative_to(target).as_posix(), log, rows.get(key, {}), scenes))
     return runs
 
 
-def _run(name: str, log: TrajectoryLog, row: dict, scenes: dict[tuple[str, str], Scene]) -> Run:
-    """A run with its metrics.csv row, or, without one, its metrics computed from the log and
-    its scene (so the scene's terms, SPL and the crossings, are there too); `scenes` holds the
-    scenes loaded so far for this folder."""
+def _run(path: Path, name: str, log: TrajectoryLog, row: dict, scenes: dict[tuple[str, str], Scene]) -> Run:
+    """The log at `path` as run `name`, with its metrics.csv row, or, without one, its metrics
+    computed from the log and its scene (so the scene's terms, SPL and the crossings, are there
+    too); `scenes` holds the scenes loaded so far for this folder."""
+    episode = log.episode
     if row:
-        return Run(name, log, row)
+        return Run(name, log, row, episode)
     key = (str(log.meta["scene"]["source"]), str(log.meta["scene"]["name"]))
     if key not in scenes:
         scenes[key] = log_scene(log)
     metrics = {k: _plain(v) for k, v in dataclasses.asdict(episode_metrics(log, scenes[key])).items()}
-    return Run(name, log, metrics)
+    return Run(name, log, metrics, episode)
 
 
 def _plain(value):

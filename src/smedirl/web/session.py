@@ -5,7 +5,9 @@ Demonstration i drives episode i mod E as run i div E (as `smedirl demos` counts
 the run's jitter from (seed, run, episode id). The person's command becomes the robot's
 waypoint once a policy period, exactly where a policy's `act` would: a direction (keys,
 gamepad) puts it `max_speed * policy_period` ahead, scaled by the stick; clicked waypoints are
-followed in turn. The human walks by its model in the same `Simulation` that `simulate` runs.
+followed in turn. Every human of the episode (1 to `MAX_HUMANS`) walks by its model in the
+same `Simulation` that `simulate` runs; the page is told each one's position and goal, in the
+episode's order (`humans`, `human_goals`).
 """
 
 from __future__ import annotations
@@ -23,7 +25,7 @@ from smedirl.fields import Fields, read_json
 from smedirl.io_utils import staged_output
 from smedirl.scene import Scene
 from smedirl.sim import SimConfig, Simulation, make_log, save_log
-from smedirl.sim.core import HUMAN_POSITION, ROBOT_POSITION
+from smedirl.sim.core import POSITION
 from smedirl.web.server import MessageError
 
 #: The name a person's demonstrations carry as their policy.
@@ -171,7 +173,7 @@ class TeleopSession:
     def waypoint(self) -> tuple[float, float]:
         """The robot's waypoint for the next policy period, from the person's command."""
         assert self.sim is not None
-        x, y = self.sim.states[self.sim.step_index, ROBOT_POSITION]
+        x, y = self.sim.robot_states[self.sim.step_index, POSITION]
         points = self.command.waypoints
         while points and math.hypot(points[0][0] - x, points[0][1] - y) < WAYPOINT_REACHED:
             points.pop(0)
@@ -190,11 +192,12 @@ class TeleopSession:
             self.phase = "finished"
 
     def state(self) -> dict:
-        """The page's view of the session now."""
+        """The page's view of the session now: the robot's position, each human's (`humans`,
+        [N][2]), every goal and the queued waypoints."""
         out: dict = {"type": "state", "phase": self.phase, "accepted": self.accepted, "total": self.count}
         if self.sim is None:
             return out
-        row = self.sim.states[self.sim.step_index]
+        k = self.sim.step_index
         ep = self.sim.episode
         return out | {
             "slot": self.slot,
@@ -203,9 +206,9 @@ class TeleopSession:
             "time": round(self.sim.time, 3),
             "step": self.sim.step_index,
             "status": self.sim.status,
-            "robot": np.round(row[ROBOT_POSITION], 4).tolist(),
-            "human": np.round(row[HUMAN_POSITION], 4).tolist(),
+            "robot": np.round(self.sim.robot_states[k, POSITION], 4).tolist(),
+            "humans": np.round(self.sim.human_states[k, :, POSITION], 4).tolist(),
             "robot_goal": np.round(ep.robot_goal, 4).tolist(),
-            "human_goal": np.round(ep.human_goal, 4).tolist(),
+            "human_goals": [np.round(h.goal, 4).tolist() for h in ep.humans],
             "waypoints": [list(p) for p in self.command.waypoints],
         }

@@ -12,6 +12,7 @@ import asyncio
 
 from aiohttp import web
 
+from smedirl.sim.core import POSITION
 from smedirl.web.payload import scene_payload
 from smedirl.web.server import Server
 from smedirl.web.session import KINDS, TeleopSession
@@ -34,11 +35,17 @@ class TeleopServer(Server):
         await ws.send_json(self.session.state() | {"trail": self._trail()})
 
     def _trail(self) -> dict:
+        """The run's paths so far, for a page that connects mid-run: the robot's [S][2] and
+        each human's (`humans`, [N][S][2])."""
         sim = self.session.sim
         if sim is None:
-            return {"robot": [], "human": []}
-        rows = sim.states[: sim.step_index + 1]
-        return {"robot": rows[:, 0:2].round(3).tolist(), "human": rows[:, 4:6].round(3).tolist()}
+            return {"robot": [], "humans": []}
+        n = sim.step_index + 1
+        humans = sim.human_states[:n, :, POSITION].round(3)
+        return {
+            "robot": sim.robot_states[:n, POSITION].round(3).tolist(),
+            "humans": [humans[:, k].tolist() for k in range(humans.shape[1])],
+        }
 
     async def _handle(self, msg: dict, ws: web.WebSocketResponse) -> None:
         demo = self.session.handle(msg)

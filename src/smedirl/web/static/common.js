@@ -2,7 +2,22 @@
 "use strict";
 
 const ROBOT_COLOR = "#1f5fbf";
-const HUMAN_COLOR = "#d0621b";
+// Human k's colour (an episode has at most 4 humans): orange, magenta, violet, gold.
+const HUMAN_COLORS = ["#d0621b", "#c21a80", "#7a3fc9", "#c9a400"];
+
+// The legend under `element`: the robot, each of `humans` humans ("human" alone, else
+// "human 0", "human 1", ... as in the log) and the goals' crosses.
+function showLegend(element, humans) {
+  element.innerHTML = "";
+  const names = humans === 1 ? ["human"] : Array.from({ length: humans }, (_, k) => `human ${k}`);
+  const entries = [["robot", ROBOT_COLOR], ...names.map((name, k) => [name, HUMAN_COLORS[k]])];
+  for (const [name, color] of entries) {
+    const swatch = document.createElement("span");
+    swatch.style.background = color;
+    element.append(swatch, document.createTextNode(name + " "));
+  }
+  element.append(document.createTextNode("\u00d7 goals"));
+}
 
 function rgb(c) {
   return `rgb(${Math.round(c[0] * 255)}, ${Math.round(c[1] * 255)}, ${Math.round(c[2] * 255)})`;

@@ -7,7 +7,8 @@ window.teleop = teleop;
 const canvas = document.getElementById("scene");
 const ctx = canvas.getContext("2d");
 let view = null;
-let trail = { robot: [], human: [] };
+let trail = { robot: [], humans: [] };
+let legendFor = 0;
 let previous = null;
 let received = 0;
 let interval = 200;
@@ -42,8 +43,15 @@ socket.onclose = () => { document.getElementById("error").textContent = "disconn
 function onState(s) {
   const old = teleop.state;
   if (s.trail) trail = s.trail;
-  else if (!old || old.episode !== s.episode || old.run !== s.run || s.step < old.step) trail = { robot: [], human: [] };
-  if (s.robot && (!old || s.step !== old.step)) { trail.robot.push(s.robot); trail.human.push(s.human); }
+  else if (!old || old.episode !== s.episode || old.run !== s.run || s.step < old.step) trail = { robot: [], humans: [] };
+  if (s.robot && (!old || s.step !== old.step)) {
+    trail.robot.push(s.robot);
+    s.humans.forEach((p, k) => { (trail.humans[k] = trail.humans[k] || []).push(p); });
+  }
+  if (s.humans && s.humans.length !== legendFor) {
+    legendFor = s.humans.length;
+    showLegend(document.getElementById("legend"), legendFor);
+  }
   const now = performance.now();
   if (old && s.step === old.step + 2) interval = Math.min(1000, now - received);
   previous = old && old.episode === s.episode && s.step >= old.step ? old : s;
@@ -127,14 +135,14 @@ function draw() {
   if (view && s) {
     drawScene(ctx, view);
     if (s.robot) {
-      drawGoal(ctx, view, s.human_goal, HUMAN_COLOR);
+      s.human_goals.forEach((g, k) => drawGoal(ctx, view, g, HUMAN_COLORS[k]));
       drawGoal(ctx, view, s.robot_goal, ROBOT_COLOR);
-      drawPath(ctx, view, trail.human, HUMAN_COLOR, 2, [4, 3]);
+      trail.humans.forEach((points, k) => drawPath(ctx, view, points, HUMAN_COLORS[k], 2, [4, 3]));
       drawPath(ctx, view, trail.robot, ROBOT_COLOR, 2, [4, 3]);
       drawPath(ctx, view, [s.robot, ...s.waypoints], "#000", 1, [2, 2]);
       const t = s.phase === "running" ? Math.min(1, (performance.now() - received) / interval) : 1;
       const p = previous && previous.robot ? previous : s;
-      drawDisk(ctx, view, lerp(p.human, s.human, t), view.scene.human_radius, HUMAN_COLOR);
+      s.humans.forEach((h, k) => drawDisk(ctx, view, lerp(p.humans[k], h, t), view.scene.human_radius, HUMAN_COLORS[k]));
       drawDisk(ctx, view, lerp(p.robot, s.robot, t), view.scene.robot_radius, ROBOT_COLOR);
     }
   }

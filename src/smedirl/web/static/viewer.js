@@ -24,7 +24,8 @@ function listRuns() {
     div.dataset.status = r.status;
     div.className = viewer.current && viewer.current.index === r.index ? "current" : "";
     div.innerHTML = `<span class="${r.status === "success" ? "ok" : "fail"}">${r.status}</span> `;
-    div.appendChild(document.createTextNode(`${r.policy} ${r.episode} run ${r.run}`));
+    const crowd = r.humans > 1 ? ` (${r.humans} humans)` : "";
+    div.appendChild(document.createTextNode(`${r.policy} ${r.episode} run ${r.run}${crowd}`));
     div.addEventListener("click", () => openRun(r.index));
     box.appendChild(div);
   }
@@ -40,6 +41,7 @@ async function openRun(index) {
     slider.max = run.time.length - 1;
     setIndex(0);
     document.getElementById("run-name").textContent = run.name;
+    showLegend(document.getElementById("legend"), run.humans.length);
     showMetrics(run.metrics);
     listRuns();
     showError("");
@@ -128,18 +130,17 @@ function draw() {
   const run = viewer.current;
   if (!run || !view) return;
   const i = viewer.index;
-  const ep = run.meta.episode;
   drawFloor(ctx, view);
   drawPlans(run);
   drawObstacles(ctx, view);
   if (viewer.rewardShown !== null) drawPath(ctx, view, run.plans.path[viewer.rewardShown], "#fff", 3);
-  drawGoal(ctx, view, ep.human.goal, HUMAN_COLOR);
-  drawGoal(ctx, view, ep.robot.goal, ROBOT_COLOR);
-  drawPath(ctx, view, run.human, HUMAN_COLOR, 1, [4, 3]);
+  run.human_goals.forEach((g, k) => drawGoal(ctx, view, g, HUMAN_COLORS[k]));
+  drawGoal(ctx, view, run.robot_goal, ROBOT_COLOR);
+  run.humans.forEach((path, k) => drawPath(ctx, view, path, HUMAN_COLORS[k], 1, [4, 3]));
   drawPath(ctx, view, run.robot, ROBOT_COLOR, 1, [4, 3]);
-  drawPath(ctx, view, run.human.slice(0, i + 1), HUMAN_COLOR, 3);
+  run.humans.forEach((path, k) => drawPath(ctx, view, path.slice(0, i + 1), HUMAN_COLORS[k], 3));
   drawPath(ctx, view, run.robot.slice(0, i + 1), ROBOT_COLOR, 3);
-  drawDisk(ctx, view, run.human[i], run.meta.radii.human, HUMAN_COLOR);
+  run.humans.forEach((path, k) => drawDisk(ctx, view, path[i], run.meta.radii.human, HUMAN_COLORS[k]));
   drawDisk(ctx, view, run.robot[i], run.meta.radii.robot, ROBOT_COLOR);
 }
 
