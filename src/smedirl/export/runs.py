@@ -26,7 +26,6 @@ import numpy as np
 
 from smedirl.dataset import log_scene
 from smedirl.demos import MANIFEST, check_log, read_demos
-from smedirl.episodes import Episode
 from smedirl.errors import InputError
 from smedirl.fields import Fields, is_file
 from smedirl.scene import Scene
@@ -50,13 +49,12 @@ def human_name(k: int) -> str:
 @dataclass(frozen=True)
 class Run:
     """One log to export: its namespace ("orca/test_01_run0", no slashes around), its file
-    (relative to the exported path), the log, its scene and its episode (`meta.episode`)."""
+    (relative to the exported path), the log and its scene (the episode is `log.episode`)."""
 
     namespace: str
     file: str
     log: TrajectoryLog
     scene: Scene
-    episode: Episode
 
     def topic(self, name: str) -> str:
         """The run's topic `name` ("robot/pose" -> "/orca/test_01_run0/robot/pose")."""
@@ -73,7 +71,8 @@ class Run:
 
     def goals(self) -> dict[str, np.ndarray]:
         """Each agent's goal (m), by agent name."""
-        return dict(zip(self.agents, [self.episode.robot_goal, *(h.goal for h in self.episode.humans)]))
+        episode = self.log.episode
+        return dict(zip(self.agents, [episode.robot_goal, *(h.goal for h in episode.humans)]))
 
     def states(self, i: int) -> dict[str, AgentState]:
         """Each agent's (position, velocity, heading) at row `i`, by agent name."""
@@ -109,13 +108,12 @@ def find_runs(path: Path) -> list[Run]:
     for name, file, log in found:
         source = path / file if _is_dir(path) else path
         check_meta(source, log.meta)
-        episode = log.episode
         key = (log.meta["scene"]["source"], log.meta["scene"]["name"])
         if key not in scenes:
             scenes[key] = log_scene(log)
         namespace = _unique(ros_name(name), taken)
         taken.add(namespace)
-        runs.append(Run(namespace, file, log, scenes[key], episode))
+        runs.append(Run(namespace, file, log, scenes[key]))
     return runs
 
 
@@ -184,7 +182,7 @@ def episode_info(run: Run) -> dict:
     head = {
         "namespace": run.namespace,
         "log": run.file,
-        "episode": run.episode.id,
+        "episode": run.log.episode.id,
         "humans": run.log.humans,
         "policy": meta["policy"],
         "seed": meta["seed"],

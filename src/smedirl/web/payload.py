@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from smedirl.episodes import Episode
 from smedirl.scene import Scene
 from smedirl.sim import TrajectoryLog
 
@@ -46,9 +45,10 @@ def scene_payload(scene: Scene) -> dict:
     }
 
 
-def log_payload(log: TrajectoryLog, episode: Episode) -> dict:
+def log_payload(log: TrajectoryLog) -> dict:
     """A log's rows (time, the robot's and each human's positions, the waypoint), every agent's
-    goal (from `episode`, the log's own) and its meta, for replay."""
+    goal (from `log.episode`) and its meta, for replay."""
+    episode = log.episode
     return {
         "time": rounded(log.time),
         "robot": rounded(log.robot_position),

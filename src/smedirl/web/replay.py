@@ -18,7 +18,6 @@ import numpy as np
 
 from smedirl.dataset import log_scene
 from smedirl.demos import MANIFEST, read_demos
-from smedirl.episodes import Episode
 from smedirl.errors import InputError
 from smedirl.fields import read_text
 from smedirl.metrics import episode_metrics
@@ -33,13 +32,12 @@ REWARD_LEVELS = 255
 
 @dataclass(frozen=True)
 class Run:
-    """One log to replay: where it lies (relative to the served folder), the log, its metrics
-    and its episode."""
+    """One log to replay: where it lies (relative to the served folder), the log and its
+    metrics (the episode is `log.episode`)."""
 
     name: str
     log: TrajectoryLog
     metrics: dict
-    episode: Episode
 
     def summary(self, index: int) -> dict:
         """The run as the page lists it."""
@@ -48,7 +46,7 @@ class Run:
             "index": index,
             "name": self.name,
             "policy": meta["policy"],
-            "episode": self.episode.id,
+            "episode": self.log.episode.id,
             "run": meta["run"],
             "humans": self.log.humans,
             "status": self.log.status,
@@ -94,14 +92,13 @@ def _run(path: Path, name: str, log: TrajectoryLog, row: dict, scenes: dict[tupl
     """The log at `path` as run `name`, with its metrics.csv row, or, without one, its metrics
     computed from the log and its scene (so the scene's terms, SPL and the crossings, are there
     too); `scenes` holds the scenes loaded so far for this folder."""
-    episode = log.episode
     if row:
-        return Run(name, log, row, episode)
+        return Run(name, log, row)
     key = (str(log.meta["scene"]["source"]), str(log.meta["scene"]["name"]))
     if key not in scenes:
         scenes[key] = log_scene(log)
     metrics = {k: _plain(v) for k, v in dataclasses.asdict(episode_metrics(log, scenes[key])).items()}
-    return Run(name, log, metrics, episode)
+    return Run(name, log, metrics)
 
 
 def _plain(value):

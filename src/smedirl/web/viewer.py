@@ -38,7 +38,7 @@ class ViewerServer(Server):
 
     def _run(self, request: web.Request) -> dict:
         run = self._get(request)
-        return log_payload(run.log, run.episode) | {
+        return log_payload(run.log) | {
             "name": run.name,
             "metrics": run.metrics,
             "scene": scene_payload(self._scene(run)),
