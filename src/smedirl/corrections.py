@@ -30,7 +30,7 @@ from smedirl.demos import Demo
 from smedirl.episodes import Episode
 from smedirl.metrics import surface_gap
 from smedirl.parallel import LOCAL, Backend, parallel_map
-from smedirl.scene import Scene, load_scene
+from smedirl.scene import Scene, shared_scene
 from smedirl.sim import SimConfig, Takeover, TrajectoryLog, run_episode, save_log
 
 
@@ -97,7 +97,7 @@ def correction_times(log: TrajectoryLog, dt: float, period: float, cfg: Correcti
 def _correct_one(job: tuple) -> list[tuple[str, dict]]:
     """Worker: one learner run and its corrections; returns (log path, demo fields) per kept one."""
     scene_source, episode, learner, seed, run, cfg, config, folder, stem = job
-    scene = load_scene(scene_source)
+    scene = shared_scene(scene_source)
     log = run_episode(scene, episode, make_policy(learner), config, seed=seed, run=run)
     kept = []
     for k, t in enumerate(correction_times(log, config.dt, config.policy_period, cfg)):

@@ -49,7 +49,8 @@ from smedirl.errors import InputError
 from smedirl.features import irl_free
 from smedirl.fields import Fields, is_file, read_json, read_text
 from smedirl.io_utils import atomic_write_text
-from smedirl.scene import Scene
+from smedirl.parallel import LOCAL, Backend, parallel_map
+from smedirl.scene import Scene, shared_scene
 from smedirl.scene.model import FINE_RESOLUTION, MAX_COORDINATE
 from smedirl.sim import Policy, SimConfig, TrajectoryLog, human_solo_times, load_log, run_episode, save_log
 from smedirl.sim.log import ARRAYS, headings
@@ -137,6 +138,10 @@ def _same_ends(
     return bool(np.linalg.norm(start - other_start) < tol and np.linalg.norm(goal - other_goal) < tol)
 
 
+#: Runs of one episode a demonstrator may fail in a row before the recording gives up.
+DEMO_ATTEMPTS = 5
+
+
 def record_demos(
     scene: Scene,
     episodes: list[Episode],
@@ -145,38 +150,54 @@ def record_demos(
     out: Path,
     policy: str | PolicySpec | Policy = "expert",
     config: SimConfig = SimConfig(),
-    progress=None,
+    workers: int | None = None,
+    backend: Backend = LOCAL,
+    desc: str | None = None,
 ) -> list[Demo]:
-    """Record `count` demos spread over `episodes` (demo i: episode i mod E, run i div E) into
-    the folder `out` (created), with its manifest, so that `build_dataset` reads it.
+    """Record `count` demos spread over `episodes` (demo i: episode i mod E, its next successful
+    run) into the folder `out` (created), with its manifest, so that `build_dataset` reads it.
 
-    Only successful runs are kept; a failed run is replaced by the next run of the same episode.
-    The demonstrator is a policy spec (a fresh policy per run) or a policy object (reset
-    before each run, in this process).
+    Only successful runs are kept; a failed run is replaced by the next run of the same episode
+    (DEMO_ATTEMPTS in a row at most). Each episode's demos are one job on `backend` in up to
+    `workers` processes (with `desc` a progress bar counts them); the files are those of a
+    recording in one process, whatever the workers. The demonstrator is a policy spec (a fresh
+    policy per run) or a policy object (reset before each run, in this process only).
     """
     label = str(policy) if isinstance(policy, (str, PolicySpec)) else as_policy(policy).name
     Path(out).mkdir(parents=True, exist_ok=True)
-    demos: list[Demo] = []
-    runs_used = {e.id: 0 for e in episodes}
-    k = 0
-    while len(demos) < count:
-        ep = episodes[k % len(episodes)]
-        k += 1
-        for _ in range(5):
-            run = runs_used[ep.id]
-            runs_used[ep.id] += 1
-            log = run_episode(scene, ep, as_policy(policy), config, seed=seed, run=run)
+    if not isinstance(policy, (str, PolicySpec)):
+        workers, backend = 1, LOCAL  # a policy object stays in this process
+    slots = [list(range(e, count, len(episodes))) for e in range(min(count, len(episodes)))]
+    jobs = [(scene.source, episodes[e], idx, seed, policy, label, config, str(out)) for e, idx in enumerate(slots)]
+    recorded = parallel_map(_record_episode, jobs, workers, desc, backend=backend)
+    runs = {i: run for idx, part in zip(slots, recorded) for i, run in zip(idx, part)}
+    demos = [Demo(_demo_file(i), episodes[i % len(episodes)].id, runs[i], seed, label, "success") for i in range(count)]
+    write_manifest(Path(out), scene, demos)
+    return demos
+
+
+def _demo_file(index: int) -> str:
+    """The log file name of demonstration `index`."""
+    return f"demo_{index:03d}.npz"
+
+
+def _record_episode(job: tuple) -> list[int]:
+    """Worker: one episode's demonstrations (demo numbers `slots`), its successful runs in order,
+    saved into the folder; returns each demo's run."""
+    scene_source, episode, slots, seed, policy, label, config, folder = job
+    scene = shared_scene(scene_source)
+    runs, run = [], 0
+    for i in slots:
+        for _ in range(DEMO_ATTEMPTS):
+            log = run_episode(scene, episode, as_policy(policy), config, seed=seed, run=run)
+            run += 1
             if log.status == "success":
                 break
         else:
-            raise InputError(None, "episodes", f"the {label} failed 5 runs of {ep.id}")
-        name = f"demo_{len(demos):03d}.npz"
-        save_log(log, Path(out) / name)
-        demos.append(Demo(name, ep.id, run, seed, label, log.status))
-        if progress is not None:
-            progress.update()
-    write_manifest(Path(out), scene, demos)
-    return demos
+            raise InputError(None, "episodes", f"the {label} failed {DEMO_ATTEMPTS} runs of {episode.id}")
+        save_log(log, Path(folder) / _demo_file(i))
+        runs.append(run - 1)
+    return runs
 
 
 def write_manifest(out: Path, scene: Scene, demos: list[Demo]) -> None:

@@ -40,7 +40,7 @@ from smedirl.metrics import (
 )
 from smedirl.parallel import LOCAL, Backend, parallel_map
 from smedirl.report import motion_table, summary_table
-from smedirl.scene import Scene, load_scene
+from smedirl.scene import Scene, shared_scene
 from smedirl.sim import Policy, SimConfig, run_episode, save_log
 
 
@@ -57,15 +57,10 @@ class Job:
     log_path: str | None  # where to save the trajectory log, or None
 
 
-_SCENES: dict[str, Scene] = {}
-
-
 def run_job(job: Job, policy: Policy | None = None) -> tuple[EpisodeMetrics, list[HumanMetrics]]:
     """Simulate one job (in whatever process) and return its metrics and its humans'; `policy`,
     when given, drives instead of a fresh policy from the job's spec."""
-    if job.scene not in _SCENES:
-        _SCENES[job.scene] = load_scene(job.scene)
-    scene = _SCENES[job.scene]
+    scene = shared_scene(job.scene)
     episode = episode_from_dict(job.episode, "<job>")
     driver = make_policy(job.policy) if policy is None else policy
     log = run_episode(scene, episode, driver, SimConfig(**job.config), seed=job.seed, run=job.run)

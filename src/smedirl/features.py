@@ -101,6 +101,7 @@ DISK_CELLS = 2  # radius of the human / goal disks, in cells
 RECENT_TAU = 2.0  # s
 FUTURE_SECONDS = 3.0  # s
 FUTURE_TAU = 1.5  # s
+FUTURE_STEP = 0.25  # s between the future's samples
 IRL_FREE_TOLERANCE = 0.05  # m: a cell is free for the IRL grid if clearance >= radius - this
 
 
@@ -179,15 +180,15 @@ def _on_disks(owner: np.ndarray, values: np.ndarray) -> np.ndarray:
 
 
 def _future(scene: Scene, position: np.ndarray, velocity: np.ndarray, dt: float) -> np.ndarray:
-    """exp(-t / tau) over the disk the human sweeps at constant velocity for FUTURE_SECONDS."""
+    """exp(-t / tau) over the disk the human sweeps at constant velocity for FUTURE_SECONDS
+    (sampled every FUTURE_STEP s; every sample at once)."""
     c = _static(scene)["centers"]
-    out = np.zeros(c.shape[:2], dtype=np.float32)
-    radius = scene.human_radius
-    for t in np.arange(0.0, FUTURE_SECONDS + 1e-9, 0.25):
-        p = position + velocity * t
-        inside = np.sum((c - p) ** 2, axis=-1) <= radius**2
-        np.maximum(out, np.where(inside, math.exp(-t / FUTURE_TAU), 0.0).astype(np.float32), out=out)
-    return out
+    t = np.arange(0.0, FUTURE_SECONDS + 1e-9, FUTURE_STEP)
+    p = position + velocity * t[:, None]  # [K, 2]
+    dx, dy = c[..., 0] - p[:, 0, None, None], c[..., 1] - p[:, 1, None, None]  # [K, H, W]
+    inside = dx**2 + dy**2 <= scene.human_radius**2
+    weight = np.array([math.exp(-s / FUTURE_TAU) for s in t], dtype=np.float32)
+    return np.where(inside, weight[:, None, None], np.float32(0.0)).max(axis=0)
 
 
 def _trails(history: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:

@@ -235,7 +235,7 @@ def run_study(
     t0 = time.perf_counter()
     demo_eps = demo_episodes(scene, cfg.demo_episodes, cfg.demos, cfg.seed)
     (out / "demos").mkdir(parents=True)
-    record_demos(scene, demo_eps, cfg.demos, cfg.seed, out / "demos")  # logs and their manifest
+    record_demos(scene, demo_eps, cfg.demos, cfg.seed, out / "demos", workers=cfg.workers, backend=backend)
     stage("expert demonstrations", t0)
     t0 = time.perf_counter()
     build_dataset(out / "demos", out / "data", cfg.dataset)

@@ -32,7 +32,7 @@ import numpy as np
 
 from smedirl.config_file import flatten, leaf_settings, nest, read_setting, unknown, write_overrides
 from smedirl.configs import updated
-from smedirl.demos import demo_episodes, read_demos, record_demos, write_manifest
+from smedirl.demos import demo_episodes, read_demos, record_demos
 from smedirl.episodes import load_suite
 from smedirl.errors import InputError, SmedirlError
 from smedirl.evaluation import policy_label
@@ -218,7 +218,7 @@ def _prepare(scene: Scene, folder: Path, cfg: StudyConfig) -> None:
         shutil.rmtree(folder)
     (folder / "demos").mkdir(parents=True)
     episodes = demo_episodes(scene, cfg.demo_episodes, cfg.demos, cfg.seed)
-    write_manifest(folder / "demos", scene, record_demos(scene, episodes, cfg.demos, cfg.seed, folder / "demos"))
+    record_demos(scene, episodes, cfg.demos, cfg.seed, folder / "demos", workers=cfg.workers)  # and the manifest
     build_dataset(folder / "demos", folder / "data", cfg.dataset)
 
 

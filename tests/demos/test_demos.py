@@ -438,3 +438,21 @@ def test_cli_imports_a_crowd_recording(scene, tmp_path):
     one = _csv(tmp_path / "one.csv", free_recording())
     assert main(["demos", "import", str(one), "--episodes", str(suite), "--episode", "crowd", "--out", str(out)]) == 2
     assert len(read_demos(out)) == 1  # the refused import added nothing
+
+
+def _folder_bytes(folder) -> dict[str, bytes]:
+    return {p.name: p.read_bytes() for p in sorted(folder.iterdir())}
+
+
+def test_demos_recorded_on_two_workers_are_the_files_of_one_process(scene, tmp_path):
+    episodes = load_suite("train", scene)[:3]  # 5 demos over 3 episodes: 2, 2 and 1 each
+    one = record_demos(scene, episodes, 5, 3, tmp_path / "one", workers=1)
+    two = record_demos(scene, episodes, 5, 3, tmp_path / "two", workers=2)
+    assert one == two and [d.episode for d in one] == [episodes[i % 3].id for i in range(5)]
+    assert [d.run for d in one] == [0, 0, 0, 1, 1]
+    assert _folder_bytes(tmp_path / "one") == _folder_bytes(tmp_path / "two")
+
+
+def test_a_demonstrator_that_never_succeeds_stops_the_recording_with_one_error(scene, tmp_path):
+    with pytest.raises(InputError, match="the orca failed 5 runs of free"):
+        record_demos(scene, [FREE], 1, 0, tmp_path / "d", policy="orca", config=SimConfig(timeout=1.0), workers=2)

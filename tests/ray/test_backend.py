@@ -53,3 +53,15 @@ def test_the_progress_bar_counts_every_job(local_ray, capsys):
     parallel_map(square, list(range(5)), chunksize=2, desc="squaring", backend=Backend("ray"))
     err = capsys.readouterr().err
     assert "squaring" in err and "5/5" in err
+
+
+def test_demos_on_ray_are_the_files_recorded_locally(local_ray, tmp_path):
+    outs = {}
+    for kind in ("local", "ray"):
+        outs[kind] = tmp_path / kind
+        args = ["demos", "--episodes", "train", "--count", "4", "--seed", "2", "--workers", "2"]
+        assert main([*args, "--backend", kind, "--out", str(outs[kind])]) == 0
+    files = sorted(p.name for p in outs["local"].glob("[dm]*"))  # the demos and their manifest
+    assert len(files) == 5 and files == sorted(p.name for p in outs["ray"].glob("[dm]*"))
+    for name in files:
+        assert (outs["ray"] / name).read_bytes() == (outs["local"] / name).read_bytes()

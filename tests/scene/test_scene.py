@@ -1,10 +1,13 @@
 """The doorway scene: grids, door, costmap, image, window transforms, shortest paths."""
 
+import os
+
 import numpy as np
 import pytest
 
 from smedirl.errors import InputError
-from smedirl.scene import Grid, load_scene, path_field
+from smedirl.scene import Grid, load_scene, path_field, shared_scene
+from smedirl.scene.io import builtin_scene_path
 
 
 @pytest.fixture(scope="module")
@@ -184,3 +187,15 @@ def test_path_field_cache_is_bounded(scene, monkeypatch):
     fields = [path_field(scene, 0.3, (2.0 + 0.1 * k, 0.0)) for k in range(6)]
     cached = [key for key in scene.cache if key[0] == "path"]
     assert len(cached) == 3 and path_field(scene, 0.3, (2.5, 0.0)) is fields[-1]
+
+
+def test_a_shared_scene_is_loaded_once_per_process_until_its_file_changes(tmp_path):
+    assert shared_scene("doorway") is shared_scene(builtin_scene_path("doorway"))
+    path = tmp_path / "mine.yaml"
+    path.write_text(builtin_scene_path("doorway").read_text())
+    first = shared_scene(path)
+    assert shared_scene(path) is first
+    path.write_text(path.read_text().replace("robot_radius: 0.3", "robot_radius: 0.25"))
+    os.utime(path, ns=(1, 1))  # a new stamp even within the clock's resolution
+    again = shared_scene(path)
+    assert again is not first and again.robot_radius == 0.25 and first.robot_radius == 0.3

@@ -29,11 +29,16 @@ def add_world_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--episodes", default="test", help="shipped suite (train/val/test) or suite file")
     p.add_argument("--runs", type=bounded(int, "[1, 1000]"), default=5, help="runs per episode (jitter seeds)")
     p.add_argument("--seed", type=bounded(int, "[0, 4294967295]"), default=0, help="seed of the runs' jitter")
+    add_workers_args(p)
+    add_config_flags(p, SimConfig())
+
+
+def add_workers_args(p: argparse.ArgumentParser) -> None:
+    """--workers and the backend's flags: how many jobs at once, and where."""
     p.add_argument(
         "--workers", type=bounded(int, "[1, 256]"), default=None, help="worker processes (default: one per core)"
     )
     add_backend_args(p)
-    add_config_flags(p, SimConfig())
 
 
 def add_backend_args(p: argparse.ArgumentParser) -> None:

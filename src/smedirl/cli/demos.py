@@ -1,7 +1,7 @@
 """`smedirl demos`: record expert demonstrations, or import one recorded elsewhere.
 
 smedirl demos --scene doorway --episodes train --count 15 --seed 0 --out DIR
-smedirl demos --scene doorway --episodes random --count 60 --seed 1 --out DIR
+smedirl demos --scene doorway --episodes random --count 60 --seed 1 --out DIR --workers 2 --backend ray
 smedirl demos import CSV --scene doorway --episodes train --episode train-01 --out DIR
 """
 
@@ -10,10 +10,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from tqdm import tqdm
-
 from smedirl.cli import example
-from smedirl.cli.common import POLICY_HELP, add_out_args, staged
+from smedirl.cli.common import POLICY_HELP, add_out_args, add_workers_args, backend, staged
 from smedirl.cli.config_flags import bounded
 from smedirl.demos import Demo, demo_episodes, import_csv, read_demos, record_demos, write_manifest
 from smedirl.episodes import load_suite
@@ -37,6 +35,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         "--seed", type=bounded(int, "[0, 4294967295]"), default=0, help="seed of the episodes and the jitter"
     )
     p.add_argument("--policy", default="expert", help="the demonstrator (default: expert), a " + POLICY_HELP)
+    add_workers_args(p)
     add_out_args(p, required=False)
     p.set_defaults(func=run_record)
     nested = p.add_subparsers(dest="demos_command")
@@ -64,8 +63,18 @@ def run_record(args: argparse.Namespace) -> int:
         raise InputError(None, "--out", "required")
     scene = load_scene(args.scene)
     episodes = demo_episodes(scene, args.episodes, args.count, args.seed)
-    with staged(args, "demos") as tmp, tqdm(total=args.count, desc="demos", unit="demo") as bar:
-        demos = record_demos(scene, episodes, args.count, args.seed, tmp, args.policy, progress=bar)
+    with staged(args, "demos") as tmp:
+        demos = record_demos(
+            scene,
+            episodes,
+            args.count,
+            args.seed,
+            tmp,
+            args.policy,
+            workers=args.workers,
+            backend=backend(args),
+            desc="episodes",
+        )
     print(f"wrote {len(demos)} demonstrations over {len({d.episode for d in demos})} episodes to {args.out}")
     return 0
 

@@ -97,16 +97,21 @@ def sample_path(policy: SoftPolicy | torch.Tensor, start: torch.Tensor, generato
     """A path [B, T + 1, 2] drawn from the per-step soft policy, starting at cells [B, 2].
 
     Each step draws a_t ~ pi_t(. | s_t) (eq. 4) with `generator`, which must live on the
-    policy's device; masked moves have probability zero and are never drawn.
+    policy's device; masked moves have probability zero and are never drawn. One gather of the
+    5 action probabilities per step (the replan's hot loop: a few torch calls per step).
     """
     probs = policy.policy if isinstance(policy, SoftPolicy) else policy
-    moves = _MOVES.to(probs.device)
-    cells = [start.to(probs.device)]
-    for t in range(probs.shape[1]):
-        p = step_policy(probs, t, cells[-1].unsqueeze(1))[:, 0]  # [B, 5]
-        action = torch.multinomial(p, 1, generator=generator)[:, 0]
-        cells.append(cells[-1] + moves[action])
-    return torch.stack(cells, dim=1)
+    b, steps, actions, h, w = probs.shape
+    by_cell = probs.reshape(b, steps, actions, h * w)
+    offsets = (_MOVES[:, 0] * w + _MOVES[:, 1]).to(probs.device)  # each action's step in flat cells
+    rows = torch.arange(b, device=probs.device)
+    start = start.to(probs.device)
+    flat = [start[:, 0] * w + start[:, 1]]
+    for t in range(steps):
+        action = torch.multinomial(by_cell[rows, t, :, flat[-1]], 1, generator=generator)[:, 0]
+        flat.append(flat[-1] + offsets[action])
+    cells = torch.stack(flat, dim=1)
+    return torch.stack((cells // w, cells % w), dim=-1)
 
 
 def first_action_correct(policy: SoftPolicy | torch.Tensor, paths: torch.Tensor) -> torch.Tensor:

@@ -63,13 +63,34 @@ def builtin_scene_path(name: str) -> Path:
     return Path(str(resources.files("smedirl") / "data" / "scenes" / f"{name}.yaml"))
 
 
-def load_scene(name_or_path: str | Path) -> Scene:
-    """Load a shipped scene by name, or a scene file by path; validates every field."""
+def _scene_file(name_or_path: str | Path) -> Path:
+    """The file of a shipped scene's name, or the path itself."""
     path = Path(name_or_path)
     if not path.suffix and not is_file(path):
         path = builtin_scene_path(str(name_or_path))
         if not is_file(path):
             raise InputError(name_or_path, None, "no such scene file or shipped scene")
+    return path
+
+
+_SHARED: dict[tuple, Scene] = {}  # (file, its stamp) -> scene
+
+
+def shared_scene(name_or_path: str | Path) -> Scene:
+    """`load_scene`, once per process while the file is unchanged: for worker jobs that name
+    their scene by its source. The scene is shared (its cache of derived maps with it): never
+    modify it."""
+    path = _scene_file(name_or_path)
+    stat = path.stat()
+    key = (str(path.resolve()), stat.st_mtime_ns, stat.st_size)
+    if key not in _SHARED:
+        _SHARED[key] = load_scene(path)
+    return _SHARED[key]
+
+
+def load_scene(name_or_path: str | Path) -> Scene:
+    """Load a shipped scene by name, or a scene file by path; validates every field."""
+    path = _scene_file(name_or_path)
     data = read_yaml(path)
     if isinstance(data, dict) and "format" not in data and "image" in data:
         return _map_scene(path, data)
