@@ -1,13 +1,15 @@
-"""Building the IRL training dataset from a demo folder, cached by a hash of its inputs.
+"""Building the IRL training dataset from demo folders, cached by a hash of its inputs.
 
-One sample per demo frame (every 0.1 s, within the demo's labelled span) whose robot stands in
+The demos of one folder, or of several in order (`smedirl dataset --demos A --demos B`: one
+per scene, say; each demo's frames are rasterized in its own log's scene), numbered in that
+order. One sample per demo frame (every 0.1 s, within the demo's labelled span) whose robot stands in
 a free window cell: the feature stack of that moment (`smedirl.features.rasterize`, the same
 function the online policy uses), the robot's next `horizon` grid actions (`smedirl.targets`),
 the IRL grid's free mask and the frame's demo index; plus what S-MEDIRL's augmentations need
 at training time: the robot's next stop (detected from the log, lasting at least
 `STOP_DETECT_SECONDS`; the trainer's `--stop-threshold` selects the longer ones), a fallback
 goal cell `horizon` ticks ahead and every human's path over the same `horizon` ticks
-(`human_path` [N, T + 1, M, 2]: M is the largest human count of the folder's demos, and a frame
+(`human_path` [N, T + 1, M, 2]: M is the largest human count of the demos, and a frame
 of an episode with fewer humans holds NaN in the slots after its own, so that one dataset can mix
 episodes with 1 to MAX_HUMANS humans; a one-human folder gives M = 1, no NaN).
 The on-disk format is `smedirl.irl.data`'s. Torch is imported by the functions that build
@@ -18,6 +20,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -56,14 +59,18 @@ class DatasetOptions:
         return FeatureSet(self.features)
 
 
-def input_hash(demos_dir: Path, options: DatasetOptions) -> str:
-    """sha256 over the manifest, every demo log's bytes, the options and the builder version."""
+def input_hash(demos_dirs: Sequence[Path], options: DatasetOptions) -> str:
+    """sha256 over the options, the builder version and each folder's manifest and demo logs'
+    bytes, in order (one folder: the hash datasets of one folder always had)."""
     h = hashlib.sha256()
     h.update(json.dumps({"builder": BUILDER_VERSION, **options.__dict__}, sort_keys=True).encode())
-    manifest = (demos_dir / MANIFEST).read_bytes()
-    h.update(manifest)
-    for demo in json.loads(manifest).get("demos", []):
-        h.update((demos_dir / demo["file"]).read_bytes())
+    if len(demos_dirs) > 1:
+        h.update(f"folders:{len(demos_dirs)}".encode())
+    for folder in demos_dirs:
+        manifest = (folder / MANIFEST).read_bytes()
+        h.update(manifest)
+        for demo in json.loads(manifest).get("demos", []):
+            h.update((folder / demo["file"]).read_bytes())
     return h.hexdigest()
 
 
@@ -78,8 +85,9 @@ def cached_hash(out: Path) -> str | None:
         return None
 
 
-def build_dataset(demos_dir: Path, out: Path, options: DatasetOptions = DatasetOptions()) -> bool:
-    """Build the dataset into `out` unless it is already built from the same inputs.
+def build_dataset(demos_dirs: Path | Sequence[Path], out: Path, options: DatasetOptions = DatasetOptions()) -> bool:
+    """Build the dataset of one demo folder, or of several (their demos in order, each in its
+    own scene), into `out` unless it is already built from the same inputs.
 
     Returns True when it (re)built, False when the cached dataset was up to date.
     """
@@ -87,9 +95,14 @@ def build_dataset(demos_dir: Path, out: Path, options: DatasetOptions = DatasetO
 
     from smedirl.irl.data import DatasetMeta, Samples, write_dataset
 
-    demos_dir, out = Path(demos_dir), Path(out)
-    demos = read_demos(demos_dir)  # validates the folder before hashing it
-    digest = input_hash(demos_dir, options)
+    folders = [Path(demos_dirs)] if isinstance(demos_dirs, (str, Path)) else [Path(d) for d in demos_dirs]
+    twice = next((f for k, f in enumerate(folders) if f.resolve() in {g.resolve() for g in folders[:k]}), None)
+    if twice is not None:
+        raise InputError(twice, "--demos", "this demo folder is given twice")
+    per_folder = [read_demos(folder) for folder in folders]  # validates the folders before hashing
+    demos = [d for part in per_folder for d in part]
+    digest = input_hash(folders, options)
+    out = Path(out)
     if cached_hash(out) == digest:
         return False
     scenes: dict[str, Scene] = {}
@@ -98,10 +111,11 @@ def build_dataset(demos_dir: Path, out: Path, options: DatasetOptions = DatasetO
         source = log.meta["scene"]["source"] or log.meta["scene"]["name"]
         if source not in scenes:
             scenes[source] = log_scene(log)
+            _check_window(scenes[source], next(iter(scenes.values())))
         parts.append(demo_samples(scenes[source], log, index, options, demo.labelled(log.time)))
     if not any(len(p["frame"]) for p in parts):
         raise InputError(
-            demos_dir / MANIFEST,
+            folders[0] / MANIFEST if len(folders) == 1 else None,
             "demos",
             "no demonstration has a frame with its robot in a free cell of the IRL window (within its labelled span)",
         )
@@ -112,14 +126,24 @@ def build_dataset(demos_dir: Path, out: Path, options: DatasetOptions = DatasetO
         options.horizon,
         digest,
         {
-            "demos": str(demos_dir),
+            "demos": [{"folder": str(f), "files": [d.file for d, _ in part]} for f, part in zip(folders, per_folder)],
             "options": options.__dict__,
             "builder_version": BUILDER_VERSION,
-            "demo_files": [d.file for d, _ in demos],
+            "scenes": sorted({s.name for s in scenes.values()}),
         },
     )
     write_dataset(out, samples, meta)
     return True
+
+
+def _check_window(scene: Scene, first: Scene) -> None:
+    """Samples of one dataset share one window size: refuse a scene whose window differs."""
+    if scene.window.shape != first.window.shape:
+        raise InputError(
+            scene.source,
+            "window_cells",
+            f"{scene.window_cells}, but {first.name}'s is {first.window_cells}: one dataset needs one window size",
+        )
 
 
 def pad_humans(parts: list[dict]) -> list[dict]:

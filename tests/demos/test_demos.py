@@ -456,3 +456,35 @@ def test_demos_recorded_on_two_workers_are_the_files_of_one_process(scene, tmp_p
 def test_a_demonstrator_that_never_succeeds_stops_the_recording_with_one_error(scene, tmp_path):
     with pytest.raises(InputError, match="the orca failed 5 runs of free"):
         record_demos(scene, [FREE], 1, 0, tmp_path / "d", policy="orca", config=SimConfig(timeout=1.0), workers=2)
+
+
+def test_a_dataset_of_two_scenes_folders_holds_both_in_order(scene, demo_dir, tmp_path):
+    hallway = load_scene("hallway")
+    other = tmp_path / "hallway_demos"
+    record_demos(hallway, load_suite("train", hallway)[:1], 1, 0, other)
+    for name, folders in (("a", [demo_dir]), ("b", [other]), ("ab", [demo_dir, other])):
+        assert build_dataset(folders if name == "ab" else folders[0], tmp_path / name)
+    a, b, ab = (read_dataset(tmp_path / n) for n in ("a", "b", "ab"))
+    assert len(ab.samples.features) == len(a.samples.features) + len(b.samples.features) > len(a.samples.features)
+    assert torch.equal(ab.samples.features, torch.cat([a.samples.features, b.samples.features]))
+    assert torch.equal(ab.samples.free, torch.cat([a.samples.free, b.samples.free]))  # each scene's own window
+    assert not torch.equal(a.samples.free[0], b.samples.free[0])
+    assert torch.equal(ab.samples.demo, torch.cat([a.samples.demo, b.samples.demo + 2]))  # numbered in order
+    assert ab.meta.provenance["scenes"] == ["doorway", "hallway"]
+    assert len({a.meta.input_hash, b.meta.input_hash, ab.meta.input_hash}) == 3
+    assert not build_dataset([demo_dir, other], tmp_path / "ab")  # cached
+    with pytest.raises(InputError, match="given twice") as err:
+        build_dataset([demo_dir, other, demo_dir], tmp_path / "bad")
+    assert str(demo_dir) in str(err.value) and not (tmp_path / "bad").exists()
+    assert main(["dataset", "--demos", str(demo_dir), "--demos", str(other), "--out", str(tmp_path / "ab")]) == 0
+
+
+def test_folders_whose_scenes_have_other_window_sizes_are_refused_naming_the_scene(demo_dir, tmp_path):
+    from smedirl.scene.io import builtin_scene_path
+
+    small = tmp_path / "small.yaml"
+    small.write_text(builtin_scene_path("doorway").read_text() + "window_cells: 40\n")
+    record_demos(load_scene(small), [FREE], 1, 0, tmp_path / "small_demos", policy="orca")
+    with pytest.raises(InputError, match="'window_cells': 40, but doorway's is 60") as err:
+        build_dataset([demo_dir, tmp_path / "small_demos"], tmp_path / "bad")
+    assert str(small) in str(err.value) and not (tmp_path / "bad").exists()

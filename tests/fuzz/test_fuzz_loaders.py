@@ -165,7 +165,7 @@ def test_a_damaged_dataset_is_never_up_to_date(built, tmp_path, target, data):
             read_dataset(out)
         except InputError as err:
             assert_one_error(err, out / META_FILE, out / SAMPLES_FILE)
-        digest = input_hash(built / "demos", DatasetOptions())
+        digest = input_hash([built / "demos"], DatasetOptions())
         if cached_hash(out) == digest:  # what `smedirl dataset` reports as up to date
             assert (out / SAMPLES_FILE).read_bytes() == original
             event("up to date")

@@ -14,10 +14,16 @@ def register(sub: argparse._SubParsersAction) -> None:
     """Add `dataset` and `show-sample`."""
     p = sub.add_parser(
         "dataset",
-        help="build the IRL samples from a demo folder (cached)",
-        epilog=example("smedirl dataset --demos demos --features social --out data"),
+        help="build the IRL samples from demo folders (cached)",
+        epilog=example("smedirl dataset --demos doorway_demos --demos hallway_demos --features social --out data"),
     )
-    p.add_argument("--demos", type=Path, required=True, help="demo folder (`smedirl demos`)")
+    p.add_argument(
+        "--demos",
+        type=Path,
+        action="append",
+        required=True,
+        help="demo folder (`smedirl demos`); repeat it to train on several (e.g. one per scene)",
+    )
     p.add_argument("--out", type=Path, required=True, help="dataset folder (rebuilt only when its inputs changed)")
     add_config_flags(p, DatasetOptions())
     p.set_defaults(func=run_dataset)
