@@ -31,7 +31,7 @@ from smedirl.demos import MANIFEST, read_demos
 from smedirl.errors import InputError
 from smedirl.features import FeatureSet, irl_free, rasterize
 from smedirl.fields import is_file
-from smedirl.scene import Scene, load_scene
+from smedirl.scene import Grid, Scene, load_scene
 from smedirl.sim import TrajectoryLog
 from smedirl.targets import TARGET_MODES, demo_targets
 
@@ -117,7 +117,7 @@ def build_dataset(demos_dirs: Path | Sequence[Path], out: Path, options: Dataset
         raise InputError(
             folders[0] / MANIFEST if len(folders) == 1 else None,
             "demos",
-            "no demonstration has a frame with its robot in a free cell of the IRL window (within its labelled span)",
+            "no demonstration has a frame with its robot in a free cell of an IRL window (within its labelled span)",
         )
     parts = pad_humans(parts)
     samples = Samples(**{k: torch.cat([p[k] for p in parts]) for k in parts[0]})
@@ -170,21 +170,42 @@ def log_scene(log: TrajectoryLog) -> Scene:
 def demo_samples(
     scene: Scene, log: TrajectoryLog, index: int, options: DatasetOptions, labelled: np.ndarray | None = None
 ) -> dict:
-    """The tensors of one demo's samples (dict of Samples' fields); with `labelled` ([S] bool
-    over the log's steps) only the frames it marks."""
+    """The tensors of one demo's samples (dict of Samples' fields), frames in order, each on the
+    window its robot plans in (`Scene.window_at`); with `labelled` ([S] bool over the log's
+    steps) only the frames it marks."""
     import torch
 
-    free = irl_free(scene)
-    frames, paths = demo_targets(log.robot_position, scene.window, free, options.horizon, options.targets)
-    if labelled is not None:
-        keep = labelled[frames]
-        frames, paths = frames[keep], paths[keep]
+    parts = [_window_samples(scene, w, log, index, options, labelled) for w in scene.windows]
+    if len(parts) == 1:
+        return parts[0]
+    order = torch.argsort(torch.cat([p["frame"] for p in parts]), stable=True)
+    return {k: torch.cat([p[k] for p in parts])[order] for k in parts[0]}
+
+
+def _window_samples(
+    scene: Scene, w: Grid, log: TrajectoryLog, index: int, options: DatasetOptions, labelled: np.ndarray | None
+) -> dict:
+    """demo_samples' tensors of the frames whose robot plans in window `w`."""
+    import torch
+
+    free = irl_free(scene, w)
+    frames, paths = demo_targets(log.robot_position, w, free, options.horizon, options.targets)
+    keep = np.ones(len(frames), bool) if labelled is None else labelled[frames]
+    if len(scene.windows) > 1:
+        keep &= np.array([scene.window_at(log.robot_position[t]) == w for t in frames], bool)
+    frames, paths = frames[keep], paths[keep]
     goal = np.asarray(log.meta["episode"]["robot"]["goal"], dtype=np.float64)
     feats = (
         np.stack(
             [
                 rasterize(
-                    scene, log.robot_position[: t + 1], log.human_position[: t + 1], goal, log.dt, options.feature_set
+                    scene,
+                    log.robot_position[: t + 1],
+                    log.human_position[: t + 1],
+                    goal,
+                    log.dt,
+                    options.feature_set,
+                    w,
                 )
                 for t in frames
             ]
@@ -200,13 +221,13 @@ def demo_samples(
         "free": torch.from_numpy(np.broadcast_to(free, (n,) + free.shape).copy()),
         "demo": torch.full((n,), index, dtype=torch.int64),
         "frame": torch.from_numpy(frames),
-        **augmentation_tensors(scene, log, frames, options.horizon),
+        **augmentation_tensors(w, log, frames, options.horizon),
     }
 
 
-def augmentation_tensors(scene: Scene, log: TrajectoryLog, frames: np.ndarray, horizon: int) -> dict:
+def augmentation_tensors(w: Grid, log: TrajectoryLog, frames: np.ndarray, horizon: int) -> dict:
     """stop_cell, stop_step, stop_duration, goal_cell and human_path (every human of the log:
-    [F, T + 1, N, 2]) of the given frames (see smedirl.irl.data)."""
+    [F, T + 1, N, 2]) of the given frames, in cells of window `w` (see smedirl.irl.data)."""
     import torch
 
     from smedirl.irl.augment import detect_stops, next_stops
@@ -214,7 +235,6 @@ def augmentation_tensors(scene: Scene, log: TrajectoryLog, frames: np.ndarray, h
     positions = log.robot_position
     stops = detect_stops(positions, log.dt, min_duration=STOP_DETECT_SECONDS)
     ticks, start, duration = next_stops(stops, len(positions), log.dt)
-    w = scene.window
     cells = np.clip(w.to_cell(positions), 0, [w.rows - 1, w.cols - 1])
     first = start[frames]
     stop_cell = np.where((first >= 0)[:, None], cells[np.maximum(first, 0)], -1)

@@ -50,7 +50,7 @@ from smedirl.features import irl_free
 from smedirl.fields import Fields, is_file, read_json, read_text
 from smedirl.io_utils import atomic_write_text
 from smedirl.parallel import LOCAL, Backend, parallel_map
-from smedirl.scene import Scene, shared_scene
+from smedirl.scene import Grid, Scene, shared_scene
 from smedirl.scene.model import FINE_RESOLUTION, MAX_COORDINATE
 from smedirl.sim import Policy, SimConfig, TrajectoryLog, human_solo_times, load_log, run_episode, save_log
 from smedirl.sim.log import ARRAYS, headings
@@ -313,12 +313,17 @@ def check_demo(
     for k, field in enumerate(fields):
         _check_overlap(path, field, scene, time, robot, humans[:, k], config.collision_tolerance)
     _check_episode(path, episode, robot, humans)
-    cells = scene.window.to_cell(robot)
-    inside = scene.window.contains(cells)
-    if not irl_free(scene)[cells[inside, 0], cells[inside, 1]].any():
+    if not any(_enters(w, irl_free(scene, w), robot) for w in scene.windows):
         raise InputError(
-            path, "robot_x/robot_y", "the robot never enters a free cell of the IRL window: no training frame"
+            path, "robot_x/robot_y", "the robot never enters a free cell of an IRL window: no training frame"
         )
+
+
+def _enters(window: Grid, free: np.ndarray, positions: np.ndarray) -> bool:
+    """Whether any of `positions` [S, 2] lies on a free cell of `window`."""
+    cells = window.to_cell(positions)
+    inside = window.contains(cells)
+    return bool(free[cells[inside, 0], cells[inside, 1]].any())
 
 
 def _check_overlap(

@@ -30,7 +30,7 @@ import numpy as np
 from smedirl.agents import make_policy
 from smedirl.episodes import Episode
 from smedirl.metrics import INTIMATE_ZONE, plan_deviations, surface_gap, surface_gaps
-from smedirl.scene import Scene
+from smedirl.scene import Grid, Scene
 from smedirl.sim import Observation, Policy, SimConfig, Takeover, TrajectoryLog, run_episode
 
 KEEP = INTIMATE_ZONE  # m, the distance the expert must keep from the point of no return on
@@ -48,8 +48,9 @@ class Moment:
     robot: np.ndarray  # [2] m
     humans: np.ndarray  # [N, 2] m, every human's position
     waypoint: np.ndarray  # [2] m
-    reward: np.ndarray | None  # [H, W] on the IRL window (IRL policies only)
-    plan: np.ndarray | None  # [T + 1, 2] window cells (IRL policies only)
+    reward: np.ndarray | None  # [H, W] on `window` (IRL policies only)
+    plan: np.ndarray | None  # [T + 1, 2] cells of `window` (IRL policies only)
+    window: Grid | None = None  # the IRL window of `reward` and `plan`
 
 
 @dataclass(frozen=True)
@@ -85,7 +86,7 @@ def replay(
     moments: list[Moment] = []
 
     def watch(obs: Observation, driver: Policy, waypoint: tuple[float, float]) -> None:
-        reward, plan = getattr(driver, "reward", None), getattr(driver, "plan", None)
+        reward, plan, window = (getattr(driver, k, None) for k in ("reward", "plan", "window"))
         moments.append(
             Moment(
                 obs.time,
@@ -94,6 +95,7 @@ def replay(
                 np.asarray(waypoint, float),
                 None if reward is None else reward.copy(),
                 None if plan is None else plan.copy(),
+                window,
             )
         )
 

@@ -44,7 +44,7 @@ import math
 
 import numpy as np
 
-from smedirl.scene import Scene, path_field
+from smedirl.scene import Grid, Scene, path_field
 
 
 class Channel(enum.Enum):
@@ -105,27 +105,27 @@ FUTURE_STEP = 0.25  # s between the future's samples
 IRL_FREE_TOLERANCE = 0.05  # m: a cell is free for the IRL grid if clearance >= radius - this
 
 
-def irl_free(scene: Scene) -> np.ndarray:
-    """[H, W] bool in the window: cells the robot may be in on the IRL grid.
+def irl_free(scene: Scene, window: Grid | None = None) -> np.ndarray:
+    """[H, W] bool in an IRL window (default the door's): cells the robot may be in on the IRL grid.
 
     A robot that ORCA keeps exactly one radius from a wall has its centre within half a cell
     of a cell centre whose clearance is radius - res/2, so that tolerance is allowed here.
     """
-    key = ("irl_free",)
+    window = window or scene.window
+    key = ("irl_free", window)
     if key not in scene.cache:
         free = scene.clearance >= scene.robot_radius - IRL_FREE_TOLERANCE
-        scene.cache[key] = scene.window_view(free, fill=False)
+        scene.cache[key] = scene.window_view(free, fill=False, window=window)
     return scene.cache[key]
 
 
-def _static(scene: Scene) -> dict:
-    """Per-scene maps that do not change within an episode (cached on the scene)."""
-    key = ("features_static",)
+def _static(scene: Scene, w: Grid) -> dict:
+    """Per-window maps that do not change within an episode (cached on the scene)."""
+    key = ("features_static", w)
     if key not in scene.cache:
-        rgb = scene.window_view(scene.image.astype(np.float32), fill=0.0)  # [H, W, 3]
+        rgb = scene.window_view(scene.image.astype(np.float32), fill=0.0, window=w)  # [H, W, 3]
         mean = rgb.reshape(-1, 3).mean(0)
         std = rgb.reshape(-1, 3).std(0) + 1e-6
-        w = scene.window
         scene.cache[key] = {
             "rgb": np.moveaxis((rgb - mean) / std, -1, 0).astype(np.float32),
             "centers": w.cell_centers(),  # [H, W, 2]
@@ -133,18 +133,17 @@ def _static(scene: Scene) -> dict:
     return scene.cache[key]
 
 
-def _goal_distance(scene: Scene, goal: np.ndarray) -> np.ndarray:
-    key = ("goal_distance", round(float(goal[0]), 4), round(float(goal[1]), 4))
+def _goal_distance(scene: Scene, w: Grid, goal: np.ndarray) -> np.ndarray:
+    key = ("goal_distance", w, round(float(goal[0]), 4), round(float(goal[1]), 4))
     if key not in scene.cache:
         d = path_field(scene, scene.robot_radius, goal).distance
         side = scene.window_cells * scene.resolution
-        scene.cache[key] = np.minimum(scene.window_view(d / side, fill=np.inf), 1.0).astype(np.float32)
+        scene.cache[key] = np.minimum(scene.window_view(d / side, fill=np.inf, window=w), 1.0).astype(np.float32)
     return scene.cache[key]
 
 
-def _mark(scene: Scene, points: np.ndarray, values: np.ndarray | None = None) -> np.ndarray:
+def _mark(w: Grid, points: np.ndarray, values: np.ndarray | None = None) -> np.ndarray:
     """A window map with `values` (default 1) at the cells of `points` ([N, 2]); max where shared."""
-    w = scene.window
     out = np.zeros(w.shape, dtype=np.float32)
     if len(points) == 0:
         return out
@@ -155,21 +154,20 @@ def _mark(scene: Scene, points: np.ndarray, values: np.ndarray | None = None) ->
     return out
 
 
-def _disk(scene: Scene, point: np.ndarray) -> np.ndarray:
+def _disk(w: Grid, point: np.ndarray) -> np.ndarray:
     """Cells within DISK_CELLS (+ half a cell) of the cell holding `point` (21 cells inside)."""
-    w = scene.window
     i, j = w.to_cell(np.asarray(point))
     ii, jj = np.ogrid[: w.rows, : w.cols]
     return (ii - i) ** 2 + (jj - j) ** 2 <= (DISK_CELLS + 0.5) ** 2
 
 
-def _disk_owner(scene: Scene, humans: np.ndarray) -> np.ndarray:
+def _disk_owner(scene: Scene, w: Grid, humans: np.ndarray) -> np.ndarray:
     """[H, W] int: the index of the human (of `humans` [N, 2]) whose disk covers each cell, -1
     off every disk; where disks overlap, the human nearest the cell's centre (lower index on a tie)."""
-    centers = _static(scene)["centers"]
+    centers = _static(scene, w)["centers"]
     dist = np.full((len(humans),) + centers.shape[:2], np.inf)
     for k, p in enumerate(humans):
-        disk = _disk(scene, p)
+        disk = _disk(w, p)
         dist[k][disk] = np.sum((centers[disk] - p) ** 2, axis=-1)
     return np.where(np.isfinite(dist.min(axis=0)), np.argmin(dist, axis=0), -1)
 
@@ -179,10 +177,10 @@ def _on_disks(owner: np.ndarray, values: np.ndarray) -> np.ndarray:
     return np.where(owner >= 0, values[owner], 0.0).astype(np.float32)  # -1 cells are masked out
 
 
-def _future(scene: Scene, position: np.ndarray, velocity: np.ndarray, dt: float) -> np.ndarray:
+def _future(scene: Scene, w: Grid, position: np.ndarray, velocity: np.ndarray) -> np.ndarray:
     """exp(-t / tau) over the disk the human sweeps at constant velocity for FUTURE_SECONDS
     (sampled every FUTURE_STEP s; every sample at once)."""
-    c = _static(scene)["centers"]
+    c = _static(scene, w)["centers"]
     t = np.arange(0.0, FUTURE_SECONDS + 1e-9, FUTURE_STEP)
     p = position + velocity * t[:, None]  # [K, 2]
     dx, dy = c[..., 0] - p[:, 0, None, None], c[..., 1] - p[:, 1, None, None]  # [K, H, W]
@@ -215,8 +213,10 @@ def rasterize(
     robot_goal: np.ndarray,
     dt: float,
     feature_set: FeatureSet = FeatureSet.PAPER,
+    window: Grid | None = None,
 ) -> np.ndarray:
-    """The [C, H, W] float32 feature stack of one moment.
+    """The [C, H, W] float32 feature stack of one moment on an IRL window (default the door's;
+    the policy and the dataset pass the frame's `Scene.window_at`).
 
     `robot_history` [S, 2] and `human_history` [S, N, 2] (N >= 1 humans): positions at every
     simulator step so far (the last row is now), `dt` seconds apart; `robot_goal`: [2].
@@ -224,34 +224,35 @@ def rasterize(
     """
     if human_history.ndim != 3 or human_history.shape[1] < 1 or human_history.shape[2] != 2:
         raise ValueError(f"human_history must be [S, N >= 1, 2], got {list(human_history.shape)}")
-    st = _static(scene)
+    w = window or scene.window
+    st = _static(scene, w)
     humans = human_history[-1]
     vel, speed, heading = _human_motion(human_history, dt)
-    owner = _disk_owner(scene, humans)
+    owner = _disk_owner(scene, w, humans)
     maps: dict[Channel, np.ndarray] = {Channel.R: st["rgb"][0], Channel.G: st["rgb"][1], Channel.B: st["rgb"][2]}
     for ch in feature_set.channels:
         if ch in maps:
             continue
         if ch is Channel.ROBOT_PAST:
-            maps[ch] = _mark(scene, robot_history)
+            maps[ch] = _mark(w, robot_history)
         elif ch is Channel.HUMAN_PAST:
-            maps[ch] = _mark(scene, human_history.reshape(-1, 2))
+            maps[ch] = _mark(w, human_history.reshape(-1, 2))
         elif ch is Channel.HUMAN_HEADING:
             maps[ch] = _on_disks(owner, heading)
         elif ch is Channel.HUMAN_SPEED:
             maps[ch] = _on_disks(owner, speed)
         elif ch is Channel.ROBOT_GOAL:
-            maps[ch] = _disk(scene, robot_goal).astype(np.float32)
+            maps[ch] = _disk(w, robot_goal).astype(np.float32)
         elif ch is Channel.ROBOT_RECENT:
-            maps[ch] = _mark(scene, *_trails(robot_history[:, None], dt))
+            maps[ch] = _mark(w, *_trails(robot_history[:, None], dt))
         elif ch is Channel.HUMAN_RECENT:
-            maps[ch] = _mark(scene, *_trails(human_history, dt))
+            maps[ch] = _mark(w, *_trails(human_history, dt))
         elif ch in (Channel.HUMAN_VX, Channel.HUMAN_VY):
             maps[ch] = _on_disks(owner, vel[:, 0 if ch is Channel.HUMAN_VX else 1])
         elif ch is Channel.HUMAN_FUTURE:
-            maps[ch] = np.max([_future(scene, p, v, dt) for p, v in zip(humans, vel)], axis=0)
+            maps[ch] = np.max([_future(scene, w, p, v) for p, v in zip(humans, vel)], axis=0)
         elif ch is Channel.GOAL_DISTANCE:
-            maps[ch] = _goal_distance(scene, np.asarray(robot_goal, dtype=np.float64))
+            maps[ch] = _goal_distance(scene, w, np.asarray(robot_goal, dtype=np.float64))
         elif ch is Channel.FREE:
-            maps[ch] = irl_free(scene).astype(np.float32)
+            maps[ch] = irl_free(scene, w).astype(np.float32)
     return np.stack([maps[ch] for ch in feature_set.channels])

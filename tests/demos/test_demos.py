@@ -233,7 +233,7 @@ def test_import_rejects_a_demo_outside_the_irl_window(scene, tmp_path):
     far = Episode("far", [-4.2, 3.0], [-4.2, 2.0], (Human([4.2, -3.0], [4.2, -2.0], 0.0, 1.0),), False)
     t = np.linspace(0, 2, 5)
     rows = np.column_stack([t, -4.2 + 0 * t, 3.0 - t / 2, 4.2 + 0 * t, -3.0 + t / 2])
-    with pytest.raises(InputError, match="never enters a free cell of the IRL window"):
+    with pytest.raises(InputError, match="never enters a free cell of an IRL window"):
         import_csv(_csv(tmp_path / "far.csv", rows), scene, far)
 
 

@@ -71,6 +71,13 @@ def _rewrite(source, target, **changes):
     return target
 
 
+def _per_replan(arrays: dict, resolutions: list[float]) -> np.ndarray:
+    """A per-replan plan_grid [P, 3] whose first replans have these resolutions."""
+    grid = np.tile(arrays["plan_grid"], (len(arrays["plan_time"]), 1))
+    grid[: len(resolutions), 2] = resolutions
+    return grid
+
+
 @pytest.mark.parametrize(
     ("change", "field", "message"),
     [
@@ -80,6 +87,9 @@ def _rewrite(source, target, **changes):
         (lambda a: {"plan_reward": np.full_like(a["plan_reward"], np.nan)}, "plan_reward", "NaN or inf"),
         (lambda a: {"plan_time": a["plan_time"][::-1].copy()}, "plan_time", "must not decrease"),
         (lambda a: {"plan_grid": np.array([0.0, 0.0, 0.0])}, "plan_grid", "resolution > 0"),
+        (lambda a: {"plan_grid": np.tile(a["plan_grid"], (2, 1))}, "plan_grid", "one per replan"),
+        (lambda a: {"plan_grid": _per_replan(a, [0.1, 0.2])}, "plan_grid", "the same resolution"),
+        (lambda a: {"plan_grid": _per_replan(a, [0.1, np.inf])}, "plan_grid", "finite"),
         (lambda a: {"plan_time": np.array(["x"] * len(a["plan_time"]))}, "plan_time", "expected numbers"),
         (lambda a: {"plan_time": np.float64(0.0)}, "plan_time", r"expected shape \[P\], got \[\]"),
     ],

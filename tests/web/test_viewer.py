@@ -36,7 +36,8 @@ def runs_folder(scene, suite, tmp_path):
     reward = np.zeros((3, GRID.rows, GRID.cols), dtype=np.float32)
     reward[:, :, GRID.cols // 2 :] = 1.0
     path = np.repeat(expert.robot_position[[0, 10, 20]][:, None], 4, axis=1)
-    expert = dataclasses.replace(expert, plans=Plans(np.array([0.0, 1.0, 2.0]), path, reward, GRID))
+    origin = np.array([[GRID.x0, GRID.y0]] * 2 + [[GRID.x0 + 3.0, GRID.y0]])  # the last replan's window 3 m east
+    expert = dataclasses.replace(expert, plans=Plans(np.array([0.0, 1.0, 2.0]), path, reward, GRID, origin))
     orca = run_episode(scene, episode, make_policy("orca"), SimConfig(timeout=2.0))
     folder = tmp_path / "sim"
     save_log(expert, folder / "logs" / "expert" / "easy-01_run0.npz")
@@ -73,9 +74,11 @@ def test_the_viewer_lists_plays_scrubs_and_draws_the_reward_map(browser, scene, 
         page.locator("#timeline").fill("25")
         assert page.evaluate("window.viewer.time") == pytest.approx(2.5)
         page.wait_for_function("window.viewer.rewardShown === 2")  # the replan at 2.0 s
+        floor = [round(c * 255) for c in scene.floor_color]
+        assert _pixel(page, EAST) == west and _pixel(page, WEST)[:3] == floor  # drawn in its own window
         page.uncheck("#show-reward")
         assert page.evaluate("window.viewer.rewardShown") is None
-        assert _pixel(page, EAST)[:3] == [round(c * 255) for c in scene.floor_color]
+        assert _pixel(page, EAST)[:3] == floor
 
         page.check("#failures")
         assert page.locator("#runs div").count() == 1

@@ -153,7 +153,7 @@ def _plan(run: Run, k: int) -> list[Message]:
     )
     update = SceneUpdate(entities=[SceneEntity(timestamp=timestamp(ns), frame_id=WORLD_FRAME, id="plan", lines=[line])])
     reward = np.ascontiguousarray(plans.reward[k], dtype="<f4").tobytes()
-    grid = grid_message(ns, plans.grid, reward, "reward", PackedElementField.FLOAT32, 4)
+    grid = grid_message(ns, plans.grid_at(k), reward, "reward", PackedElementField.FLOAT32, 4)
     return [(run.topic("plan"), ns, update), (run.topic("reward"), ns, grid)]
 
 

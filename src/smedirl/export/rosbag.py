@@ -105,7 +105,7 @@ def _plan(run: Run, k: int) -> list[Message]:
     )
     return [
         (run.topic("plan"), ns, path),
-        (run.topic("reward"), ns, occupancy_grid(ns, plans.grid, np.rint(scaled).astype(np.int8))),
+        (run.topic("reward"), ns, occupancy_grid(ns, plans.grid_at(k), np.rint(scaled).astype(np.int8))),
         (run.topic("reward/values"), ns, values),
     ]
 

@@ -4,7 +4,8 @@ A scene holds obstacle polygons (walls, furniture) with a colour each, its passa
 narrow cross-sections agents pass through: doors, a corridor's waist), the regions where
 episodes may start and end and the routes between them, the agents' radii and the grid
 resolution. From those it derives, lazily and once: the occupancy grid,
-the clearance field, the inflated costmap, the rendered top-down RGB image and the IRL window.
+the clearance field, the inflated costmap, the rendered top-down RGB image and the IRL windows
+(one per passage).
 """
 
 from __future__ import annotations
@@ -299,15 +300,37 @@ class Scene:
         return img
 
     @cached_property
-    def window(self) -> Grid:
-        """The IRL window: `window_cells` x `window_cells` cells centred on the door."""
-        half = self.window_cells * self.resolution / 2
-        cx, cy = self.door.center
-        return Grid(cx - half, cy - half, self.resolution, self.window_cells, self.window_cells)
+    def windows(self) -> tuple[Grid, ...]:
+        """The IRL windows: `window_cells` x `window_cells` cells centred on each passage, in
+        the passages' order (see `window_at`)."""
+        half, n = self.window_cells * self.resolution / 2, self.window_cells
+        passages = self.passages or (self.door,)  # `door` raises the error of a scene without one
+        return tuple(Grid(p.center[0] - half, p.center[1] - half, self.resolution, n, n) for p in passages)
 
-    def window_view(self, world_map: np.ndarray, fill: float = 0.0) -> np.ndarray:
-        """Crop a world-grid map ([H, W, ...]) to the IRL window, padding outside with `fill`."""
-        return self.grid.resample_to(self.window, world_map, fill)
+    @property
+    def window(self) -> Grid:
+        """The door's IRL window (the first passage's): a one-passage scene's only one."""
+        return self.windows[0]
+
+    def window_at(self, position: np.ndarray) -> Grid | None:
+        """The window a robot at `position` plans in: of the windows that hold it, the one of
+        the passage nearest to it (the first on a tie); None outside every window.
+
+        Interactions happen at passages, so each frame sees the passage the robot is at; a
+        one-passage scene always gets its one window, as the paper's doorway did."""
+        best, nearest = None, np.inf
+        for passage, w in zip(self.passages, self.windows):
+            if not w.contains(w.to_cell(position)):
+                continue
+            d = float(np.hypot(*(np.asarray(position, dtype=np.float64) - passage.center)))
+            if d < nearest:
+                best, nearest = w, d
+        return best
+
+    def window_view(self, world_map: np.ndarray, fill: float = 0.0, window: Grid | None = None) -> np.ndarray:
+        """Crop a world-grid map ([H, W, ...]) to an IRL window (default the door's), padding
+        outside with `fill`."""
+        return self.grid.resample_to(window or self.window, world_map, fill)
 
     def point_clearance(self, x: float, y: float) -> float:
         """Distance (m) from a point to the nearest obstacle, read off the fine raster."""

@@ -21,11 +21,13 @@ Optional (a planning policy's replans, `Plans`; written only when the policy log
 four or none), P replans of K-cell paths on an H x W reward grid:
 
     plan_time [P] s; plan_path [P, K, 2] m (world); plan_reward [P, H, W] float32;
-    plan_grid [3] (x0, y0, resolution) m: the reward map's grid (row i covers y0 + i*res ...).
+    plan_grid [3] (x0, y0, resolution) m: the reward maps' grid (row i covers y0 + i*res ...),
+    or [P, 3]: each replan's own (a policy that planned in several IRL windows).
 """
 
 from __future__ import annotations
 
+import dataclasses
 import io
 import json
 import zipfile
@@ -80,21 +82,31 @@ class Plans:
 
     `time` [P] s (the observation time of each replan, non-decreasing); `path` [P, K, 2] world
     metres, the K = T + 1 cell centres of the plan from the robot's cell; `reward` [P, H, W]
-    float32, the reward map of the plan's first step on `grid` (rows grow with y).
+    float32, the reward map of the plan's first step on `grid` (rows grow with y), or, with
+    `origin` [P, 2] (x0, y0 m), replan k's on `grid` moved to `origin[k]` (`grid_at`).
     """
 
     time: np.ndarray
     path: np.ndarray
     reward: np.ndarray
     grid: Grid
+    origin: np.ndarray | None = None
 
     def __post_init__(self) -> None:
-        why = plans_problem(self.time, self.path, self.reward, self.grid)
+        why = plans_problem(self.time, self.path, self.reward, self.grid, self.origin)
         if why:
             raise ValueError(f"{why[0]}: {why[1]}")
 
+    def grid_at(self, k: int) -> Grid:
+        """The grid of replan k's reward map."""
+        if self.origin is None:
+            return self.grid
+        return dataclasses.replace(self.grid, x0=float(self.origin[k, 0]), y0=float(self.origin[k, 1]))
 
-def plans_problem(time: np.ndarray, path: np.ndarray, reward: np.ndarray, grid: Grid) -> tuple[str, str] | None:
+
+def plans_problem(
+    time: np.ndarray, path: np.ndarray, reward: np.ndarray, grid: Grid, origin: np.ndarray | None = None
+) -> tuple[str, str] | None:
     """(array name, why) for the first bad plan array, or None when they form a `Plans`."""
     arrays = {"plan_time": time, "plan_path": path, "plan_reward": reward}
     if time.ndim != 1:
@@ -104,6 +116,9 @@ def plans_problem(time: np.ndarray, path: np.ndarray, reward: np.ndarray, grid: 
         "plan_path": (f"[{p}, K, 2]", path.ndim == 3 and path.shape[0] == p and path.shape[2] == 2),
         "plan_reward": (f"[{p}, {grid.rows}, {grid.cols}]", reward.shape == (p, grid.rows, grid.cols)),
     }
+    if origin is not None:
+        arrays["plan_grid"] = origin
+        shapes["plan_grid"] = (f"[{p}, 2] origins", origin.shape == (p, 2))
     for name, (expected, ok) in shapes.items():
         if not ok:
             return name, f"expected shape {expected}, got {list(arrays[name].shape)}"
@@ -197,11 +212,15 @@ def save_log(log: TrajectoryLog, path: str | Path) -> None:
 def plan_arrays(plans: Plans) -> dict[str, np.ndarray]:
     """The on-disk arrays of `plans` (names in PLAN_ARRAYS)."""
     g = plans.grid
+    if plans.origin is None:
+        grid = np.array([g.x0, g.y0, g.resolution], dtype=np.float64)
+    else:
+        grid = np.column_stack([plans.origin, np.full(len(plans.origin), g.resolution)]).astype(np.float64)
     return {
         "plan_time": np.asarray(plans.time, dtype=np.float64),
         "plan_path": np.asarray(plans.path, dtype=np.float64),
         "plan_reward": np.asarray(plans.reward, dtype=np.float32),
-        "plan_grid": np.array([g.x0, g.y0, g.resolution], dtype=np.float64),
+        "plan_grid": grid,
     }
 
 
@@ -280,13 +299,20 @@ def _read_plans(path: Path, data) -> Plans | None:
         if arr.dtype.kind not in "fiu":
             raise InputError(path, k, f"expected numbers, got dtype {arr.dtype}")
     g = raw["plan_grid"].astype(np.float64)
-    if g.shape != (3,) or not np.all(np.isfinite(g)) or g[2] <= 0:
-        raise InputError(path, "plan_grid", "expected [x0, y0, resolution] finite with resolution > 0")
     time, plan, reward = (raw[k] for k in ("plan_time", "plan_path", "plan_reward"))
+    each = g.ndim == 2 and g.shape == (len(time), 3) and len(g) > 0
+    if not (g.shape == (3,) or each) or not np.all(np.isfinite(g)) or np.any(g[..., 2] <= 0):
+        raise InputError(
+            path, "plan_grid", "expected [x0, y0, resolution] or one per replan, finite with resolution > 0"
+        )
+    if each and np.any(g[:, 2] != g[0, 2]):
+        raise InputError(path, "plan_grid", "every replan's grid must have the same resolution")
+    first = g[0] if each else g
     rows, cols = reward.shape[1:3] if reward.ndim == 3 else (0, 0)
-    grid = Grid(float(g[0]), float(g[1]), float(g[2]), int(rows), int(cols))
+    grid = Grid(float(first[0]), float(first[1]), float(first[2]), int(rows), int(cols))
+    origin = g[:, :2].copy() if each else None
     time, plan, reward = time.astype(np.float64), plan.astype(np.float64), reward.astype(np.float32)
-    why = plans_problem(time, plan, reward, grid)
+    why = plans_problem(time, plan, reward, grid, origin)
     if why:
         raise InputError(path, *why)
-    return Plans(time, plan, reward, grid)
+    return Plans(time, plan, reward, grid, origin)

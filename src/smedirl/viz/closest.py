@@ -19,7 +19,7 @@ import numpy as np
 from smedirl.diagnose import Diagnosis
 from smedirl.io_utils import save_figure
 from smedirl.metrics import CONTACT_DISTANCE, INTIMATE_ZONE, surface_gap
-from smedirl.scene import Scene
+from smedirl.scene import Grid, Scene
 from smedirl.sim import TrajectoryLog
 from smedirl.viz.animate import draw_background
 
@@ -27,8 +27,7 @@ AHEAD = 2.0  # s of the future drawn on the reward panels
 COLOURS = {"robot": "tab:blue", "human": "tab:red", "expert": "tab:green"}
 
 
-def _window_extent(scene: Scene) -> tuple[float, float, float, float]:
-    w = scene.window
+def _window_extent(w: Grid) -> tuple[float, float, float, float]:
     return (w.x0, w.x0 + w.cols * w.resolution, w.y0, w.y0 + w.rows * w.resolution)
 
 
@@ -58,19 +57,20 @@ def _reward_panel(ax, scene: Scene, d: Diagnosis, t: float, title: str, vlim) ->
     from smedirl.features import irl_free
 
     m = d.moment_at(t)
+    window = m.window or scene.window
     ax.set_facecolor("0.55")
     if m.reward is not None:
         ax.imshow(
-            np.ma.masked_array(m.reward, ~irl_free(scene)),
+            np.ma.masked_array(m.reward, ~irl_free(scene, window)),
             origin="lower",
             cmap="viridis",
-            extent=_window_extent(scene),
+            extent=_window_extent(window),
             vmin=vlim[0],
             vmax=vlim[1],
             interpolation="nearest",
         )
     if m.plan is not None:
-        plan = scene.window.to_world(m.plan)
+        plan = window.to_world(m.plan)
         ax.plot(plan[:, 0], plan[:, 1], "--", color="k", lw=1.4, label="learner's plan")
     radii = d.log.meta["radii"]
     seg = _segment(d.log, "robot", m.time, m.time + AHEAD)
@@ -84,8 +84,8 @@ def _reward_panel(ax, scene: Scene, d: Diagnosis, t: float, title: str, vlim) ->
     if d.correction is not None and d.no_return is not None and abs(t - d.no_return) < 1e-9:
         seg = _segment(d.correction, "robot", m.time, m.time + AHEAD)
         ax.plot(seg[:, 0], seg[:, 1], "-", color=COLOURS["expert"], lw=1.5, label="expert from here")
-    ax.set_xlim(*_window_extent(scene)[:2])
-    ax.set_ylim(*_window_extent(scene)[2:])
+    ax.set_xlim(*_window_extent(window)[:2])
+    ax.set_ylim(*_window_extent(window)[2:])
     ax.set_aspect("equal")
     ax.set_xticks([]), ax.set_yticks([])
     ax.set_title(f"{title} (t = {m.time:.1f} s)", fontsize=8)
@@ -98,7 +98,8 @@ def _disk(centre: np.ndarray, radius: float, colour: str):
 
 
 def _scene_panel(ax, scene: Scene, d: Diagnosis) -> None:
-    draw_background(ax, scene, _window_extent(scene))
+    closest = d.moment_at(d.closest).window or scene.window
+    draw_background(ax, scene, _window_extent(closest))
     at = lambda log: int(np.argmin(np.abs(log.time - d.closest)))  # noqa: E731
     radii = d.log.meta["radii"]
     for log, colour, label in ((d.log, COLOURS["robot"], "learner"), (d.expert, COLOURS["expert"], "expert's own run")):

@@ -36,18 +36,19 @@ def _label(run: Path, config: dict) -> str:
     return f"{run.name}: {config.get('method', '?')}" + (f" ({', '.join(on)})" if on else "")
 
 
-def window_image(scene) -> np.ndarray:
+def window_image(scene, window=None) -> np.ndarray:
     """[H, W, 3] RGB in [0, 1]: the scene's own top-down image (`Scene.image`, the animation's
-    background) cut to its IRL window, the grid every dataset frame of that scene lies on."""
-    return np.clip(scene.window_view(scene.image.astype(np.float32), 0.0), 0.0, 1.0)
+    background) cut to an IRL window (default the door's), the grid of a dataset frame."""
+    return np.clip(scene.window_view(scene.image.astype(np.float32), 0.0, window), 0.0, 1.0)
 
 
-def _top_down(ax, frame: Samples, lower: list[str], scene) -> None:
-    """The scene's real colours when `scene` is given; else the frame's R, G, B feature
-    channels (standardised, so only rescaled: not the real colours), else its free mask."""
+def _top_down(ax, frame: Samples, lower: list[str], scene, window) -> None:
+    """The scene's real colours in the frame's window when `scene` is given; else the frame's
+    R, G, B feature channels (standardised, so only rescaled: not the real colours), else its
+    free mask."""
     rgb = [next((i for i, c in enumerate(lower) if c in names), None) for names in _RGB_NAMES]
     if scene is not None:
-        image = window_image(scene)
+        image = window_image(scene, window)
         if image.shape[:2] != tuple(frame.free.shape[1:]):
             raise ValueError(
                 f"scene {scene.name}'s IRL window is {image.shape[:2]} cells, the frame "
@@ -65,10 +66,10 @@ def _top_down(ax, frame: Samples, lower: list[str], scene) -> None:
         ax.set_title("top-down features (rescaled)")
 
 
-def _context(ax, frame: Samples, channels: tuple[str, ...], scene=None) -> None:
+def _context(ax, frame: Samples, channels: tuple[str, ...], scene=None, window=None) -> None:
     """The top-down view (`_top_down`) with the past trajectories named in `channels`."""
     lower = [c.lower() for c in channels]
-    _top_down(ax, frame, lower, scene)
+    _top_down(ax, frame, lower, scene, window)
     for who, colour in (("human", "tab:red"), ("robot", "tab:blue")):
         i = next((i for i, c in enumerate(lower) if who in c and any(k in c for k in ("past", "recent", "traj"))), None)
         if i is not None:
@@ -103,10 +104,12 @@ def _paths(ax, frame: Samples, plan: torch.Tensor | None) -> None:
         ax.plot(plan[:, 1], plan[:, 0], "--", color="k", lw=1.2, label="most likely path")
 
 
-def reward_figure(frame: Samples, channels: tuple[str, ...], rewards: list[tuple[str, torch.Tensor]], scene=None):
-    """A Figure: the context of `frame` (a one-frame Samples; in `scene`'s real colours when
-    the frame's scene is given), then one panel per (label, reward [H, W]) on a shared colour
-    scale over the free cells."""
+def reward_figure(
+    frame: Samples, channels: tuple[str, ...], rewards: list[tuple[str, torch.Tensor]], scene=None, window=None
+):
+    """A Figure: the context of `frame` (a one-frame Samples; in `scene`'s real colours in its
+    `window`, default the door's, when the frame's scene is given), then one panel per (label,
+    reward [H, W]) on a shared colour scale over the free cells."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
@@ -116,7 +119,7 @@ def reward_figure(frame: Samples, channels: tuple[str, ...], rewards: list[tuple
     fig = Figure(figsize=(3.6 * (1 + len(rewards)) + 0.8, 3.8), layout="constrained")
     FigureCanvasAgg(fig)
     axes = fig.subplots(1, 1 + len(rewards), squeeze=False)[0]
-    _context(axes[0], frame, channels, scene)
+    _context(axes[0], frame, channels, scene, window)
     _paths(axes[0], frame, None)
     _humans(axes[0], frame)
     for ax, (label, reward) in zip(axes[1:], rewards):
@@ -137,9 +140,10 @@ def reward_figure(frame: Samples, channels: tuple[str, ...], rewards: list[tuple
     return fig
 
 
-def plot_reward_maps(dataset, index: int, runs: list[Path], out: Path, scene=None) -> None:
+def plot_reward_maps(dataset, index: int, runs: list[Path], out: Path, scene=None, window=None) -> None:
     """Predict frame `index` of `dataset` with each run's checkpoint (one or two) and draw it
-    (its top-down panel in `scene`'s real colours when the frame's scene is given)."""
+    (its top-down panel in `scene`'s real colours, in the frame's `window`, default the door's,
+    when the frame's scene is given)."""
     if len(runs) > 2:
         raise InputError(None, "--checkpoint", f"at most two, got {len(runs)}")
     n = len(dataset.samples)
@@ -156,7 +160,7 @@ def plot_reward_maps(dataset, index: int, runs: list[Path], out: Path, scene=Non
                 f"{model.net.config.in_channels} but {dataset.path} has {frame.features.shape[1]} channels",
             )
         rewards.append((_label(run, model.config), predict_reward(model.net, frame.features)[0]))
-    save_figure(reward_figure(frame, dataset.meta.channels, rewards, scene), out, dpi=110)
+    save_figure(reward_figure(frame, dataset.meta.channels, rewards, scene, window), out, dpi=110)
 
 
 def plot_reward_maps_from_log(log, scene, runs: list[Path], out: Path, fraction: float = 1 / 3) -> bool:
@@ -164,7 +168,7 @@ def plot_reward_maps_from_log(log, scene, runs: list[Path], out: Path, fraction:
 
     The frame is built with the dataset builder's own code (`smedirl.dataset.demo_samples`), in
     the feature set of the first run's checkpoint. Returns False (and draws nothing) when the
-    robot never stood in a free cell of the IRL window.
+    robot never stood in a free cell of an IRL window.
     """
     from smedirl.dataset import DatasetOptions, demo_samples
     from smedirl.irl.data import Dataset, DatasetMeta
@@ -179,5 +183,6 @@ def plot_reward_maps_from_log(log, scene, runs: list[Path], out: Path, fraction:
     index = int((tensors["frame"] - target).abs().argmin())
     samples = Samples(**tensors)
     meta = DatasetMeta(tuple(c.value for c in feature_set.channels), samples.horizon, "log")
-    plot_reward_maps(Dataset(samples, meta, "", Path("<log>")), index, runs, out, scene)
+    window = scene.window_at(log.robot_position[int(tensors["frame"][index])])
+    plot_reward_maps(Dataset(samples, meta, "", Path("<log>")), index, runs, out, scene, window)
     return True

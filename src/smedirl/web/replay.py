@@ -117,7 +117,8 @@ def _metric_rows(path: Path) -> dict[tuple[str, str, str], dict]:
 
 
 def plan_payload(log: TrajectoryLog) -> dict | None:
-    """The replans' times and paths (m), and the reward grid, or None without plans."""
+    """The replans' times and paths (m), and the reward grid (the first replan's: each reward
+    map says where its own lies), or None without plans."""
     plans = plans_of(log)
     if plans is None:
         return None
@@ -131,7 +132,8 @@ def plan_payload(log: TrajectoryLog) -> dict | None:
 
 def reward_payload(log: TrajectoryLog, k: int) -> dict:
     """Replan k's reward map, quantised to 0..`REWARD_LEVELS` between its min and max (row 0
-    at y0); a KeyError when the log has no replan k."""
+    at y0), and where its grid lies (x0, y0: each replan's own window); a KeyError when the log
+    has no replan k."""
     plans = plans_of(log)
     if plans is None or not 0 <= k < len(plans.time):
         raise KeyError(k)
@@ -139,4 +141,11 @@ def reward_payload(log: TrajectoryLog, k: int) -> dict:
     finite = np.isfinite(r)
     lo, hi = (float(r[finite].min()), float(r[finite].max())) if finite.any() else (0.0, 0.0)
     scaled = np.where(finite, (r - lo) / (hi - lo if hi > lo else 1.0), 0.0)
-    return {"min": lo, "max": hi, "values": np.round(scaled * REWARD_LEVELS).astype(int).ravel().tolist()}
+    g = plans.grid_at(k)
+    return {
+        "min": lo,
+        "max": hi,
+        "values": np.round(scaled * REWARD_LEVELS).astype(int).ravel().tolist(),
+        "x0": g.x0,
+        "y0": g.y0,
+    }

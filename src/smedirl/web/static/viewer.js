@@ -105,7 +105,7 @@ function rewardImage(plans, k) {
       }
     }
     c.putImageData(data, 0, 0);
-    rewards.set(key, image);
+    rewards.set(key, { image, x0: r.x0, y0: r.y0 });
     draw();
   }).catch((err) => showError(String(err)));
   return null;
@@ -116,12 +116,12 @@ function drawPlans(run) {
   if (!run.plans || !document.getElementById("show-reward").checked) return;
   const k = replanAt(run.plans, viewer.time);
   if (k < 0) return;
-  const image = rewardImage(run.plans, k);
+  const shown = rewardImage(run.plans, k);
   const g = run.plans.grid;
-  if (image) {
-    const [px, py] = view.toPixel(g.x0, g.y0 + g.rows * g.resolution);
+  if (shown) {
+    const [px, py] = view.toPixel(shown.x0, shown.y0 + g.rows * g.resolution);
     ctx.imageSmoothingEnabled = false;
-    ctx.drawImage(image, px, py, g.cols * g.resolution * view.scale, g.rows * g.resolution * view.scale);
+    ctx.drawImage(shown.image, px, py, g.cols * g.resolution * view.scale, g.rows * g.resolution * view.scale);
     viewer.rewardShown = k;
   }
 }

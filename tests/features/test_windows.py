@@ -1,0 +1,117 @@
+"""IRL windows per passage: which window a frame plans in, and every user of it (features,
+dataset, the IRL policy and its logged plans, the viewer's reward maps)."""
+
+import numpy as np
+import pytest
+import torch
+
+from smedirl.agents import ExpertPolicy
+from smedirl.agents.irl import DeployConfig, IRLPolicy
+from smedirl.dataset import DatasetOptions, demo_samples
+from smedirl.episodes import load_suite
+from smedirl.features import Channel, FeatureSet, irl_free, rasterize
+from smedirl.irl.inference import RewardModel
+from smedirl.irl.net import RewardNet, RewardNetConfig, fuse_for_inference
+from smedirl.scene import load_scene
+from smedirl.sim import SimConfig, Simulation, load_log, run_episode, save_log
+from smedirl.web.replay import reward_payload
+
+
+@pytest.fixture(scope="module")
+def office():
+    return load_scene("office")
+
+
+@pytest.fixture(scope="module")
+def crossing(office):
+    """The expert's run of office train-01: through the south4 door, then the north3 door."""
+    episode = load_suite("train", office)[0]
+    return episode, run_episode(office, episode, ExpertPolicy(), seed=0)
+
+
+def _index(scene, position):
+    w = scene.window_at(position)
+    return None if w is None else scene.windows.index(w)
+
+
+def test_each_passage_has_a_window_and_a_frame_gets_the_nearest_holding_it(office):
+    assert len(office.windows) == len(office.passages) == 7 and office.window == office.windows[0]
+    for passage, w in zip(office.passages, office.windows):
+        assert np.allclose(w.to_world(np.array([w.rows // 2, w.cols // 2])), passage.center + 0.05)
+        assert office.window_at(passage.center) == w
+    point = np.array([5.0, 6.4])  # on the south wall, between the south1 and south2 doors
+    holding = [k for k, w in enumerate(office.windows) if w.contains(w.to_cell(point))]
+    assert holding == [0, 1, 4]  # 2.45 m, 2.50 m and 2.23 m from their doors' centres
+    assert office.window_at(point) == office.windows[4]
+    assert office.window_at(point - [1.0, 0.0]) == office.windows[0]
+    assert office.window_at(np.array([10.0, 1.0])) is None  # far from every door
+    doorway = load_scene("doorway")
+    assert doorway.windows == (doorway.window,) and doorway.window_at(np.array([2.9, -2.9])) == doorway.window
+    assert doorway.window_at(np.array([3.1, 0.0])) is None
+
+
+def test_features_are_drawn_on_the_window_asked_for(office, crossing):
+    _, log = crossing
+    t = len(log.time) // 2
+    goal = np.asarray(log.meta["episode"]["robot"]["goal"])
+    stacks = [
+        rasterize(office, log.robot_position[: t + 1], log.human_position[: t + 1], goal, log.dt, FeatureSet.SOCIAL, w)
+        for w in office.windows
+    ]
+    past = FeatureSet.SOCIAL.channels.index(Channel.ROBOT_PAST)
+    for w, stack in zip(office.windows, stacks):
+        cells = w.to_cell(log.robot_position[: t + 1])
+        inside = w.contains(cells)
+        expected = np.zeros(w.shape, np.float32)
+        expected[cells[inside, 0], cells[inside, 1]] = 1.0
+        assert np.array_equal(stack[past], expected)  # the robot's trail where it crossed this window
+    assert np.array_equal(
+        stacks[0],
+        rasterize(office, log.robot_position[: t + 1], log.human_position[: t + 1], goal, log.dt, FeatureSet.SOCIAL),
+    )
+    assert not np.array_equal(irl_free(office, office.windows[3]), irl_free(office, office.windows[6]))
+
+
+def test_a_demo_through_two_doors_gives_samples_on_both_windows(office, crossing):
+    _, log = crossing
+    samples = demo_samples(office, log, 0, DatasetOptions(features="social"))
+    frames = samples["frame"].numpy()
+    assert np.all(np.diff(frames) > 0)  # in order, each frame once
+    windows = [office.window_at(log.robot_position[t]) for t in frames]
+    assert {office.windows.index(w) for w in windows} == {3, 6}
+    for k, (t, w) in enumerate(zip(frames, windows)):
+        assert torch.equal(samples["free"][k], torch.from_numpy(irl_free(office, w)))
+        start = w.to_cell(log.robot_position[t])
+        assert samples["paths"][k, 0, 0].tolist() == start.tolist()  # the target starts at its robot's cell
+
+
+def test_the_policy_plans_in_each_window_it_passes_and_logs_where(office, crossing, tmp_path):
+    episode, _ = crossing
+    net = fuse_for_inference(RewardNet(RewardNetConfig(in_channels=9), generator=torch.Generator().manual_seed(0)))
+    policy = IRLPolicy(RewardModel(net, FeatureSet.SOCIAL, 10), sample=True, deploy=DeployConfig(log_plans=1))
+    sim = Simulation(office, episode, SimConfig())
+    expert = ExpertPolicy()
+    task = sim.task()
+    expert.reset(task)
+    policy.reset(task)
+    seen = []
+    while not sim.done:  # the expert drives; the learner replans beside it at every period
+        obs = sim.observation(True)
+        policy.act(obs)
+        seen.append(_index(office, obs.robot_position) if policy.window is not None else None)
+        sim.advance(expert.act(obs))
+    plans = policy.logged_plans()
+    assert plans is not None and plans.origin is not None and len(plans.origin) == len(plans.time)
+    origins = {tuple(o) for o in plans.origin}
+    assert origins == {(office.windows[k].x0, office.windows[k].y0) for k in (3, 6)}
+    for k in range(len(plans.time)):
+        g = plans.grid_at(k)
+        first = g.to_cell(plans.path[k, 0])
+        assert g.contains(first) and irl_free(office, g)[first[0], first[1]]  # each plan in its own window
+    log = run_episode(office, episode, ExpertPolicy(), seed=0)
+    log = type(log)(**{**log.__dict__, "plans": plans})
+    save_log(log, tmp_path / "run.npz")
+    back = load_log(tmp_path / "run.npz").plans
+    assert np.array_equal(back.origin, plans.origin) and back.grid == plans.grid
+    last = reward_payload(log, len(plans.time) - 1)
+    assert (last["x0"], last["y0"]) == (plans.grid_at(len(plans.time) - 1).x0, plans.grid_at(len(plans.time) - 1).y0)
