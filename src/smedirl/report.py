@@ -304,6 +304,76 @@ def study_report(result: dict, cfg: StudyConfig, figures: list[str], total: floa
     return "\n".join(lines)
 
 
+def worst_seed(metrics: list[EpisodeMetrics], seeds: list[str]) -> tuple[float, float]:
+    """(success, contact) of the worst of a variant's seeds (policy labels): its lowest success
+    and its highest contact rate, each over that seed's runs."""
+    rates = [
+        (np.mean([m.success for m in ms]), np.mean([m.contact for m in ms]))
+        for ms in ([m for m in metrics if m.policy == seed] for seed in seeds)
+    ]
+    return float(min(r[0] for r in rates)), float(max(r[1] for r in rates))
+
+
+def scene_tables(report: dict) -> str:
+    """One scene's evaluation: per learned variant a row per seed and pooled, then each
+    baseline's row (policy names as given)."""
+    metrics, variants = report["metrics"], report["policies"]
+    learned = {label for labels in variants.values() for label in labels}
+    baselines = [p for p in dict.fromkeys(m.policy for m in metrics) if p not in learned]
+    rows = [[p, *manners_cells(metrics, {p})] for p in baselines]
+    return method_table(metrics, variants) + "\n" + markdown_table(["baseline", *MANNERS_HEAD], rows)
+
+
+def cross_scene_summary(reports: dict[str, dict]) -> str:
+    """Per scene: every learned variant's worst seed (success / contact) and each baseline's."""
+    variants = list(dict.fromkeys(v for r in reports.values() for v in r["policies"]))
+    rows, baselines = [], []
+    for scene, r in reports.items():
+        learned = {label for labels in r["policies"].values() for label in labels}
+        baselines = [p for p in dict.fromkeys(m.policy for m in r["metrics"]) if p not in learned]
+        cells = [_rates(*worst_seed(r["metrics"], r["policies"][v])) if v in r["policies"] else "-" for v in variants]
+        cells += [_rates(*worst_seed(r["metrics"], [b])) for b in baselines]
+        rows.append([scene, *cells])
+    return markdown_table(["scene", *[f"{v}: worst seed" for v in variants], *baselines], rows)
+
+
+def _rates(success: float, contact: float) -> str:
+    return f"{100 * success:.0f} % / {100 * contact:.0f} %"
+
+
+def cross_scene_report(result: dict, cfg: StudyConfig, total: float) -> str:
+    """`report.md` of `smedirl study` from `run_cross_scene`'s result."""
+    scenes = result["scenes"]
+    lines = [
+        "# smedirl study",
+        "",
+        f"Scenes: {', '.join(f'`{s}`' for s in scenes)}. " + study_recipe(cfg, next(iter(scenes.values())).resolution),
+        "Per scene, each learned variant's seeds are listed, then pooled; the models \"without this",
+        "scene\" were trained and selected without it. The summary gives the worst seed's success / contact.",
+        "",
+        "## Summary (success / contact; the worst seed counts)",
+        "",
+        cross_scene_summary(result["reports"]),
+    ]
+    if result["social_force"]:
+        lines += ["### With social-force humans", "", cross_scene_summary(result["social_force"])]
+    for name, report in result["reports"].items():
+        lines += [f"## {name}", "", scene_tables(report)]
+        if name in result["social_force"]:
+            lines += [f"### {name} with social-force humans", "", scene_tables(result["social_force"][name])]
+    lines += [
+        "## Checkpoint selection on val",
+        "",
+        selection_table(result["selection"]),
+        "## Stage timings",
+        "",
+        *[f"- {stage}: {seconds:.1f} s" for stage, seconds in result["timings"].items()],
+        f"- total: {total:.1f} s",
+        "",
+    ]
+    return "\n".join(lines)
+
+
 def _fmt(x) -> str:
     return "n/a" if x is None else f"{x:.2f}"
 

@@ -129,10 +129,17 @@ def model_runs(cfg: StudyConfig) -> dict[str, tuple[str, int]]:
     return {model_name(m, k): (m, k) for m in cfg.methods for k in cfg.seeds}
 
 
-def train_models(data: dict[str, Path], runs_dir: Path, cfg: StudyConfig, backend: Backend = LOCAL) -> dict[str, Path]:
-    """Train every model named in `data` (name -> its dataset folder; names of `model_runs`) in
-    parallel (on `backend`); returns name -> run folder."""
-    runs = model_runs(cfg)
+def train_models(
+    data: dict[str, Path],
+    runs_dir: Path,
+    cfg: StudyConfig,
+    backend: Backend = LOCAL,
+    runs: dict[str, tuple[str, int]] | None = None,
+) -> dict[str, Path]:
+    """Train every model named in `data` (name -> its dataset folder) in parallel (on
+    `backend`); `runs` gives each name's (method, training seed), by default `model_runs(cfg)`.
+    Returns name -> run folder."""
+    runs = runs or model_runs(cfg)
     jobs = [
         (str(folder), str(runs_dir / name), replace(cfg.train, method=runs[name][0], seed=runs[name][1]).to_dict())
         for name, folder in data.items()
@@ -176,19 +183,39 @@ def _candidates(run: Path) -> list[tuple[Path, float]]:
 
 
 def select_models(
-    scene: Scene, runs: dict[str, Path], models_dir: Path, out: Path, cfg: StudyConfig, backend: Backend = LOCAL
+    scenes: Scene | list[Scene],
+    runs: dict[str, Path],
+    models_dir: Path,
+    out: Path,
+    cfg: StudyConfig,
+    backend: Backend = LOCAL,
+    sim: SimConfig = SimConfig(),
 ) -> tuple[dict[str, Path], list[dict]]:
-    """Pick each run's checkpoint on `val` (see the module docstring); copy it to models_dir."""
-    val = load_suite(cfg.val_episodes, scene)
+    """Pick each run's checkpoint on `val` (see the module docstring), of one scene or of
+    several pooled (their runs in out/<scene>), simulated with `sim`; copy it to models_dir."""
+    scenes = [scenes] if isinstance(scenes, Scene) else scenes
     candidates = []  # (model name, epoch checkpoint, stay accuracy, its staged copy, policy spec)
     for name, run in runs.items():
         for ckpt, stay in _candidates(run):
             tmp = models_dir / ".candidates" / f"{name}@{ckpt.name}"
             shutil.copytree(ckpt, tmp)
             candidates.append((name, ckpt, stay, tmp, irl_spec(tmp, cfg)))
-    metrics = evaluate(
-        scene, val, [c[4] for c in candidates], cfg.val_runs, cfg.seed, out, SimConfig(), cfg.workers, True, backend
-    )
+    metrics = [
+        m
+        for scene in scenes
+        for m in evaluate(
+            scene,
+            load_suite(cfg.val_episodes, scene),
+            [c[4] for c in candidates],
+            cfg.val_runs,
+            cfg.seed,
+            out if len(scenes) == 1 else out / scene.name,
+            sim,
+            cfg.workers,
+            True,
+            backend,
+        )
+    ]
     table, chosen = [], {}
     for name in runs:
         rows: list[dict[str, Any]] = []

@@ -28,6 +28,7 @@ COMMAND_MODULES = [
     "bench",
     "reproduce",
     "scaling",
+    "study",
     "plot",
     "diagnose",
     "tune",
