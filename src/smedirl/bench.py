@@ -4,7 +4,7 @@
   human (`--humans 1`, the default), else BENCH_EPISODES episodes of N humans drawn from a
   fixed seed (`bench_episodes`).
 - `replan`: latency of one IRL replan (features + network + planning) at the study's
-  deployment horizon and features.
+  deployment horizon and features, with `--humans N` in the episode.
 - `teleop`: the teleop server's ms per tick (simulation step + websocket broadcast; the web
   extra), goal < 5 ms.
 - `irl`: the IRL core on synthetic inputs of the paper's size (60 x 60 grid, 8 channels,
@@ -80,18 +80,19 @@ def bench_sim(min_steps: int = 200_000, humans: int = 1) -> dict[str, float]:
 
 
 def bench_replan(
-    repeats: int = 400, feature_set: FeatureSet = FeatureSet.SOCIAL, horizon: int = 20
+    repeats: int = 400, feature_set: FeatureSet = FeatureSet.SOCIAL, horizon: int = 20, humans: int = 1
 ) -> dict[str, float]:
-    """Median and p95 ms of `IRLPolicy.act` over real observations of a doorway episode.
+    """Median and p95 ms of `IRLPolicy.act` over real observations of a doorway conflict with
+    `humans` humans (the first of `bench_episodes(humans)`).
 
     Both planners at the study's deployment horizon and features: the most likely plan and a
     sampled one. The net is the default architecture with fresh weights (the cost does not
     depend on them).
     """
-    scene = load_scene("doorway")
+    scene, episodes = bench_episodes(humans)
     config = RewardNetConfig(in_channels=len(feature_set.channels))
     net = fuse_for_inference(RewardNet(config, generator=torch.Generator().manual_seed(0)).eval())
-    episode = next(e for e in load_suite("test", scene) if e.conflict)
+    episode = next(e for e in episodes if e.conflict)
     sim = Simulation(scene, episode, SimConfig())
     driver = OrcaPolicy()
     driver.reset(sim.task())
@@ -108,6 +109,7 @@ def bench_replan(
         times = _act_times(policy, observations, repeats)
         out[f"{label} T={horizon}: replan ms (median)"] = float(np.median(times))
         out[f"{label} T={horizon}: replan ms (p95)"] = float(np.percentile(times, 95))
+    out["humans"] = humans
     out["replans"] = repeats
     return out
 

@@ -39,10 +39,19 @@ def test_a_humans_count_outside_one_to_four_is_refused(value, why, capsys):
     assert f"error: argument --humans: {why}" in capsys.readouterr().err
 
 
-def test_only_the_sim_benchmark_takes_humans(monkeypatch, capsys):
+def test_only_the_sim_and_replan_benchmarks_take_humans(monkeypatch, capsys):
     monkeypatch.setitem(BENCHMARKS, "irl", lambda: pytest.fail("ran"))
     assert main(["bench", "irl", "--humans", "2"]) == 2
     assert (
         capsys.readouterr().err
-        == "smedirl: error: <input>: field '--humans': only the sim benchmark takes it, not irl\n"
+        == "smedirl: error: <input>: field '--humans': only the sim and replan benchmarks take it, not irl\n"
     )
+
+
+def test_the_replan_benchmark_replans_with_every_human_of_its_episode(monkeypatch):
+    from smedirl import bench
+
+    seen = []
+    monkeypatch.setattr(bench, "_act_times", lambda policy, observations, repeats: seen.append(observations) or [1.0])
+    figures = bench.bench_replan(repeats=1, humans=3)
+    assert figures["humans"] == 3 and all(o.human_position.shape == (3, 2) for o in seen[0])

@@ -22,21 +22,21 @@ def register(sub: argparse._SubParsersAction) -> None:
         type=bounded(int, f"[1, {MAX_HUMANS}]"),
         default=1,
         metavar="N",
-        help="humans per episode of the sim benchmark (default 1: doorway's test suite; more: "
-        "episodes drawn from a fixed seed)",
+        help="humans per episode of the sim and replan benchmarks (default 1: doorway's test suite; "
+        "more: episodes drawn from a fixed seed)",
     )
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
     """Run one benchmark and print its figures."""
-    if args.humans != 1 and args.target != "sim":
-        raise InputError(None, "--humans", f"only the sim benchmark takes it, not {args.target}")
+    if args.humans != 1 and args.target not in ("sim", "replan"):
+        raise InputError(None, "--humans", f"only the sim and replan benchmarks take it, not {args.target}")
     import torch
 
     from smedirl.bench import BENCHMARKS, format_figures
 
     torch.set_num_threads(1)
-    options = {"humans": args.humans} if args.target == "sim" else {}
+    options = {"humans": args.humans} if args.target in ("sim", "replan") else {}
     print(format_figures(BENCHMARKS[args.target](**options)))
     return 0
