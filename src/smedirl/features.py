@@ -13,7 +13,8 @@ Feature sets (channels in this order):
     HUMAN_HEADING  the human's heading (rad / pi, in [-1, 1]) on a disk of radius 2 cells
                    around it, else 0
     HUMAN_SPEED    the human's speed (m/s) on the same disk, else 0
-    ROBOT_GOAL     1 on a disk of radius 2 cells around the robot's goal, else 0
+    ROBOT_GOAL     1 on a disk of radius 2 cells around the robot's goal, else 0; a goal
+                   outside the window is shown at the window's exit toward it (`window_goal`)
 
 `social` (9 channels): the `paper` channels, then HUMAN_FUTURE (below). The paper's encoding
     shows a standing human only as part of its past trail (heading and speed are 0 on its
@@ -133,6 +134,22 @@ def _static(scene: Scene, w: Grid) -> dict:
     return scene.cache[key]
 
 
+def window_goal(scene: Scene, window: Grid, goal: np.ndarray) -> np.ndarray:
+    """Where `window` shows the robot's `goal` [2]: the goal itself when its cell is in the
+    window, else the window's exit toward it: the centre of the window's free cell (`irl_free`)
+    nearest to the goal along the robot-free space (the goal itself if none reaches it)."""
+    goal = np.asarray(goal, dtype=np.float64)
+    if window.contains(window.to_cell(goal)):
+        return goal
+    key = ("window_goal", window, round(float(goal[0]), 4), round(float(goal[1]), 4))
+    if key not in scene.cache:
+        field = scene.window_view(path_field(scene, scene.robot_radius, goal).distance, fill=np.inf, window=window)
+        field = np.where(irl_free(scene, window), field, np.inf)
+        cell = np.array(np.unravel_index(np.argmin(field), field.shape))
+        scene.cache[key] = window.to_world(cell) if np.isfinite(field.min()) else goal
+    return scene.cache[key]
+
+
 def _goal_distance(scene: Scene, w: Grid, goal: np.ndarray) -> np.ndarray:
     key = ("goal_distance", w, round(float(goal[0]), 4), round(float(goal[1]), 4))
     if key not in scene.cache:
@@ -242,7 +259,7 @@ def rasterize(
         elif ch is Channel.HUMAN_SPEED:
             maps[ch] = _on_disks(owner, speed)
         elif ch is Channel.ROBOT_GOAL:
-            maps[ch] = _disk(w, robot_goal).astype(np.float32)
+            maps[ch] = _disk(w, window_goal(scene, w, robot_goal)).astype(np.float32)
         elif ch is Channel.ROBOT_RECENT:
             maps[ch] = _mark(w, *_trails(robot_history[:, None], dt))
         elif ch is Channel.HUMAN_RECENT:

@@ -1,6 +1,8 @@
 """IRL windows per passage: which window a frame plans in, and every user of it (features,
 dataset, the IRL policy and its logged plans, the viewer's reward maps)."""
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 import torch
@@ -9,10 +11,10 @@ from smedirl.agents import ExpertPolicy
 from smedirl.agents.irl import DeployConfig, IRLPolicy
 from smedirl.dataset import DatasetOptions, demo_samples
 from smedirl.episodes import load_suite
-from smedirl.features import Channel, FeatureSet, irl_free, rasterize
+from smedirl.features import Channel, FeatureSet, irl_free, rasterize, window_goal
 from smedirl.irl.inference import RewardModel
 from smedirl.irl.net import RewardNet, RewardNetConfig, fuse_for_inference
-from smedirl.scene import load_scene
+from smedirl.scene import load_scene, path_field
 from smedirl.sim import SimConfig, Simulation, load_log, run_episode, save_log
 from smedirl.web.replay import reward_payload
 
@@ -115,3 +117,45 @@ def test_the_policy_plans_in_each_window_it_passes_and_logs_where(office, crossi
     assert np.array_equal(back.origin, plans.origin) and back.grid == plans.grid
     last = reward_payload(log, len(plans.time) - 1)
     assert (last["x0"], last["y0"]) == (plans.grid_at(len(plans.time) - 1).x0, plans.grid_at(len(plans.time) - 1).y0)
+
+
+def _goal_channel(scene, episode):
+    """The ROBOT_GOAL channel of an episode's first moment, on the scene's (only) window."""
+    frame = rasterize(scene, episode.robot_start[None], episode.humans[0].start[None, None], episode.robot_goal, 0.1)
+    return frame[FeatureSet.PAPER.channels.index(Channel.ROBOT_GOAL)]
+
+
+def test_a_goal_outside_the_window_is_shown_at_the_windows_exit_toward_it():
+    hallway = load_scene("hallway")
+    w = hallway.window
+    episode = load_suite("val", hallway)[0]  # from the west room to the east room
+    assert not w.contains(w.to_cell(episode.robot_goal))
+    exit_point = window_goal(hallway, w, episode.robot_goal)
+    cell = w.to_cell(exit_point)
+    assert cell[1] == w.cols - 1 and irl_free(hallway, w)[cell[0], cell[1]]  # the east edge, in the corridor
+    distance = hallway.window_view(path_field(hallway, hallway.robot_radius, episode.robot_goal).distance, np.inf, w)
+    assert distance[cell[0], cell[1]] == np.where(irl_free(hallway, w), distance, np.inf).min()
+    goal = _goal_channel(hallway, episode)
+    rows, cols = np.nonzero(goal)
+    assert goal[cell[0], cell[1]] == 1.0 and np.all(np.hypot(rows - cell[0], cols - cell[1]) <= 2.5)
+    doorway = load_scene("doorway")  # a goal in the window: the goal itself, its disk as before
+    episode = load_suite("val", doorway)[0]
+    assert np.array_equal(window_goal(doorway, doorway.window, episode.robot_goal), episode.robot_goal)
+    i, j = doorway.window.to_cell(episode.robot_goal)
+    assert _goal_channel(doorway, episode)[i, j] == 1.0
+
+
+def test_the_policy_takes_the_shortest_path_from_the_windows_exit():
+    hallway = load_scene("hallway")
+    net = fuse_for_inference(RewardNet(RewardNetConfig(in_channels=9), generator=torch.Generator().manual_seed(0)))
+    episode = load_suite("val", hallway)[0]
+    exit_point = window_goal(hallway, hallway.window, episode.robot_goal)
+    for start, plans in ((exit_point - [0.1, 0.0], False), (exit_point - [1.0, 0.0], True)):
+        policy = IRLPolicy(RewardModel(net, FeatureSet.SOCIAL, 10))
+        sim = Simulation(hallway, replace(episode, robot_start=start), SimConfig())
+        policy.reset(sim.task())
+        obs = sim.observation(True)
+        waypoint = policy.act(obs)
+        assert (policy.plan is not None) == plans
+        if not plans:
+            assert waypoint == policy.fallback.waypoint(*obs.robot_position)

@@ -7,10 +7,12 @@ extracts a T-step path on the grid of the IRL window the robot is in (`Scene.win
 window of the passage nearest to it) from the robot's cell (the most likely path of the
 finite-horizon MaxEnt policy by default; a path sampled with a seeded generator as an option)
 and hands ORCA the path's cell `waypoint_step` actions ahead. A plan that stays there holds the
-robot exactly where it is. Within `goal_radius` of its goal it heads straight for it, and
-outside every IRL window (or off its free cells) it falls back to the shortest path to its
-goal. With `log_plans=1` it records every replan (time, path in world metres, reward map and
-its window) for the trajectory log (`logged_plans`, `smedirl.sim.log.Plans`).
+robot exactly where it is. Within `goal_radius` of its goal it heads straight for it; outside
+every IRL window, off its free cells, or within `goal_radius` of the window's exit toward a goal
+that lies outside it (`smedirl.features.window_goal`, where the goal channel shows such a goal)
+it follows the shortest path to its goal. With `log_plans=1` it records every replan (time,
+path in world metres, reward map and its window) for the trajectory log (`logged_plans`,
+`smedirl.sim.log.Plans`).
 """
 
 from __future__ import annotations
@@ -25,7 +27,7 @@ import torch
 from smedirl.agents.spec import PolicySpec
 from smedirl.configs import check_settings, config_from_text, setting
 from smedirl.errors import InputError
-from smedirl.features import FeatureSet, irl_free, rasterize
+from smedirl.features import FeatureSet, irl_free, rasterize, window_goal
 from smedirl.irl.inference import RewardModel, load_reward_model, predict_reward, soft_policy
 from smedirl.irl.paths import most_likely_path, sample_path
 from smedirl.scene import Grid, path_field
@@ -113,7 +115,8 @@ class IRLPolicy:
         if window is None:
             return self.fallback.waypoint(x, y)
         cell = window.to_cell(obs.robot_position)
-        if not irl_free(self.scene, window)[cell[0], cell[1]]:
+        exit_x, exit_y = window_goal(self.scene, window, goal)  # the goal itself when it is in the window
+        if not irl_free(self.scene, window)[cell[0], cell[1]] or math.hypot(exit_x - x, exit_y - y) <= self.goal_radius:
             return self.fallback.waypoint(x, y)
         self.window = window
         path = self.plan_path(obs, cell, window)
