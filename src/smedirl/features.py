@@ -134,19 +134,34 @@ def _static(scene: Scene, w: Grid) -> dict:
     return scene.cache[key]
 
 
-def window_goal(scene: Scene, window: Grid, goal: np.ndarray) -> np.ndarray:
-    """Where `window` shows the robot's `goal` [2]: the goal itself when its cell is in the
-    window, else the window's exit toward it: the centre of the window's free cell (`irl_free`)
-    nearest to the goal along the robot-free space (the goal itself if none reaches it)."""
+def window_goal(scene: Scene, window: Grid, goal: np.ndarray, robot: np.ndarray) -> np.ndarray:
+    """Where `window` shows the robot's `goal` [2] to a robot at `robot` [2]: the goal itself
+    when its cell is in the window, else the window's exit toward it: of the window's free cells
+    (`irl_free`) that the robot's cell reaches by the planner's moves without leaving the window
+    (all of them when its own cell is not free), the centre of the one nearest to the goal along
+    the robot-free space (the goal itself if none reaches it)."""
     goal = np.asarray(goal, dtype=np.float64)
     if window.contains(window.to_cell(goal)):
         return goal
-    key = ("window_goal", window, round(float(goal[0]), 4), round(float(goal[1]), 4))
+    regions = _free_regions(scene, window)
+    cell = window.to_cell(np.asarray(robot, dtype=np.float64))
+    region = int(regions[cell[0], cell[1]]) if window.contains(cell) else 0
+    key = ("window_goal", window, round(float(goal[0]), 4), round(float(goal[1]), 4), region)
     if key not in scene.cache:
         field = scene.window_view(path_field(scene, scene.robot_radius, goal).distance, fill=np.inf, window=window)
-        field = np.where(irl_free(scene, window), field, np.inf)
-        cell = np.array(np.unravel_index(np.argmin(field), field.shape))
-        scene.cache[key] = window.to_world(cell) if np.isfinite(field.min()) else goal
+        field = np.where(regions == region if region else regions > 0, field, np.inf)
+        best = np.array(np.unravel_index(np.argmin(field), field.shape))
+        scene.cache[key] = window.to_world(best) if np.isfinite(field.min()) else goal
+    return scene.cache[key]
+
+
+def _free_regions(scene: Scene, window: Grid) -> np.ndarray:
+    """[H, W] int: the window's free cells labelled by their 4-connected region (1, 2, ...), 0 elsewhere."""
+    from scipy import ndimage  # here: importing the features module stays quick
+
+    key = ("free_regions", window)
+    if key not in scene.cache:
+        scene.cache[key] = ndimage.label(irl_free(scene, window))[0]
     return scene.cache[key]
 
 
@@ -259,7 +274,7 @@ def rasterize(
         elif ch is Channel.HUMAN_SPEED:
             maps[ch] = _on_disks(owner, speed)
         elif ch is Channel.ROBOT_GOAL:
-            maps[ch] = _disk(w, window_goal(scene, w, robot_goal)).astype(np.float32)
+            maps[ch] = _disk(w, window_goal(scene, w, robot_goal, robot_history[-1])).astype(np.float32)
         elif ch is Channel.ROBOT_RECENT:
             maps[ch] = _mark(w, *_trails(robot_history[:, None], dt))
         elif ch is Channel.HUMAN_RECENT:

@@ -130,7 +130,7 @@ def test_a_goal_outside_the_window_is_shown_at_the_windows_exit_toward_it():
     w = hallway.window
     episode = load_suite("val", hallway)[0]  # from the west room to the east room
     assert not w.contains(w.to_cell(episode.robot_goal))
-    exit_point = window_goal(hallway, w, episode.robot_goal)
+    exit_point = window_goal(hallway, w, episode.robot_goal, episode.robot_start)
     cell = w.to_cell(exit_point)
     assert cell[1] == w.cols - 1 and irl_free(hallway, w)[cell[0], cell[1]]  # the east edge, in the corridor
     distance = hallway.window_view(path_field(hallway, hallway.robot_radius, episode.robot_goal).distance, np.inf, w)
@@ -140,7 +140,9 @@ def test_a_goal_outside_the_window_is_shown_at_the_windows_exit_toward_it():
     assert goal[cell[0], cell[1]] == 1.0 and np.all(np.hypot(rows - cell[0], cols - cell[1]) <= 2.5)
     doorway = load_scene("doorway")  # a goal in the window: the goal itself, its disk as before
     episode = load_suite("val", doorway)[0]
-    assert np.array_equal(window_goal(doorway, doorway.window, episode.robot_goal), episode.robot_goal)
+    assert np.array_equal(
+        window_goal(doorway, doorway.window, episode.robot_goal, episode.robot_start), episode.robot_goal
+    )
     i, j = doorway.window.to_cell(episode.robot_goal)
     assert _goal_channel(doorway, episode)[i, j] == 1.0
 
@@ -149,7 +151,7 @@ def test_the_policy_takes_the_shortest_path_from_the_windows_exit():
     hallway = load_scene("hallway")
     net = fuse_for_inference(RewardNet(RewardNetConfig(in_channels=9), generator=torch.Generator().manual_seed(0)))
     episode = load_suite("val", hallway)[0]
-    exit_point = window_goal(hallway, hallway.window, episode.robot_goal)
+    exit_point = window_goal(hallway, hallway.window, episode.robot_goal, episode.robot_start)
     for start, plans in ((exit_point - [0.1, 0.0], False), (exit_point - [1.0, 0.0], True)):
         policy = IRLPolicy(RewardModel(net, FeatureSet.SOCIAL, 10))
         sim = Simulation(hallway, replace(episode, robot_start=start), SimConfig())
@@ -159,3 +161,19 @@ def test_the_policy_takes_the_shortest_path_from_the_windows_exit():
         assert (policy.plan is not None) == plans
         if not plans:
             assert waypoint == policy.fallback.waypoint(*obs.robot_position)
+
+
+def test_the_exit_is_one_the_robot_reaches_inside_the_window(office):
+    from smedirl.features import _free_regions
+
+    episode = load_suite("test", office)[8]  # from the south1 room to the south2 room
+    w = office.windows[0]  # the south1 door's, which also holds a corner of the south2 room
+    robot = np.array([2.8, 6.8])  # just out of the south1 door
+    assert office.window_at(robot) == w and not w.contains(w.to_cell(episode.robot_goal))
+    regions = _free_regions(office, w)
+    exit_cell = w.to_cell(window_goal(office, w, episode.robot_goal, robot))
+    assert regions[exit_cell[0], exit_cell[1]] == regions[tuple(w.to_cell(robot))]
+    assert exit_cell[1] == w.cols - 1  # the corridor's east end, toward the south2 door
+    distance = office.window_view(path_field(office, office.robot_radius, episode.robot_goal).distance, np.inf, w)
+    nearest = np.unravel_index(np.argmin(np.where(regions > 0, distance, np.inf)), distance.shape)
+    assert regions[nearest] != regions[exit_cell[0], exit_cell[1]]  # the nearest free cell lies beyond a wall
