@@ -115,9 +115,8 @@ class IRLPolicy:
         if window is None:
             return self.fallback.waypoint(x, y)
         cell = window.to_cell(obs.robot_position)
-        exit_x, exit_y = window_goal(
-            self.scene, window, goal, obs.robot_position
-        )  # the goal itself when it is in the window
+        # where the goal channel shows the goal: the goal itself, or the window's exit toward it
+        exit_x, exit_y = window_goal(self.scene, window, goal, obs.robot_position)
         if not irl_free(self.scene, window)[cell[0], cell[1]] or math.hypot(exit_x - x, exit_y - y) <= self.goal_radius:
             return self.fallback.waypoint(x, y)
         self.window = window
