@@ -11,7 +11,7 @@ from smedirl.agents import ExpertPolicy
 from smedirl.agents.irl import DeployConfig, IRLPolicy
 from smedirl.dataset import DatasetOptions, demo_samples
 from smedirl.episodes import load_suite
-from smedirl.features import Channel, FeatureSet, irl_free, rasterize, window_goal
+from smedirl.features import Channel, FeatureSet, _free_regions, irl_free, rasterize, window_goal
 from smedirl.irl.inference import RewardModel
 from smedirl.irl.net import RewardNet, RewardNetConfig, fuse_for_inference
 from smedirl.scene import load_scene, path_field
@@ -164,8 +164,6 @@ def test_the_policy_takes_the_shortest_path_from_the_windows_exit():
 
 
 def test_the_exit_is_one_the_robot_reaches_inside_the_window(office):
-    from smedirl.features import _free_regions
-
     episode = load_suite("test", office)[8]  # from the south1 room to the south2 room
     w = office.windows[0]  # the south1 door's, which also holds a corner of the south2 room
     robot = np.array([2.8, 6.8])  # just out of the south1 door
