@@ -188,9 +188,23 @@ def _mark(w: Grid, points: np.ndarray, values: np.ndarray | None = None) -> np.n
 
 def _disk(w: Grid, point: np.ndarray) -> np.ndarray:
     """Cells within DISK_CELLS (+ half a cell) of the cell holding `point` (21 cells inside)."""
+    out = np.zeros(w.shape, dtype=bool)
+    rows, cols, inside = _disk_patch(w, point)
+    out[rows, cols] = inside
+    return out
+
+
+def _disk_patch(w: Grid, point: np.ndarray) -> tuple[slice, slice, np.ndarray]:
+    """`_disk(w, point)` on the only window cells it can cover: rows, cols and the bool patch."""
     i, j = w.to_cell(np.asarray(point))
-    ii, jj = np.ogrid[: w.rows, : w.cols]
-    return (ii - i) ** 2 + (jj - j) ** 2 <= (DISK_CELLS + 0.5) ** 2
+    rows, cols = _clip(w.rows, i - DISK_CELLS, i + DISK_CELLS), _clip(w.cols, j - DISK_CELLS, j + DISK_CELLS)
+    ii, jj = np.ogrid[rows, cols]
+    return rows, cols, (ii - i) ** 2 + (jj - j) ** 2 <= (DISK_CELLS + 0.5) ** 2
+
+
+def _clip(n: int, first: int, last: int) -> slice:
+    """Indices first..last (inclusive) of an axis of length n, clipped to it (maybe empty)."""
+    return slice(min(max(first, 0), n), max(min(last + 1, n), 0))
 
 
 def _disk_owner(scene: Scene, w: Grid, humans: np.ndarray) -> np.ndarray:
@@ -199,8 +213,8 @@ def _disk_owner(scene: Scene, w: Grid, humans: np.ndarray) -> np.ndarray:
     centers = _static(scene, w)["centers"]
     dist = np.full((len(humans),) + centers.shape[:2], np.inf)
     for k, p in enumerate(humans):
-        disk = _disk(w, p)
-        dist[k][disk] = np.sum((centers[disk] - p) ** 2, axis=-1)
+        rows, cols, inside = _disk_patch(w, p)
+        dist[k, rows, cols][inside] = np.sum((centers[rows, cols][inside] - p) ** 2, axis=-1)
     return np.where(np.isfinite(dist.min(axis=0)), np.argmin(dist, axis=0), -1)
 
 
@@ -211,14 +225,20 @@ def _on_disks(owner: np.ndarray, values: np.ndarray) -> np.ndarray:
 
 def _future(scene: Scene, w: Grid, position: np.ndarray, velocity: np.ndarray) -> np.ndarray:
     """exp(-t / tau) over the disk the human sweeps at constant velocity for FUTURE_SECONDS
-    (sampled every FUTURE_STEP s; every sample at once)."""
-    c = _static(scene, w)["centers"]
+    (sampled every FUTURE_STEP s; every sample at once, on the cells around the sweep only)."""
     t = np.arange(0.0, FUTURE_SECONDS + 1e-9, FUTURE_STEP)
     p = position + velocity * t[:, None]  # [K, 2]
-    dx, dy = c[..., 0] - p[:, 0, None, None], c[..., 1] - p[:, 1, None, None]  # [K, H, W]
-    inside = dx**2 + dy**2 <= scene.human_radius**2
+    out = np.zeros(w.shape, dtype=np.float32)
+    r = scene.human_radius
+    (i0, j0), (i1, j1) = w.to_cell(p.min(axis=0) - r), w.to_cell(p.max(axis=0) + r)
+    rows, cols = _clip(w.rows, i0 - 1, i1 + 1), _clip(w.cols, j0 - 1, j1 + 1)  # a cell's margin
+    c = _static(scene, w)["centers"][rows, cols]
+    dx, dy = c[..., 0] - p[:, 0, None, None], c[..., 1] - p[:, 1, None, None]  # [K, h, w]
+    inside = dx**2 + dy**2 <= r**2
     weight = np.array([math.exp(-s / FUTURE_TAU) for s in t], dtype=np.float32)
-    return np.where(inside, weight[:, None, None], np.float32(0.0)).max(axis=0)
+    if inside.size:
+        out[rows, cols] = np.where(inside, weight[:, None, None], np.float32(0.0)).max(axis=0)
+    return out
 
 
 def _trails(history: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:

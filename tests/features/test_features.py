@@ -143,6 +143,32 @@ def test_a_human_outside_the_window_adds_nothing(scene):
         assert np.array_equal(rasterize(scene, robot, away, np.array([2.0, -1.5]), 0.1, fs), alone)
 
 
+def test_futures_and_disks_at_the_window_edge_follow_their_definition(scene):
+    """A fast human leaving the window and one on its corner: the future is the swept disk over
+    every cell (max of exp(-t / tau) where a sample's disk covers the cell's centre), a speed
+    disk the part of the 21-cell disk inside the window."""
+    from smedirl.features import FUTURE_SECONDS, FUTURE_STEP, FUTURE_TAU
+
+    w = scene.window
+    corner = w.to_world(np.array([0, w.cols - 1]))
+    leaving = np.array([w.x0 + 0.5, 0.3])
+    before = np.stack([leaving + [0.25, 0.1], corner - [0.04, 0.0]])  # 2.7 m/s west-south-west; 0.4 m/s east
+    history = np.stack([before, np.stack([leaving, corner])])
+    robot, goal = np.array([[0.0, 1.0]]), np.array([2.0, 0.0])
+    f = _channels(rasterize(scene, robot, history, goal, 0.1, FeatureSet.SOCIAL), FeatureSet.SOCIAL)
+    t = np.arange(0.0, FUTURE_SECONDS + 1e-9, FUTURE_STEP)
+    centres = w.cell_centers()
+    expected = np.zeros(w.shape)
+    for p, v in zip(history[-1], (history[-1] - history[-2]) / 0.1):
+        for s, q in zip(t, p + v * t[:, None]):
+            covered = np.linalg.norm(centres - q, axis=-1) <= scene.human_radius
+            expected = np.where(covered, np.maximum(expected, np.exp(-s / FUTURE_TAU)), expected)
+    assert np.allclose(f[Channel.HUMAN_FUTURE], expected) and expected[:, :3].any()
+    assert f[Channel.HUMAN_FUTURE][_cell(scene, leaving)] == pytest.approx(1.0)
+    speed = f[Channel.HUMAN_SPEED] > 0
+    assert speed[:3, w.cols - 3 :].sum() == 3 + 3 + 2 and speed.sum() == 8 + 21  # the corner's quarter, a whole disk
+
+
 def test_human_history_must_be_steps_by_humans_by_two(scene):
     robot = np.array([[-2.0, 1.0], [-1.9, 1.0]])
     for bad in (np.zeros((2, 2)), np.zeros((2, 0, 2)), np.zeros((2, 1, 3))):
