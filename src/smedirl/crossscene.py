@@ -11,8 +11,12 @@ for selection. Every policy is then reported on each scene's `test` suite beside
 (the held-out models on their own held-out scene), and on `SOCIAL_FORCE_SCENES` once more with
 social-force humans, which no demonstration had. Each scene keeps its own human models.
 
-No correction rounds: each would drive every model on every scene it was trained on, which
-multiplies the doorway study's longest stage by the scenes; `--corrections` must be 0.
+Correction rounds (`--corrections N`, default 0) are the doorway study's
+(`smedirl.study.correction_round`) in every scene a model was trained on: the expert corrects
+it on that scene's demonstrated configurations and `correction_episodes` random new ones, and
+the model is trained again on all its scenes' demonstrations plus their corrections. Each
+round drives every model in every scene it was trained on, so it multiplies the doorway study's
+longest stage (an hour on 2 cores) by the models' scenes: a cluster's job (`--backend ray`).
 """
 
 from __future__ import annotations
@@ -30,7 +34,15 @@ from smedirl.evaluation import evaluate, policy_label
 from smedirl.parallel import LOCAL, Backend
 from smedirl.scene import Scene, load_scene
 from smedirl.sim import SimConfig
-from smedirl.study import StudyConfig, irl_spec, model_name, select_models, train_models
+from smedirl.study import (
+    StudyConfig,
+    correction_episodes,
+    correction_round,
+    irl_spec,
+    model_name,
+    select_models,
+    train_models,
+)
 
 SCENES = ("doorway", "hallway", "corner", "junction", "office")
 #: Scenes reported once more with social-force humans (no demonstration had one).
@@ -58,12 +70,10 @@ def held_out_name(scene: str, seed: int) -> str:
     return model_name(f"{HELD_OUT_METHOD}-without-{scene}", seed)
 
 
-def check_scenes(scenes: tuple[str, ...], cfg: StudyConfig) -> None:
-    """One error for a study that cannot run: no scene, a scene twice, correction rounds."""
+def check_scenes(scenes: tuple[str, ...]) -> None:
+    """One error for a study that cannot run: no scene, or a scene twice."""
     if not scenes or len(set(scenes)) != len(scenes):
         raise InputError(None, "--scenes", f"needs one or more distinct scenes, got {','.join(scenes)!r}")
-    if cfg.corrections:
-        raise InputError(None, "--corrections", "the cross-scene study has no correction rounds: give 0")
 
 
 def study_models(scenes: tuple[str, ...], cfg: StudyConfig) -> dict[str, tuple[str, int, str]]:
@@ -82,14 +92,14 @@ def run_cross_scene(
     backend: Backend = LOCAL,
     sim: SimConfig = SimConfig(),
 ) -> dict:
-    """Run every stage into `out`, its jobs on `backend`, every selection and evaluation run
-    simulated with `sim`.
+    """Run every stage into `out`, its jobs on `backend`, every correction, selection and
+    evaluation run simulated with `sim`.
 
     Returns {"timings", "selection", "models" (name -> selected folder), "scenes" (name ->
     Scene), "reports" (scene -> {"metrics", "episodes", "policies": method -> its labels per
     seed}), "social_force" (scene -> that evaluation's reports entry)}.
     """
-    check_scenes(scenes, cfg)
+    check_scenes(scenes)
     timings: dict[str, float] = {}
     t0 = time.perf_counter()
 
@@ -112,12 +122,17 @@ def run_cross_scene(
     stage("expert demonstrations")
     models = study_models(scenes, cfg)
     for dataset in dict.fromkeys(d for _, _, d in models.values()):
-        kept = [s for s in scenes if dataset != f"without-{s}"]
-        build_dataset([out / "demos" / s for s in kept], out / "data" / dataset, cfg.dataset)
+        build_dataset([out / "demos" / s for s in _trained_on(scenes, dataset)], out / "data" / dataset, cfg.dataset)
     stage("datasets")
     data = {name: out / "data" / d for name, (_, _, d) in models.items()}
-    runs = train_models(data, out / "runs", cfg, backend, {name: (m, k) for name, (m, k, _) in models.items()})
+    trained = {name: (m, k) for name, (m, k, _) in models.items()}
+    runs = train_models(data, out / "runs", cfg, backend, trained)
     stage(f"training ({len(runs)} runs)")
+    demos = {name: {s: out / "demos" / s for s in _trained_on(scenes, d)} for name, (_, _, d) in models.items()}
+    drives = {s: (loaded[s], correction_episodes(loaded[s], out / "demos" / s, cfg)) for s in scenes}
+    for k in range(cfg.corrections):
+        runs, demos = correction_round(runs, demos, drives, out / f"corrections_{k + 1}", cfg, backend, trained, sim)
+        stage(f"correction round {k + 1}")
     chosen: dict[str, Path] = {}
     selection: list[dict] = []
     for group, trained_on in _selection_groups(scenes, models):
@@ -159,7 +174,12 @@ def _selection_groups(
     groups: dict[str, list[str]] = {}
     for name, (_, _, data) in models.items():
         groups.setdefault(data, []).append(name)
-    return [(names, [s for s in scenes if data != f"without-{s}"]) for data, names in groups.items()]
+    return [(names, _trained_on(scenes, data)) for data, names in groups.items()]
+
+
+def _trained_on(scenes: tuple[str, ...], dataset: str) -> list[str]:
+    """The scenes whose demonstrations the dataset `dataset` ("all", "without-<scene>") holds."""
+    return [s for s in scenes if dataset != f"without-{s}"]
 
 
 def _report_scene(

@@ -148,31 +148,49 @@ def train_models(
     return dict(zip(data, map(Path, done)))
 
 
+def correction_episodes(scene: Scene, demos: Path, cfg: StudyConfig) -> list[Episode]:
+    """The configurations a correction round drives in `scene`: those of the demonstrations in
+    the folder `demos`, then `cfg.correction_episodes` random new ones (never val or test)."""
+    shown = {d.episode for d, _ in read_demos(demos)}
+    demonstrated = [e for e in demo_episodes(scene, cfg.demo_episodes, cfg.demos, cfg.seed) if e.id in shown]
+    return demonstrated + demo_episodes(scene, "random", cfg.correction_episodes, cfg.seed + CORRECTION_SEED_OFFSET)
+
+
 def correction_round(
-    scene: Scene,
-    episodes: list[Episode],
     runs: dict[str, Path],
-    demos: dict[str, Path],
+    demos: dict[str, dict[str, Path]],
+    drives: dict[str, tuple[Scene, list[Episode]]],
     out: Path,
     cfg: StudyConfig,
     backend: Backend = LOCAL,
-) -> tuple[dict[str, Path], dict]:
+    trained: dict[str, tuple[str, int]] | None = None,
+    sim: SimConfig = SimConfig(),
+) -> tuple[dict[str, Path], dict[str, dict[str, Path]]]:
     """One DAgger round (`smedirl.corrections`): the expert corrects each model's final epoch,
-    deployed as the study deploys it, on `episodes`; the model's demonstrations plus these
-    corrections form its new demo folder and dataset, and it is trained again from scratch.
+    deployed as the study deploys it, in every scene it was trained on (`demos`: model -> scene
+    name -> its demo folder), on that scene's configurations (`drives`: scene name -> the scene
+    and its `correction_episodes`). Each folder plus its corrections becomes the model's new
+    folder of that scene (out/demos/<model>/<scene>), and the model is trained again from
+    scratch on all of them; `trained` gives each model's (method, seed) as in `train_models`.
+    Every learner run and takeover is simulated with `sim`.
 
-    Returns the new runs and demo folders (name -> folder)."""
-    new_demos, data = {}, {}
+    Returns the new runs (name -> run folder) and demo folders (name -> scene -> folder)."""
+    new_demos: dict[str, dict[str, Path]] = {}
+    data: dict[str, Path] = {}
     for name, run in runs.items():
-        folder = out / "demos" / name
-        shutil.copytree(demos[name], folder)
-        fixes = record_corrections(
-            scene, episodes, irl_spec(run, cfg), cfg.seed, folder, workers=cfg.workers, backend=backend
-        )
-        write_manifest(folder, scene, [d for d, _ in read_demos(demos[name])] + fixes)
-        build_dataset(folder, out / "data" / name, cfg.dataset)
-        new_demos[name], data[name] = folder, out / "data" / name
-    return train_models(data, out / "runs", cfg, backend), new_demos
+        new_demos[name] = {}
+        for scene_name, source in demos[name].items():
+            scene, episodes = drives[scene_name]
+            folder = out / "demos" / name / scene_name
+            shutil.copytree(source, folder)
+            fixes = record_corrections(
+                scene, episodes, irl_spec(run, cfg), cfg.seed, folder, config=sim, workers=cfg.workers, backend=backend
+            )
+            write_manifest(folder, scene, [d for d, _ in read_demos(source)] + fixes)
+            new_demos[name][scene_name] = folder
+        build_dataset(list(new_demos[name].values()), out / "data" / name, cfg.dataset)
+        data[name] = out / "data" / name
+    return train_models(data, out / "runs", cfg, backend, trained), new_demos
 
 
 def _candidates(run: Path) -> list[tuple[Path, float]]:
@@ -270,13 +288,11 @@ def run_study(
     t0 = time.perf_counter()
     runs = train_models({name: out / "data" for name in model_runs(cfg)}, out / "runs", cfg, backend)
     stage(f"training ({len(runs)} runs)", t0)
-    demos = {name: out / "demos" for name in runs}
-    shown = {d.episode for d, _ in read_demos(out / "demos")}
-    fresh = demo_episodes(scene, "random", cfg.correction_episodes, cfg.seed + CORRECTION_SEED_OFFSET)
+    demos = {name: {scene.name: out / "demos"} for name in runs}
+    drives = {scene.name: (scene, correction_episodes(scene, out / "demos", cfg))}
     for k in range(cfg.corrections):
         t0 = time.perf_counter()
-        corrected = [e for e in demo_eps if e.id in shown] + fresh
-        runs, demos = correction_round(scene, corrected, runs, demos, out / f"corrections_{k + 1}", cfg, backend)
+        runs, demos = correction_round(runs, demos, drives, out / f"corrections_{k + 1}", cfg, backend)
         stage(f"correction round {k + 1}", t0)
     t0 = time.perf_counter()
     models, selection = select_models(scene, runs, out / "models", out / "selection", cfg, backend)

@@ -32,7 +32,7 @@ import numpy as np
 
 from smedirl.config_file import flatten, leaf_settings, nest, read_setting, unknown, write_overrides
 from smedirl.configs import updated
-from smedirl.demos import demo_episodes, read_demos, record_demos
+from smedirl.demos import demo_episodes, record_demos
 from smedirl.episodes import load_suite
 from smedirl.errors import InputError, SmedirlError
 from smedirl.evaluation import policy_label
@@ -41,9 +41,9 @@ from smedirl.io_utils import atomic_write_text, folder_lock, write_csv
 from smedirl.parallel import Backend, start_ray
 from smedirl.scene import Scene, load_scene
 from smedirl.study import (
-    CORRECTION_SEED_OFFSET,
     STUDY_FLAGS_SKIP,
     StudyConfig,
+    correction_episodes,
     correction_round,
     irl_spec,
     model_name,
@@ -144,12 +144,10 @@ def seed_scores(scene: Scene, out: Path, cfg: StudyConfig, method: str, seed: in
     name = model_name(method, seed)
     cfg = replace(cfg, methods=(method,), train_seeds=seed + 1, workers=1)
     runs = train_models({name: out.parent / "data"}, out / "runs", cfg)
-    demos = {name: out.parent / "demos"}
-    shown = {d.episode for d, _ in read_demos(out.parent / "demos")}
-    eps = [e for e in demo_episodes(scene, cfg.demo_episodes, cfg.demos, cfg.seed) if e.id in shown]
-    corrected = eps + demo_episodes(scene, "random", cfg.correction_episodes, cfg.seed + CORRECTION_SEED_OFFSET)
+    demos = {name: {scene.name: out.parent / "demos"}}
+    drives = {scene.name: (scene, correction_episodes(scene, out.parent / "demos", cfg))}
     for k in range(cfg.corrections):
-        runs, demos = correction_round(scene, corrected, runs, demos, out / f"corrections_{k + 1}", cfg)
+        runs, demos = correction_round(runs, demos, drives, out / f"corrections_{k + 1}", cfg)
     _, table = select_models(scene, runs, out / "models", out / "selection", cfg)
     chosen = next(r["checkpoint"] for r in table if r.get("selected"))
     # the selected candidate's val runs (`select_models` names each candidate name@checkpoint)

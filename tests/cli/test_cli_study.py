@@ -24,7 +24,7 @@ def test_every_scene_gets_a_model_that_never_saw_it():
     ("args", "field", "why"),
     [
         (["--scenes", "doorway,doorway"], "--scenes", "distinct"),
-        (["--corrections", "1"], "--corrections", "no correction rounds"),
+        (["--corrections", "11"], "--corrections", "[0, 10]"),
         (["--scenes", "doorway,nowhere"], "nowhere", "no such scene"),
     ],
 )

@@ -7,7 +7,8 @@ S-MEDIRL trained without that scene (leave-one-scene-out), 3 seeds each; each ch
 selected on the val suites of the scenes it was trained on; everything reported on each scene's
 test suite beside orca, orca-backoff and the expert, and on doorway and hallway also with
 social-force humans (`smedirl.crossscene`). Every `StudyConfig` setting is a flag as in
-`reproduce` (correction rounds excepted: `--corrections` must stay 0). `--quick` runs every
+`reproduce`; `--corrections` defaults to 0 here (each round corrects every model in every scene
+it was trained on: hours on 2 cores, a cluster's job). `--quick` runs every
 stage at minute scale (2 demos per scene, one seed, one epoch, one test run, the expert as the
 only baseline, runs cut at 20 s; flags given beside it win). Writes DIR/report.md and DIR/study.json.
 """
@@ -56,7 +57,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     """Run the study, then write the report."""
     cfg = study_config(args, QUICK if args.quick else CROSS_SCENE)
-    check_scenes(args.scenes, cfg)  # before the output folder is touched
+    check_scenes(args.scenes)  # before the output folder is touched
     start = time.perf_counter()
     with staged(args, "study") as tmp:
         sim = QUICK_SIM if args.quick else SimConfig()
