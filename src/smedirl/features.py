@@ -21,6 +21,14 @@ Feature sets (channels in this order):
     disk), and a walking one as a 2-cell disk; HUMAN_FUTURE shows its body where it is now
     and where it will be if it keeps its velocity.
 
+`guided` (10 channels): the `social` channels, then GOAL_PROGRESS, for scenes whose goals lie
+    beyond the window (every suite scene but `doorway`): the goal disk at the window's exit is
+    a few metres from the robot, and where the way runs past a human or a wall the net must
+    paint its own slope toward it; GOAL_PROGRESS is that slope.
+    GOAL_PROGRESS  how much nearer the goal each cell is than the robot's cell, along the
+                   robot-free space (geodesic), divided by the window's side and clipped to
+                   [-1, 1]; -1 off the free space
+
 `improved` (10 channels): R, G, B as above, then
     ROBOT_RECENT / HUMAN_RECENT  past positions weighted by exp(-age / 2 s): recent ones stand out
     HUMAN_VX / HUMAN_VY          the human's velocity (m/s) on its disk (no angle wrap-around)
@@ -65,6 +73,7 @@ class Channel(enum.Enum):
     HUMAN_VY = "human_vy"
     HUMAN_FUTURE = "human_future"
     GOAL_DISTANCE = "goal_distance"
+    GOAL_PROGRESS = "goal_progress"
     FREE = "free"
 
 
@@ -73,6 +82,7 @@ class FeatureSet(enum.Enum):
 
     PAPER = "paper"
     SOCIAL = "social"
+    GUIDED = "guided"
     IMPROVED = "improved"
 
     @property
@@ -84,6 +94,8 @@ class FeatureSet(enum.Enum):
             return paper
         if self is FeatureSet.SOCIAL:
             return (*paper, C.HUMAN_FUTURE)
+        if self is FeatureSet.GUIDED:
+            return (*paper, C.HUMAN_FUTURE, C.GOAL_PROGRESS)
         return (
             C.R,
             C.G,
@@ -172,6 +184,25 @@ def _goal_distance(scene: Scene, w: Grid, goal: np.ndarray) -> np.ndarray:
         side = scene.window_cells * scene.resolution
         scene.cache[key] = np.minimum(scene.window_view(d / side, fill=np.inf, window=w), 1.0).astype(np.float32)
     return scene.cache[key]
+
+
+def _goal_progress(scene: Scene, w: Grid, goal: np.ndarray, robot: np.ndarray) -> np.ndarray:
+    """GOAL_PROGRESS of a robot at `robot` [2] toward `goal` [2] on window `w` (see the module
+    docstring); where the robot's own cell is off the free space, the progress is measured
+    from the window's free cell farthest from the goal."""
+    field = path_field(scene, scene.robot_radius, goal).distance
+    key = ("goal_field", w, round(float(goal[0]), 4), round(float(goal[1]), 4))
+    if key not in scene.cache:
+        scene.cache[key] = scene.window_view(field, fill=np.inf, window=w)
+    d = scene.cache[key]
+    i, j = scene.grid.to_cell(np.asarray(robot, dtype=np.float64))
+    inside = 0 <= i < scene.grid.rows and 0 <= j < scene.grid.cols
+    own = field[i, j] if inside else np.inf
+    finite = np.isfinite(d)
+    if not np.isfinite(own):
+        own = d[finite].max() if finite.any() else 0.0
+    side = scene.window_cells * scene.resolution
+    return np.where(finite, np.clip((own - d) / side, -1.0, 1.0), -1.0).astype(np.float32)
 
 
 def _mark(w: Grid, points: np.ndarray, values: np.ndarray | None = None) -> np.ndarray:
@@ -303,6 +334,8 @@ def rasterize(
             maps[ch] = _on_disks(owner, vel[:, 0 if ch is Channel.HUMAN_VX else 1])
         elif ch is Channel.HUMAN_FUTURE:
             maps[ch] = np.max([_future(scene, w, p, v) for p, v in zip(humans, vel)], axis=0)
+        elif ch is Channel.GOAL_PROGRESS:
+            maps[ch] = _goal_progress(scene, w, np.asarray(robot_goal, dtype=np.float64), robot_history[-1])
         elif ch is Channel.GOAL_DISTANCE:
             maps[ch] = _goal_distance(scene, w, np.asarray(robot_goal, dtype=np.float64))
         elif ch is Channel.FREE:

@@ -49,6 +49,23 @@ def test_social_is_the_paper_set_plus_the_human_future_and_shows_a_standing_huma
     assert 2 <= reach <= 3  # 0.3 m radius at 0.1 m cells, nothing further ahead: it stands
 
 
+def test_guided_adds_the_slope_toward_a_goal_beyond_the_window():
+    """In an office window whose goal lies two rooms on, the goal progress rises along the
+    corridor toward the goal, is 0 at the robot's cell and -1 off the free space."""
+    office = load_scene("office")
+    assert FeatureSet.GUIDED.channels == (*FeatureSet.SOCIAL.channels, Channel.GOAL_PROGRESS)
+    w, robot, goal = office.windows[1], np.array([[7.85, 3.95]]), np.array([19.0, 13.8])
+    human = np.array([[[20.0, 20.0]]])
+    f = rasterize(office, robot, human, goal, 0.1, FeatureSet.GUIDED, w)
+    assert np.array_equal(f[:9], rasterize(office, robot, human, goal, 0.1, FeatureSet.SOCIAL, w))
+    progress = f[9]
+    assert not w.contains(w.to_cell(goal)) and progress[tuple(w.to_cell(robot[0]))] == pytest.approx(0.0)
+    assert np.all(progress[~irl_free(office, w)] == -1.0)  # the path field's free space is within irl_free
+    row = w.to_cell(np.array([0.0, 7.65]))[0]  # the corridor along the window's top, toward the goal
+    corridor = progress[row][irl_free(office, w)[row]]
+    assert len(corridor) > 40 and np.all(np.diff(corridor) > 0) and 0 < corridor[-1] <= 1
+
+
 def test_known_positions_land_in_the_right_cells(scene):
     robot = np.array([[-2.0, -1.0], [-1.5, -1.0], [-1.0, -0.5]])
     human = np.array([[2.0, 0.5], [1.9, 0.5]])  # walking west at 1 m/s
