@@ -160,8 +160,7 @@ def window_goal(scene: Scene, window: Grid, goal: np.ndarray, robot: np.ndarray)
     region = int(regions[cell[0], cell[1]]) if window.contains(cell) else 0
     key = ("window_goal", window, round(float(goal[0]), 4), round(float(goal[1]), 4), region)
     if key not in scene.cache:
-        field = scene.window_view(path_field(scene, scene.robot_radius, goal).distance, fill=np.inf, window=window)
-        field = np.where(regions == region if region else regions > 0, field, np.inf)
+        field = np.where(regions == region if region else regions > 0, _goal_field(scene, window, goal), np.inf)
         best = np.array(np.unravel_index(np.argmin(field), field.shape))
         scene.cache[key] = window.to_world(best) if np.isfinite(field.min()) else goal
     return scene.cache[key]
@@ -177,24 +176,27 @@ def _free_regions(scene: Scene, window: Grid) -> np.ndarray:
     return scene.cache[key]
 
 
-def _goal_distance(scene: Scene, w: Grid, goal: np.ndarray) -> np.ndarray:
-    key = ("goal_distance", w, round(float(goal[0]), 4), round(float(goal[1]), 4))
+def _goal_field(scene: Scene, w: Grid, goal: np.ndarray) -> np.ndarray:
+    """[H, W] geodesic distance (m) to `goal` over the robot-free space in window `w`; inf off it
+    (cached on the scene: the goal channels and the window's exit share it)."""
+    key = ("goal_field", w, round(float(goal[0]), 4), round(float(goal[1]), 4))
     if key not in scene.cache:
-        d = path_field(scene, scene.robot_radius, goal).distance
-        side = scene.window_cells * scene.resolution
-        scene.cache[key] = np.minimum(scene.window_view(d / side, fill=np.inf, window=w), 1.0).astype(np.float32)
+        field = path_field(scene, scene.robot_radius, goal).distance
+        scene.cache[key] = scene.window_view(field, fill=np.inf, window=w)
     return scene.cache[key]
+
+
+def _goal_distance(scene: Scene, w: Grid, goal: np.ndarray) -> np.ndarray:
+    side = scene.window_cells * scene.resolution
+    return np.minimum(_goal_field(scene, w, goal) / side, 1.0).astype(np.float32)
 
 
 def _goal_progress(scene: Scene, w: Grid, goal: np.ndarray, robot: np.ndarray) -> np.ndarray:
     """GOAL_PROGRESS of a robot at `robot` [2] toward `goal` [2] on window `w` (see the module
     docstring); where the robot's own cell is off the free space, the progress is measured
     from the window's free cell farthest from the goal."""
+    d = _goal_field(scene, w, goal)
     field = path_field(scene, scene.robot_radius, goal).distance
-    key = ("goal_field", w, round(float(goal[0]), 4), round(float(goal[1]), 4))
-    if key not in scene.cache:
-        scene.cache[key] = scene.window_view(field, fill=np.inf, window=w)
-    d = scene.cache[key]
     i, j = scene.grid.to_cell(np.asarray(robot, dtype=np.float64))
     inside = 0 <= i < scene.grid.rows and 0 <= j < scene.grid.cols
     own = field[i, j] if inside else np.inf
