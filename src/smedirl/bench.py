@@ -3,6 +3,9 @@
 - `sim`: simulated steps per second of the `orca` policy on `doorway`: its test suite with one
   human (`--humans 1`, the default), else BENCH_EPISODES episodes of N humans drawn from a
   fixed seed (`bench_episodes`).
+- `expert`: ms per act of the privileged expert (space-time planning against every human's
+  predicted occupancy) over whole runs of the same episodes as `sim`: the cost of recording
+  demonstrations and of every correction round.
 - `replan`: latency of one IRL replan (features + network + planning) at the study's
   deployment horizon and features, with `--humans N` in the episode.
 - `teleop`: the teleop server's ms per tick (simulation step + websocket broadcast; the web
@@ -21,7 +24,7 @@ from collections.abc import Callable
 import numpy as np
 import torch
 
-from smedirl.agents import OrcaPolicy
+from smedirl.agents import ExpertPolicy, OrcaPolicy
 from smedirl.agents.irl import DeployConfig, IRLPolicy
 from smedirl.episodes import Episode, EpisodeDistribution, jittered, load_suite, run_rng, sample_episode
 from smedirl.features import FeatureSet
@@ -76,6 +79,34 @@ def bench_sim(min_steps: int = 200_000, humans: int = 1) -> dict[str, float]:
         "simulated steps": steps,
         "steps/s (simulation loop)": steps / loop_s,
         "steps/s (whole runs incl. log + solo human)": run_steps / run_s,
+    }
+
+
+def bench_expert(humans: int = 1) -> dict[str, float]:
+    """Median and p95 ms of `ExpertPolicy.act` over one run of each of `bench_episodes(humans)`,
+    and the mean seconds per run (planning included)."""
+    scene, episodes = bench_episodes(humans)
+    times: list[float] = []
+    run_s = 0.0
+    for ep in episodes:
+        sim = Simulation(scene, jittered(ep, scene, run_rng(0, 0, ep.id)), SimConfig())
+        policy = ExpertPolicy()
+        start = time.perf_counter()
+        policy.reset(sim.task())
+        while not sim.done:
+            obs = sim.observation(privileged=True)
+            t0 = time.perf_counter()
+            waypoint = policy.act(obs)
+            times.append((time.perf_counter() - t0) * 1e3)
+            sim.advance(waypoint)
+        run_s += time.perf_counter() - start
+    return {
+        "humans per episode": humans,
+        "episodes": len(episodes),
+        "acts": len(times),
+        "act ms (median)": float(np.median(times)),
+        "act ms (p95)": float(np.percentile(times, 95)),
+        "s per run (mean)": run_s / len(episodes),
     }
 
 
@@ -227,9 +258,10 @@ def bench_teleop() -> dict[str, float]:
     return measure()
 
 
-#: bench target -> function returning {figure name: value} (the sim one takes `humans`)
+#: bench target -> function returning {figure name: value} (sim, expert and replan take `humans`)
 BENCHMARKS: dict[str, Callable[..., dict[str, float]]] = {
     "sim": bench_sim,
+    "expert": bench_expert,
     "replan": bench_replan,
     "irl": bench_irl,
     "teleop": bench_teleop,

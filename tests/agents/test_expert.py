@@ -9,6 +9,7 @@ from smedirl.agents.spacetime import (
     BLOCKED,
     PersonalSpace,
     SpaceTimeGrid,
+    backup,
     backward_values,
     best_move,
     cost_to_go,
@@ -211,3 +212,41 @@ def test_personal_space_cost():
     assert cost[0] == pytest.approx(51.0)  # inside contact: full weight plus the overlap penalty
     assert cost[1] == pytest.approx(np.exp(-0.5 * (0.2 / 0.35) ** 2))
     assert cost[2] == 0.0
+
+
+def layer_by_layer(st: SpaceTimeGrid, terminal: np.ndarray, costs: np.ndarray) -> np.ndarray:
+    """The backward recursion with one backup per layer, no shortcut."""
+    values = [terminal]
+    for k in range(len(costs) - 1, -1, -1):
+        values.insert(0, backup(st, costs[k] + values[0]))
+    return np.stack(values)
+
+
+def test_repeated_layers_skip_their_backup_and_keep_every_bit():
+    """A corridor: a human walks in, stands in the way for 20 layers (equal costs, but the
+    values keep changing, waiting being worth less the longer it lasts), then has gone (8
+    layers of no cost, whose values settle at once): the values are those of the full
+    recursion, bit for bit, also with one standing layer changed."""
+    free = np.zeros((3, 11), dtype=bool)
+    free[1] = True
+    st = tiny(free, (1, 10))
+    standing = np.zeros((3, 11))
+    standing[1, 5:7] = 2.0
+    walking = [np.roll(standing, k - 3, axis=1) for k in range(3)]
+    costs = np.stack(walking + [standing] * 20 + [np.zeros_like(standing)] * 8)
+    terminal = cost_to_go(st)
+    expected = layer_by_layer(st, terminal, costs)
+    assert not np.array_equal(expected[15], expected[16])  # equal costs alone do not settle
+    assert np.array_equal(backward_values(st, terminal, costs), expected)
+    changed = costs.copy()
+    changed[10, 1, 0] += 1e-9
+    assert np.array_equal(backward_values(st, terminal, changed), layer_by_layer(st, terminal, changed))
+
+
+def test_personal_space_of_a_standing_human_is_priced_once_with_the_same_bits():
+    ps = PersonalSpace(contact=0.6)
+    rng = np.random.default_rng(3)
+    points = rng.uniform(-2, 2, size=(7, 9, 2))
+    humans = np.array([[0.0, 0.0], [0.1, 0.05], [0.1, 0.05], [0.1, 0.05], [0.3, -0.2], [0.0, 0.0], [0.0, 0.0]])
+    one_by_one = np.stack([ps.cost(points, h[None])[0] for h in humans])
+    assert np.array_equal(ps.cost(points, humans), one_by_one)

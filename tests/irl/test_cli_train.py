@@ -69,7 +69,7 @@ def test_bad_arguments_and_bench_target():
         _parse(["--data", "d", "--out", "o", "--method", "nope"])
     with pytest.raises(SystemExit):
         _parse(["--data", "d", "--out", "o", "--channels", "4,x"])
-    assert set(BENCHMARKS) == {"sim", "replan", "irl", "teleop"}
+    assert set(BENCHMARKS) == {"sim", "expert", "replan", "irl", "teleop"}
     assert format_figures({"steps/s": 41523.4, "ms": 0.66321, "n": 7}).splitlines() == [
         "steps/s  41,523",
         "ms       0.6632",

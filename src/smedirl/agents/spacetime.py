@@ -125,13 +125,22 @@ def backward_values(st: SpaceTimeGrid, terminal: np.ndarray, costs: np.ndarray) 
     """Cost-to-go of every layer, [L+1, rows, cols], from occupancy costs of layers 1..L.
 
     `costs` is [L, rows, cols] (costs[k-1] is C_k), `terminal` is V_L.
+
+    A layer whose costs equal the next one's, below two layers of equal values, takes their
+    values without a backup: the backup is a function of C + V alone, so it would give them
+    again, bit for bit. Humans who stand or have left the grid make most layers such.
     """
     layers = len(costs)
     values = np.empty((layers + 1,) + st.grid.shape)
     values[layers] = terminal
     padded = _padding(st)
+    settled = False  # values[k + 1] equals values[k + 2]
     for k in range(layers - 1, -1, -1):
+        if settled and np.array_equal(costs[k], costs[k + 1]):
+            values[k] = values[k + 1]
+            continue
         values[k] = _backup(st, costs[k] + values[k + 1], padded)
+        settled = np.array_equal(values[k], values[k + 1])
     return values
 
 
@@ -180,7 +189,12 @@ class PersonalSpace:
     cutoff: float = 3.0  # sigmas
 
     def cost(self, points: np.ndarray, humans: np.ndarray) -> np.ndarray:
-        """Cost [L, ...] of each point ([..., 2]) for each human position ([L, 2])."""
+        """Cost [L, ...] of each point ([..., 2]) for each human position ([L, 2]); a
+        position the same as the layer before's (a human standing) is priced once."""
+        moved = np.ones(len(humans), dtype=bool)
+        moved[1:] = np.any(humans[1:] != humans[:-1], axis=1)
+        if not moved.all():
+            return self.cost(points, humans[moved])[np.cumsum(moved) - 1]
         shape = (len(humans),) + (1,) * (points.ndim - 1)
         dx = points[..., 0][None] - humans[:, 0].reshape(shape)
         dy = points[..., 1][None] - humans[:, 1].reshape(shape)

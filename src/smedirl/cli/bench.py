@@ -10,7 +10,9 @@ from smedirl.episodes import MAX_HUMANS
 from smedirl.errors import InputError
 
 #: The benchmarks of `smedirl.bench.BENCHMARKS`, named here so that parsing imports no torch.
-TARGETS = ("irl", "replan", "sim", "teleop")
+TARGETS = ("expert", "irl", "replan", "sim", "teleop")
+#: The benchmarks that take --humans.
+HUMANS = ("sim", "expert", "replan")
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -22,7 +24,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         type=bounded(int, f"[1, {MAX_HUMANS}]"),
         default=1,
         metavar="N",
-        help="humans per episode of the sim and replan benchmarks (default 1: doorway's test suite; "
+        help="humans per episode of the sim, expert and replan benchmarks (default 1: doorway's test suite; "
         "more: episodes drawn from a fixed seed)",
     )
     p.set_defaults(func=run)
@@ -30,13 +32,13 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Run one benchmark and print its figures."""
-    if args.humans != 1 and args.target not in ("sim", "replan"):
-        raise InputError(None, "--humans", f"only the sim and replan benchmarks take it, not {args.target}")
+    if args.humans != 1 and args.target not in HUMANS:
+        raise InputError(None, "--humans", f"only the sim, expert and replan benchmarks take it, not {args.target}")
     import torch
 
     from smedirl.bench import BENCHMARKS, format_figures
 
     torch.set_num_threads(1)
-    options = {"humans": args.humans} if args.target in ("sim", "replan") else {}
+    options = {"humans": args.humans} if args.target in HUMANS else {}
     print(format_figures(BENCHMARKS[args.target](**options)))
     return 0
