@@ -3,9 +3,9 @@
 The learner only sees, and only plans in, the IRL windows (`Scene.window_at`; outside every
 window its policy follows the shortest path), and a demonstration's frames outside them are
 never training samples. This script runs the privileged expert once (seed 0, run 0) on each
-scene's `train` and `val` suites and prints, per scene and suite, the seconds it waits (slower
-than `STILL` m/s, more than `ARRIVED` m from its goal, after its first `SETTLE` s) and how many
-of them fall outside every window. Run from the repository root:
+scene's `train` and `val` suites and prints, per scene and suite, the seconds it waits (the
+steps of the `stalled_time` metric, `smedirl.motion_metrics.stalled`: slower than 0.05 m/s
+away from its goal) and how many of them fall outside every window. Run from the repository root:
 
     .venv/bin/python scripts/expert_waits.py [SCENE ...]   # default: every shipped scene
 """
@@ -18,22 +18,18 @@ import numpy as np
 
 from smedirl.agents import make_policy
 from smedirl.episodes import load_suite
+from smedirl.motion_metrics import stalled
 from smedirl.scene import Scene, load_scene
 from smedirl.sim import TrajectoryLog, run_episode
 
 SCENES = ("doorway", "hallway", "corner", "junction", "office")
 SUITES = ("train", "val")
-STILL = 0.05  # m/s: slower than this is waiting
-ARRIVED = 0.5  # m: nearer its goal than this is arriving, not waiting
-SETTLE = 0.5  # s: the first moments (starting up) do not count
 
 
 def waiting(log: TrajectoryLog) -> np.ndarray:
-    """[S] bool: the steps at which the robot waits (see the module docstring)."""
+    """[S-1] bool: the steps at which the robot waits, as the `stalled_time` metric counts them."""
     goal = np.asarray(log.meta["episode"]["robot"]["goal"], dtype=float)
-    slow = np.linalg.norm(log.robot_velocity, axis=1) < STILL
-    away = np.linalg.norm(log.robot_position - goal, axis=1) > ARRIVED
-    return slow & away & (log.time > SETTLE)
+    return stalled(log.robot_position, goal, log.meta["config"]["goal_tolerance"], log.dt)
 
 
 def waits(scene: Scene, suite: str) -> tuple[float, float, int]:
@@ -43,7 +39,7 @@ def waits(scene: Scene, suite: str) -> tuple[float, float, int]:
     for episode in load_suite(suite, scene):
         log = run_episode(scene, episode, make_policy("expert"), seed=0, run=0)
         wait = waiting(log)
-        out = wait & np.array([scene.window_at(p) is None for p in log.robot_position])
+        out = wait & np.array([scene.window_at(p) is None for p in log.robot_position[1:]])
         total, outside = total + wait.sum() * log.dt, outside + out.sum() * log.dt
         runs += bool(out.any())
     return total, outside, runs

@@ -187,8 +187,7 @@ def _goal_field(scene: Scene, w: Grid, goal: np.ndarray) -> np.ndarray:
 
 
 def _goal_distance(scene: Scene, w: Grid, goal: np.ndarray) -> np.ndarray:
-    side = scene.window_cells * scene.resolution
-    return np.minimum(_goal_field(scene, w, goal) / side, 1.0).astype(np.float32)
+    return np.minimum(_goal_field(scene, w, goal) / scene.window_side, 1.0).astype(np.float32)
 
 
 def _goal_progress(scene: Scene, w: Grid, goal: np.ndarray, robot: np.ndarray) -> np.ndarray:
@@ -203,8 +202,7 @@ def _goal_progress(scene: Scene, w: Grid, goal: np.ndarray, robot: np.ndarray) -
     finite = np.isfinite(d)
     if not np.isfinite(own):
         own = d[finite].max() if finite.any() else 0.0
-    side = scene.window_cells * scene.resolution
-    return np.where(finite, np.clip((own - d) / side, -1.0, 1.0), -1.0).astype(np.float32)
+    return np.where(finite, np.clip((own - d) / scene.window_side, -1.0, 1.0), -1.0).astype(np.float32)
 
 
 def _mark(w: Grid, points: np.ndarray, values: np.ndarray | None = None) -> np.ndarray:

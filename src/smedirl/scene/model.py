@@ -299,11 +299,16 @@ class Scene:
             img[polygon_mask(self.grid, obstacle.vertices)] = obstacle.color
         return img
 
+    @property
+    def window_side(self) -> float:
+        """The side (m) of every IRL window."""
+        return self.window_cells * self.resolution
+
     @cached_property
     def windows(self) -> tuple[Grid, ...]:
         """The IRL windows: `window_cells` x `window_cells` cells centred on each passage, in
         the passages' order (see `window_at`)."""
-        half, n = self.window_cells * self.resolution / 2, self.window_cells
+        half, n = self.window_side / 2, self.window_cells
         passages = self.passages or (self.door,)  # `door` raises the error of a scene without one
         return tuple(Grid(p.center[0] - half, p.center[1] - half, self.resolution, n, n) for p in passages)
 
