@@ -1,7 +1,8 @@
 """Draw the shipped corridor scenes (hallway, corner, junction) as scene files.
 
-Each scene is given by its free space, a union of axis-aligned rectangles, plus its passages
-and the regions episodes start and end in; the walls are the rest of the world's bounds, cut
+Each scene is given by its free space, a union of axis-aligned rectangles, plus its passages,
+its lookouts (the corridors' mouths, where the expert waits for the human to come out: each
+gets an IRL window) and the regions episodes start and end in; the walls are the rest of the world's bounds, cut
 into horizontal bands and merged into as few rectangles as the bands allow. Run from the
 repository root:
 
@@ -25,6 +26,7 @@ HALLWAY = {
     "bounds": (-7.0, 7.0, -3.0, 3.0),
     "free": [(-6.8, -4.0, -2.8, 2.8), (4.0, 6.8, -2.8, 2.8), (-4.0, 4.0, -0.7, 0.7), (0.6, 1.8, 0.7, 1.5)],
     "passages": [{"name": "waist", "center": [0.0, 0.0], "width": 1.4, "wall_direction": [0.0, 1.0]}],
+    "lookouts": [{"name": "west_mouth", "center": [-4.0, 0.0]}, {"name": "east_mouth", "center": [4.0, 0.0]}],
     "regions": {"west": (-6.6, -5.2, -2.6, 2.6), "east": (5.2, 6.6, -2.6, 2.6)},
 }
 CORNER = {
@@ -33,6 +35,7 @@ CORNER = {
     "bounds": (-6.0, 3.0, -3.0, 6.0),
     "free": [(-5.8, -3.0, -2.0, 2.0), (-3.0, 0.6, -0.6, 0.6), (-0.6, 0.6, 0.6, 3.0), (-2.5, 2.5, 3.0, 5.8)],
     "passages": [{"name": "corner", "center": [0.0, 0.0], "width": 1.697, "wall_direction": [0.7071, -0.7071]}],
+    "lookouts": [{"name": "west_mouth", "center": [-3.0, 0.0]}, {"name": "north_mouth", "center": [0.0, 3.0]}],
     "regions": {"west": (-5.6, -4.2, -1.8, 1.8), "north": (-2.3, 2.3, 4.2, 5.6)},
 }
 JUNCTION = {
@@ -47,6 +50,11 @@ JUNCTION = {
         (-2.2, 2.2, -6.3, -3.5),
     ],
     "passages": [{"name": "junction", "center": [0.0, 0.0], "width": 1.4, "wall_direction": [0.0, 1.0]}],
+    "lookouts": [
+        {"name": "west_mouth", "center": [-4.0, 0.0]},
+        {"name": "east_mouth", "center": [4.0, 0.0]},
+        {"name": "south_mouth", "center": [0.0, -3.5]},
+    ],
     "regions": {"west": (-6.6, -5.2, -2.1, 2.1), "east": (5.2, 6.6, -2.1, 2.1), "south": (-2.0, 2.0, -6.1, -4.7)},
 }
 
@@ -105,6 +113,7 @@ def scene_document(name: str, spec: dict) -> str:
         "robot_radius": 0.3,
         "human_radius": 0.3,
         "passages": spec["passages"],
+        "lookouts": spec["lookouts"],
         "regions": [{"name": k, "polygon": polygon(r)} for k, r in spec["regions"].items()],
         "obstacles": [
             {"name": f"wall{k + 1}", "kind": "wall", "color": WALL, "polygon": polygon(r)} for k, r in enumerate(walls)

@@ -52,6 +52,18 @@ def test_each_passage_has_a_window_and_a_frame_gets_the_nearest_holding_it(offic
     assert doorway.window_at(np.array([3.1, 0.0])) is None
 
 
+def test_lookouts_add_windows_after_the_passages_and_are_no_passages():
+    corner = load_scene("corner")
+    assert [p.name for p in corner.passages] == ["corner"]
+    assert [k.name for k in corner.lookouts] == ["west_mouth", "north_mouth"] and len(corner.windows) == 3
+    for center, w in zip(corner.window_centers, corner.windows):
+        assert np.allclose(w.to_world(np.array([w.rows // 2, w.cols // 2])), center + 0.05)
+    assert _index(corner, np.array([-4.8, 0.0])) == 1  # the west room, outside the corner's window
+    assert _index(corner, np.array([0.0, 4.5])) == 2  # the north room
+    assert _index(corner, np.array([-1.4, 0.0])) == 0  # nearer the corner (1.4 m) than the mouth (1.6 m)
+    assert _index(corner, np.array([-1.6, 0.0])) == 1
+
+
 def test_features_are_drawn_on_the_window_asked_for(office, crossing):
     _, log = crossing
     t = len(log.time) // 2
@@ -148,7 +160,7 @@ def test_a_goal_outside_the_window_is_shown_at_the_windows_exit_toward_it():
 
 
 def test_the_policy_takes_the_shortest_path_from_the_windows_exit():
-    hallway = load_scene("hallway")
+    hallway = replace(load_scene("hallway"), lookouts=())  # the waist's window alone
     net = fuse_for_inference(RewardNet(RewardNetConfig(in_channels=9), generator=torch.Generator().manual_seed(0)))
     episode = load_suite("val", hallway)[0]
     exit_point = window_goal(hallway, hallway.window, episode.robot_goal, episode.robot_start)

@@ -59,6 +59,13 @@ def test_regions_routes_and_passages_load(tmp_path):
     assert one_way.routes == (("west", "east"),)
 
 
+def test_lookouts_alone_give_the_windows_of_a_scene_without_passages(tmp_path):
+    text = ROOMS.replace("passages:\n  - {name: gap, center: [4, 2], width: 1.0, wall_direction: [0, 1]}\n", "")
+    scene = load_scene(_write(tmp_path, text + "lookouts: [{name: hall, center: [2, 2]}]\n"))
+    assert scene.passages == () and [k.name for k in scene.lookouts] == ["hall"]
+    assert len(scene.windows) == 1 and scene.window_at(np.array([2.0, 2.0])) == scene.windows[0]
+
+
 def test_a_scene_without_passages_has_no_door(tmp_path):
     text = ROOMS.replace("passages:\n  - {name: gap, center: [4, 2], width: 1.0, wall_direction: [0, 1]}\n", "")
     scene = load_scene(_write(tmp_path, text))
@@ -81,6 +88,11 @@ def test_a_scene_without_passages_has_no_door(tmp_path):
         (("regions:", "routes: [[west, nowhere]]\nregions:"), "routes[0]"),
         (("regions:", "routes: west\nregions:"), "routes"),
         (("  - {name: west", "  - {nam: west"), "regions[0].name"),
+        (("regions:", "lookouts: [{name: hall, center: [4, 0.5]}]\nregions:"), "lookouts[0].center"),  # in a wall
+        (("regions:", "lookouts: [{name: hall, center: [9, 2]}]\nregions:"), "lookouts[0].center"),  # off the world
+        (("regions:", "lookouts: [{name: gap, center: [2, 2]}]\nregions:"), "lookouts"),  # a passage's name
+        (("regions:", "lookouts: [{name: hall}]\nregions:"), "lookouts[0].center"),
+        (("regions:", "lookouts: {name: hall}\nregions:"), "lookouts"),
     ],
 )  # fmt: skip
 def test_bad_regions_and_passages_name_file_and_field(tmp_path, change, field):

@@ -11,6 +11,8 @@ human_radius: 0.3               # m
 door: {center: [x, y], width: 1.0, wall_direction: [0, 1]}   # one passage, or:
 passages:                       # zero or more (not with `door`); the first is "the door"
   - {name: waist, center: [x, y], width: 1.4, wall_direction: [0, 1]}
+lookouts:                       # optional: more IRL windows' centres (no passage there)
+  - {name: west_mouth, center: [x, y]}
 regions:                        # optional: where episodes start and end
   - {name: west, polygon: [[x, y], ...]}
 routes: [[west, east], ...]     # optional: (from, to) regions; default every ordered pair of two
@@ -39,6 +41,7 @@ from smedirl.scene.model import (
     MAX_POLYGON_VERTICES,
     MAX_SCENE_VERTICES,
     Door,
+    Lookout,
     Obstacle,
     Region,
     Scene,
@@ -103,6 +106,7 @@ def load_scene(name_or_path: str | Path) -> Scene:
     human_radius = doc.number("human_radius", positive=True)
     window_cells = doc.integer("window_cells", 60, minimum=8, maximum=MAX_WINDOW_CELLS)
     passages = _passages(doc)
+    lookouts = _lookouts(doc, passages)
     bounds, obstacles, raster, image = _geometry(doc, path, resolution)
     regions = _regions(doc, path, bounds)
     routes = _routes(doc, regions)
@@ -118,6 +122,7 @@ def load_scene(name_or_path: str | Path) -> Scene:
         routes=routes,
         floor_color=(floor[0], floor[1], floor[2]),
         window_cells=window_cells,
+        lookouts=lookouts,
         image_override=image,
         raster=raster,
         source=str(path),
@@ -125,6 +130,8 @@ def load_scene(name_or_path: str | Path) -> Scene:
     doc.done()
     for k, passage in enumerate(scene.passages):
         _check_door(scene, passage, doc, "door" if "door" in doc.data else f"passages[{k}]")
+    for k, lookout in enumerate(scene.lookouts):
+        _check_center(scene, lookout.center, doc, f"lookouts[{k}]")
     for k, region in enumerate(scene.regions):
         if not _has_room(scene, region):
             raise doc.error(f"regions[{k}].polygon", "holds no free space for an agent")
@@ -233,6 +240,22 @@ def _door(f: Fields, default_name: str) -> Door:
     return door
 
 
+def _lookouts(doc: Fields, passages: tuple[Door, ...]) -> tuple[Lookout, ...]:
+    """The optional `lookouts`: named points, their names unique among the passages' too."""
+    entries = doc.raw("lookouts", [])
+    if not isinstance(entries, list) or len(entries) > MAX_PASSAGES:
+        raise doc.error("lookouts", f"expected a list of at most {MAX_PASSAGES} lookouts")
+    lookouts = []
+    for k, entry in enumerate(entries):
+        f = Fields(entry, doc.source, f"lookouts[{k}]")
+        lookouts.append(Lookout(f.identifier("name"), f.array("center", (2,))))
+        f.done()
+    names = [p.name for p in passages] + [k.name for k in lookouts]
+    if len(set(names)) < len(names):
+        raise doc.error("lookouts", f"names of passages and lookouts repeat: {names}")
+    return tuple(lookouts)
+
+
 def _regions(doc: Fields, path: Path, bounds: tuple[float, float, float, float]) -> tuple[Region, ...]:
     """The optional `regions`: named simple polygons inside the bounds, names unique."""
     entries = doc.raw("regions", [])
@@ -300,14 +323,20 @@ def _obstacle(f: Fields, bounds: tuple[float, float, float, float]) -> Obstacle:
     return obstacle
 
 
-def _check_door(scene: Scene, door: Door, doc: Fields, key: str) -> None:
-    """A passage's centre lies in free space inside the world, and its jambs inside it too."""
+def _check_center(scene: Scene, center: np.ndarray, doc: Fields, key: str) -> None:
+    """A passage's or lookout's centre lies in free space inside the world."""
     xmin, xmax, ymin, ymax = scene.bounds
-    cx, cy = door.center
+    cx, cy = center
     if not (xmin < cx < xmax and ymin < cy < ymax):
         raise doc.error(f"{key}.center", "lies outside the world bounds")
     if scene.point_clearance(cx, cy) <= 0:
         raise doc.error(f"{key}.center", "lies inside an obstacle")
+
+
+def _check_door(scene: Scene, door: Door, doc: Fields, key: str) -> None:
+    """A passage's centre lies in free space inside the world, and its jambs inside it too."""
+    _check_center(scene, door.center, doc, key)
+    xmin, xmax, ymin, ymax = scene.bounds
     reach = min(
         min(hi - c, c - lo) / abs(d)
         for c, d, lo, hi in zip(door.center, door.wall_direction, (xmin, ymin), (xmax, ymax))

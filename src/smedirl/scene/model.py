@@ -5,7 +5,7 @@ narrow cross-sections agents pass through: doors, a corridor's waist), the regio
 episodes may start and end and the routes between them, the agents' radii and the grid
 resolution. From those it derives, lazily and once: the occupancy grid,
 the clearance field, the inflated costmap, the rendered top-down RGB image and the IRL windows
-(one per passage).
+(one per passage and one per lookout: a point where the robot decides without a passage).
 """
 
 from __future__ import annotations
@@ -180,6 +180,15 @@ class Door:
 
 
 @dataclass(frozen=True)
+class Lookout:
+    """A point an IRL window centres on besides the passages: where the robot decides whether
+    to wait although no passage is there (a corridor's mouth, where it lets the human out)."""
+
+    name: str
+    center: np.ndarray  # [2] metres
+
+
+@dataclass(frozen=True)
 class Region:
     """A named polygon where episodes may start and end (a room, a corridor's end)."""
 
@@ -216,6 +225,7 @@ class Scene:
     routes: tuple[tuple[str, str], ...] = ()  # (from, to) region names the robot may travel
     floor_color: tuple[float, float, float] = (0.86, 0.83, 0.76)
     window_cells: int = 60  # side of the square IRL window, in cells
+    lookouts: tuple[Lookout, ...] = ()  # more IRL windows' centres, after the passages'
     image_override: np.ndarray | None = field(default=None, repr=False)  # [H, W, 3] in [0, 1]
     # An occupancy raster that overrides the polygons for occupancy (ROS maps): its grid and
     # [rows, cols] bool map. The polygons (its contours) still feed RVO2.
@@ -305,12 +315,17 @@ class Scene:
         return self.window_cells * self.resolution
 
     @cached_property
+    def window_centers(self) -> tuple[np.ndarray, ...]:
+        """Where the IRL windows centre: each passage's centre, then each lookout's (at least one)."""
+        centers = tuple(p.center for p in self.passages) + tuple(k.center for k in self.lookouts)
+        return centers or (self.door.center,)  # `door` raises the error of a scene with neither
+
+    @cached_property
     def windows(self) -> tuple[Grid, ...]:
-        """The IRL windows: `window_cells` x `window_cells` cells centred on each passage, in
-        the passages' order (see `window_at`)."""
+        """The IRL windows: `window_cells` x `window_cells` cells centred on each of
+        `window_centers`, in their order (see `window_at`)."""
         half, n = self.window_side / 2, self.window_cells
-        passages = self.passages or (self.door,)  # `door` raises the error of a scene without one
-        return tuple(Grid(p.center[0] - half, p.center[1] - half, self.resolution, n, n) for p in passages)
+        return tuple(Grid(c[0] - half, c[1] - half, self.resolution, n, n) for c in self.window_centers)
 
     @property
     def window(self) -> Grid:
@@ -318,16 +333,17 @@ class Scene:
         return self.windows[0]
 
     def window_at(self, position: np.ndarray) -> Grid | None:
-        """The window a robot at `position` plans in: of the windows that hold it, the one of
-        the passage nearest to it (the first on a tie); None outside every window.
+        """The window a robot at `position` plans in: of the windows that hold it, the one whose
+        centre (a passage or a lookout) is nearest to it (the first on a tie); None outside
+        every window.
 
-        Interactions happen at passages, so each frame sees the passage the robot is at; a
-        one-passage scene always gets its one window, as the paper's doorway did."""
+        Interactions happen at passages and lookouts, so each frame sees the one the robot is
+        at; a one-passage scene always gets its one window, as the paper's doorway did."""
         best, nearest = None, np.inf
-        for passage, w in zip(self.passages, self.windows):
+        for center, w in zip(self.window_centers, self.windows):
             if not w.contains(w.to_cell(position)):
                 continue
-            d = float(np.hypot(*(np.asarray(position, dtype=np.float64) - passage.center)))
+            d = float(np.hypot(*(np.asarray(position, dtype=np.float64) - center)))
             if d < nearest:
                 best, nearest = w, d
         return best

@@ -14,6 +14,11 @@ passages:
   center: [0.0, 0.0]
   width: 1.697
   wall_direction: [0.7071, -0.7071]
+lookouts:
+- name: west_mouth
+  center: [-3.0, 0.0]
+- name: north_mouth
+  center: [0.0, 3.0]
 regions:
 - name: west
   polygon:

@@ -15,6 +15,11 @@ passages:
   center: [0.0, 0.0]
   width: 1.4
   wall_direction: [0.0, 1.0]
+lookouts:
+- name: west_mouth
+  center: [-4.0, 0.0]
+- name: east_mouth
+  center: [4.0, 0.0]
 regions:
 - name: west
   polygon:

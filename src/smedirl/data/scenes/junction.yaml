@@ -14,6 +14,13 @@ passages:
   center: [0.0, 0.0]
   width: 1.4
   wall_direction: [0.0, 1.0]
+lookouts:
+- name: west_mouth
+  center: [-4.0, 0.0]
+- name: east_mouth
+  center: [4.0, 0.0]
+- name: south_mouth
+  center: [0.0, -3.5]
 regions:
 - name: west
   polygon:
