@@ -76,10 +76,11 @@ def check_scenes(scenes: tuple[str, ...]) -> None:
         raise InputError(None, "--scenes", f"needs one or more distinct scenes, got {','.join(scenes)!r}")
 
 
-def study_models(scenes: tuple[str, ...], cfg: StudyConfig) -> dict[str, tuple[str, int, str]]:
-    """Every model of the study: name -> (method, training seed, dataset name)."""
+def study_models(scenes: tuple[str, ...], cfg: StudyConfig, held_out: bool = True) -> dict[str, tuple[str, int, str]]:
+    """Every model of the study: name -> (method, training seed, dataset name); the
+    leave-one-scene-out models only with `held_out` and more than one scene."""
     models = {model_name(m, k): (m, k, "all") for m in cfg.methods for k in cfg.seeds}
-    if HELD_OUT_METHOD in cfg.methods and len(scenes) > 1:
+    if held_out and HELD_OUT_METHOD in cfg.methods and len(scenes) > 1:
         models |= {held_out_name(s, k): (HELD_OUT_METHOD, k, f"without-{s}") for s in scenes for k in cfg.seeds}
     return models
 
@@ -91,9 +92,11 @@ def run_cross_scene(
     say: Callable[[str], None] = print,
     backend: Backend = LOCAL,
     sim: SimConfig = SimConfig(),
+    held_out: bool = True,
 ) -> dict:
     """Run every stage into `out`, its jobs on `backend`, every correction, selection and
-    evaluation run simulated with `sim`.
+    evaluation run simulated with `sim`; without `held_out`, no leave-one-scene-out models
+    (a correction round then drives the all-scenes models alone).
 
     Returns {"timings", "selection", "models" (name -> selected folder), "scenes" (name ->
     Scene), "reports" (scene -> {"metrics", "episodes", "policies": method -> its labels per
@@ -120,7 +123,7 @@ def run_cross_scene(
         episodes = demo_episodes(scene, cfg.demo_episodes, cfg.demos, cfg.seed)
         record_demos(scene, episodes, cfg.demos, cfg.seed, out / "demos" / name, workers=cfg.workers, backend=backend)
     stage("expert demonstrations")
-    models = study_models(scenes, cfg)
+    models = study_models(scenes, cfg, held_out)
     for dataset in dict.fromkeys(d for _, _, d in models.values()):
         build_dataset([out / "demos" / s for s in _trained_on(scenes, dataset)], out / "data" / dataset, cfg.dataset)
     stage("datasets")

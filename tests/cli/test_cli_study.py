@@ -18,6 +18,9 @@ def test_every_scene_gets_a_model_that_never_saw_it():
     assert set(study_models(("doorway",), CROSS_SCENE)) == {
         f"{m}_s{k}" for m in ("medirl", "s-medirl") for k in range(3)
     }
+    assert set(study_models(("doorway", "hallway"), CROSS_SCENE, held_out=False)) == set(
+        study_models(("doorway",), CROSS_SCENE)
+    )
 
 
 @pytest.mark.parametrize(

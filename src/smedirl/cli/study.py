@@ -10,7 +10,8 @@ social-force humans (`smedirl.crossscene`). Every `StudyConfig` setting is a fla
 `reproduce`; `--corrections` defaults to 0 here (each round corrects every model in every scene
 it was trained on: hours on 2 cores, a cluster's job). `--quick` runs every
 stage at minute scale (2 demos per scene, one seed, one epoch, one test run, the expert as the
-only baseline, runs cut at 20 s; flags given beside it win). Writes DIR/report.md and DIR/study.json.
+only baseline, runs cut at 20 s; flags given beside it win); `--no-held-out` trains the
+all-scenes models alone. Writes DIR/report.md and DIR/study.json.
 """
 
 from __future__ import annotations
@@ -48,6 +49,12 @@ def register(sub: argparse._SubParsersAction) -> None:
         help=f"shipped scene names or scene files (default {','.join(SCENES)})",
     )
     p.add_argument("--quick", action="store_true", help="every stage at minute scale (for tests and a first look)")
+    p.add_argument(
+        "--no-held-out",
+        dest="held_out",
+        action="store_false",
+        help="train no leave-one-scene-out models (the all-scenes models alone: a correction round's cost / 5)",
+    )
     add_backend_args(p)
     add_study_config_arg(p)
     add_config_flags(p, CROSS_SCENE, skip=STUDY_FLAGS_SKIP)
@@ -61,7 +68,7 @@ def run(args: argparse.Namespace) -> int:
     start = time.perf_counter()
     with staged(args, "study") as tmp:
         sim = QUICK_SIM if args.quick else SimConfig()
-        result = run_cross_scene(tmp, args.scenes, cfg, backend=backend(args), sim=sim)
+        result = run_cross_scene(tmp, args.scenes, cfg, backend=backend(args), sim=sim, held_out=args.held_out)
         summary = {
             "config": asdict(cfg),
             "scenes": list(args.scenes),
