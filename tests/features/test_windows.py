@@ -1,4 +1,4 @@
-"""IRL windows per passage: which window a frame plans in, and every user of it (features,
+"""IRL windows per passage and lookout: which window a frame plans in, and every user of it (features,
 dataset, the IRL policy and its logged plans, the viewer's reward maps)."""
 
 from dataclasses import replace
