@@ -2,9 +2,9 @@
 
 Each scene is given by its free space, a union of axis-aligned rectangles, plus its passages,
 its lookouts (the corridors' mouths, where the expert waits for the human to come out: each
-gets an IRL window) and the regions episodes start and end in; the walls are the rest of the world's bounds, cut
-into horizontal bands and merged into as few rectangles as the bands allow. Run from the
-repository root:
+gets an IRL window) and the regions episodes start and end in; the walls are the rest of the
+world's bounds, cut into horizontal bands and merged into as few rectangles as the bands allow.
+Run from the repository root:
 
     .venv/bin/python scripts/draw_scenes.py      # writes src/smedirl/data/scenes/{hallway,corner,junction}.yaml
 """

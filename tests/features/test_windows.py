@@ -1,5 +1,5 @@
-"""IRL windows per passage and lookout: which window a frame plans in, and every user of it (features,
-dataset, the IRL policy and its logged plans, the viewer's reward maps)."""
+"""IRL windows per passage and lookout: which window a frame plans in, and every user of it
+(features, dataset, the IRL policy and its logged plans, the viewer's reward maps)."""
 
 from dataclasses import replace
 

@@ -4,8 +4,8 @@ Every policy period (0.2 s) it builds the feature stack of the moment (the robot
 human's history so far, `Observation.human_history` [S, N, 2]) with the same
 `smedirl.features.rasterize` the training samples came from, predicts the reward map,
 extracts a T-step path on the grid of the IRL window the robot is in (`Scene.window_at`: the
-window of the passage or lookout nearest to it) from the robot's cell (the most likely path of the
-finite-horizon MaxEnt policy by default; a path sampled with a seeded generator as an option)
+window of the passage or lookout nearest to it) from the robot's cell (the most likely path of
+the finite-horizon MaxEnt policy by default; a path sampled with a seeded generator as an option)
 and hands ORCA the path's cell `waypoint_step` actions ahead. A plan that stays there holds the
 robot exactly where it is. Within `goal_radius` of its goal it heads straight for it; outside
 every IRL window, off its free cells, or within `goal_radius` of the window's exit toward a goal

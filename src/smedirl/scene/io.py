@@ -108,7 +108,7 @@ def load_scene(name_or_path: str | Path) -> Scene:
     passages = _passages(doc)
     lookouts = _lookouts(doc, passages)
     bounds, obstacles, raster, image = _geometry(doc, path, resolution)
-    regions = _regions(doc, path, bounds)
+    regions = _regions(doc, bounds)
     routes = _routes(doc, regions)
     scene = Scene(
         name=name,
@@ -215,14 +215,23 @@ def _passages(doc: Fields) -> tuple[Door, ...]:
         raise doc.error("passages", "give either `door` or `passages`, not both")
     if "door" in doc.data:
         return (_door(doc.sub("door"), "door"),)
-    entries = doc.raw("passages", [])
-    if not isinstance(entries, list) or len(entries) > MAX_PASSAGES:
-        raise doc.error("passages", f"expected a list of at most {MAX_PASSAGES} passages")
-    passages = tuple(_door(Fields(e, doc.source, f"passages[{k}]"), f"passage{k + 1}") for k, e in enumerate(entries))
-    names = [p.name for p in passages]
-    if len(set(names)) < len(names):
-        raise doc.error("passages", f"passage names repeat: {names}")
+    passages = tuple(_door(f, f"passage{k + 1}") for k, f in enumerate(_entries(doc, "passages", MAX_PASSAGES)))
+    _distinct(doc, "passages", [p.name for p in passages], "passage names")
     return passages
+
+
+def _entries(doc: Fields, key: str, limit: int) -> list[Fields]:
+    """The optional list `key` (at most `limit` entries): each entry's fields."""
+    entries = doc.raw(key, [])
+    if not isinstance(entries, list) or len(entries) > limit:
+        raise doc.error(key, f"expected a list of at most {limit} {key}")
+    return [Fields(e, doc.source, f"{key}[{k}]") for k, e in enumerate(entries)]
+
+
+def _distinct(doc: Fields, key: str, names: list[str], what: str) -> None:
+    """One error at `key` when `names` repeat."""
+    if len(set(names)) < len(names):
+        raise doc.error(key, f"{what} repeat: {names}")
 
 
 def _door(f: Fields, default_name: str) -> Door:
@@ -242,34 +251,23 @@ def _door(f: Fields, default_name: str) -> Door:
 
 def _lookouts(doc: Fields, passages: tuple[Door, ...]) -> tuple[Lookout, ...]:
     """The optional `lookouts`: named points, their names unique among the passages' too."""
-    entries = doc.raw("lookouts", [])
-    if not isinstance(entries, list) or len(entries) > MAX_PASSAGES:
-        raise doc.error("lookouts", f"expected a list of at most {MAX_PASSAGES} lookouts")
     lookouts = []
-    for k, entry in enumerate(entries):
-        f = Fields(entry, doc.source, f"lookouts[{k}]")
+    for f in _entries(doc, "lookouts", MAX_PASSAGES):
         lookouts.append(Lookout(f.identifier("name"), f.array("center", (2,))))
         f.done()
     names = [p.name for p in passages] + [k.name for k in lookouts]
-    if len(set(names)) < len(names):
-        raise doc.error("lookouts", f"names of passages and lookouts repeat: {names}")
+    _distinct(doc, "lookouts", names, "names of passages and lookouts")
     return tuple(lookouts)
 
 
-def _regions(doc: Fields, path: Path, bounds: tuple[float, float, float, float]) -> tuple[Region, ...]:
+def _regions(doc: Fields, bounds: tuple[float, float, float, float]) -> tuple[Region, ...]:
     """The optional `regions`: named simple polygons inside the bounds, names unique."""
-    entries = doc.raw("regions", [])
-    if not isinstance(entries, list) or len(entries) > MAX_REGIONS:
-        raise doc.error("regions", f"expected a list of at most {MAX_REGIONS} regions")
     regions = []
-    for k, entry in enumerate(entries):
-        f = Fields(entry, path, f"regions[{k}]")
+    for f in _entries(doc, "regions", MAX_REGIONS):
         polygon = _polygon(f, bounds)
         regions.append(Region(f.identifier("name"), polygon))
         f.done()
-    names = [r.name for r in regions]
-    if len(set(names)) < len(names):
-        raise doc.error("regions", f"region names repeat: {names}")
+    _distinct(doc, "regions", [r.name for r in regions], "region names")
     return tuple(regions)
 
 
