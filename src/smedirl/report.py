@@ -253,7 +253,7 @@ def study_recipe(cfg: StudyConfig, resolution: float) -> str:
     fixes = f"{cfg.corrections} round(s) of expert corrections; " if cfg.corrections else ""
     return (
         f"Seed {cfg.seed}; {cfg.demos} expert demonstrations on `{cfg.demo_episodes}`; features "
-        f"`{cfg.dataset.features}`; {cfg.train_seeds} training seeds per method, {t.epochs} epochs, "
+        f"`{cfg.dataset.features}`; training seeds {', '.join(map(str, cfg.seeds))} per method, {t.epochs} epochs, "
         f"counter-stop threshold {t.stop_threshold} s, extrapolated demonstrations within "
         f"{t.extrapolate_radius * resolution:g} m (S-MEDIRL), {aware}; {fixes}"
         f"{'sampled' if cfg.sample_plan else 'most likely'} plans of {cfg.plan_horizon} steps at "

@@ -65,7 +65,12 @@ class StudyConfig:
     demos: int = setting(15, "expert demonstrations (the paper's 15)", within="[1, 100000]")
     demo_episodes: str = setting("train", "suite the demos come from, or 'random' configurations")
     methods: tuple[str, ...] = setting(("medirl", "s-medirl"), "learned methods", choices=tuple(METHODS))
-    train_seeds: int = setting(3, "training seeds per method (0 .. n-1; every seed is reported)", within="[1, 100]")
+    train_seeds: int = setting(3, "training seeds per method (every seed is reported)", within="[1, 100]")
+    first_seed: int = setting(
+        0,
+        "the first training seed (seeds first .. first + n - 1: a study's seeds split over runs)",
+        within="[0, 10000]",
+    )
     dataset: DatasetOptions = setting(help="samples", default_factory=lambda: DatasetOptions(features="social"))
     train: TrainConfig = setting(help="training", default_factory=lambda: STUDY_TRAINING)
     corrections: int = setting(
@@ -93,8 +98,8 @@ class StudyConfig:
 
     @property
     def seeds(self) -> range:
-        """The training seeds: 0 .. train_seeds - 1."""
-        return range(self.train_seeds)
+        """The training seeds: first_seed .. first_seed + train_seeds - 1."""
+        return range(self.first_seed, self.first_seed + self.train_seeds)
 
 
 def model_name(method: str, seed: int) -> str:

@@ -56,7 +56,18 @@ from smedirl.study import (
 #: over luck), and the machinery.
 FIXED = (
     *STUDY_FLAGS_SKIP,
-    *("methods", "train_seeds", "val_episodes", "val_runs", "seed", "episodes", "runs", "baselines", "workers"),
+    *(
+        "methods",
+        "train_seeds",
+        "first_seed",
+        "val_episodes",
+        "val_runs",
+        "seed",
+        "episodes",
+        "runs",
+        "baselines",
+        "workers",
+    ),
 )
 
 DISTRIBUTIONS = ("choice", "uniform", "loguniform", "randint")
@@ -142,7 +153,7 @@ def seed_scores(scene: Scene, out: Path, cfg: StudyConfig, method: str, seed: in
     if out.exists():
         shutil.rmtree(out)  # a seed cut short by a kill starts over
     name = model_name(method, seed)
-    cfg = replace(cfg, methods=(method,), train_seeds=seed + 1, workers=1)
+    cfg = replace(cfg, methods=(method,), train_seeds=1, first_seed=seed, workers=1)
     runs = train_models({name: out.parent / "data"}, out / "runs", cfg)
     demos = {name: {scene.name: out.parent / "demos"}}
     drives = {scene.name: (scene, correction_episodes(scene, out.parent / "demos", cfg))}

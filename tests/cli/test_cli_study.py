@@ -2,6 +2,7 @@
 
 import csv
 import json
+from dataclasses import replace
 
 import pytest
 
@@ -21,6 +22,10 @@ def test_every_scene_gets_a_model_that_never_saw_it():
     assert set(study_models(("doorway", "hallway"), CROSS_SCENE, held_out=False)) == set(
         study_models(("doorway",), CROSS_SCENE)
     )
+    # a study's seeds split over two runs: the second trains seeds 1 and 2 under their own names
+    later = study_models(("doorway", "hallway"), replace(CROSS_SCENE, train_seeds=2, first_seed=1), held_out=False)
+    assert set(later) == {f"{m}_s{k}" for m in ("medirl", "s-medirl") for k in (1, 2)}
+    assert later["s-medirl_s2"] == models["s-medirl_s2"]
 
 
 @pytest.mark.parametrize(

@@ -109,6 +109,8 @@ def test_the_study_and_training_flags_come_from_their_configs():
     cfg = config_from_args(p.parse_args(["--lr", "0.001", "--features", "paper", "--train-seeds", "2"]), StudyConfig())
     assert cfg.train.lr == 0.001 and cfg.dataset.features == "paper" and list(cfg.seeds) == [0, 1]
     assert cfg.train.epochs == StudyConfig().train.epochs == 8  # the study's recipe, not TrainConfig's 16
+    later = config_from_args(p.parse_args(["--train-seeds", "2", "--first-seed", "3"]), StudyConfig())
+    assert list(later.seeds) == [3, 4]
     help_text = p.format_help()
     assert "--method " not in help_text and "--in-channels" not in help_text and "--plan-horizon" in help_text
     assert "(default 8)" in _parser(StudyConfig().train).format_help()  # defaults shown are the base's

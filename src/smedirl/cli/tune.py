@@ -51,7 +51,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     add_ray_address_arg(p)
     add_study_config_arg(p)
     # not flags here: set per trial, or what tune never runs (the reported suite)
-    unused = ("methods", "train_seeds", "workers", "episodes", "runs", "baselines")
+    unused = ("methods", "train_seeds", "first_seed", "workers", "episodes", "runs", "baselines")
     add_config_flags(p, StudyConfig(), skip=(*STUDY_FLAGS_SKIP, *unused))
     p.set_defaults(func=run)
 
