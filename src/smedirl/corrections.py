@@ -31,7 +31,7 @@ from smedirl.episodes import Episode
 from smedirl.metrics import surface_gap
 from smedirl.parallel import LOCAL, Backend, parallel_map
 from smedirl.scene import Scene, shared_scene
-from smedirl.sim import SimConfig, Takeover, TrajectoryLog, run_episode, save_log
+from smedirl.sim import Observation, SimConfig, Takeover, Task, TrajectoryLog, run_episode, save_log
 
 
 @dataclass(frozen=True)
@@ -94,17 +94,49 @@ def correction_times(log: TrajectoryLog, dt: float, period: float, cfg: Correcti
     return sorted(set(takeover_times(gap, dt, period, cfg)) | set(stalls))
 
 
+class Replay:
+    """A policy run's waypoints again, call by call, under its name: a takeover run is the
+    learner's own run (same seed and run) up to the takeover, so its waypoints need no
+    replanning (the same states bit for bit, at the cost of the simulation alone)."""
+
+    privileged = False
+
+    def __init__(self, name: str, waypoints: list[tuple[float, float]]) -> None:
+        self.name = name
+        self.waypoints = waypoints
+        self.calls = 0
+
+    def reset(self, task: Task) -> None:
+        """Start again from the first waypoint."""
+        self.calls = 0
+
+    def act(self, obs: Observation) -> tuple[float, float]:
+        """The recorded waypoint of this call."""
+        self.calls += 1
+        return self.waypoints[self.calls - 1]
+
+
 def _correct_one(job: tuple) -> list[tuple[str, dict]]:
     """Worker: one learner run and its corrections; returns (log path, demo fields) per kept one."""
     scene_source, episode, learner, seed, run, cfg, config, folder, stem = job
     scene = shared_scene(scene_source)
-    log = run_episode(scene, episode, make_policy(learner), config, seed=seed, run=run)
+    policy = make_policy(learner)
+    waypoints: list[tuple[float, float]] = []
+    log = run_episode(
+        scene,
+        episode,
+        policy,
+        config,
+        seed=seed,
+        run=run,
+        watch=lambda _obs, _p, w: waypoints.append((float(w[0]), float(w[1]))),  # copies: a policy may reuse arrays
+    )
     kept = []
     for k, t in enumerate(correction_times(log, config.dt, config.policy_period, cfg)):
         fixed = run_episode(
             scene,
             episode,
-            make_policy(learner),
+            Replay(policy.name, waypoints),
             config,
             seed=seed,
             run=run,

@@ -4,14 +4,14 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from smedirl.agents import OrcaPolicy
+from smedirl.agents import ExpertPolicy, OrcaBackoffPolicy, OrcaPolicy
 from smedirl.corrections import CorrectionConfig, correction_times, record_corrections, stall_times, takeover_times
 from smedirl.demos import Demo
 from smedirl.diagnose import KEEP, closest_approach, diagnose_run, replay
 from smedirl.episodes import Episode, Human, load_suite
 from smedirl.metrics import surface_gap, surface_gaps
 from smedirl.scene import load_scene
-from smedirl.sim import TrajectoryLog
+from smedirl.sim import Takeover, TrajectoryLog, load_log, run_episode
 from smedirl.viz.closest import plot_closest_approaches
 
 
@@ -88,6 +88,20 @@ def test_corrections_are_expert_runs_labelled_after_their_takeover(scene, close_
         mask = f.labelled(t)
         assert mask[int(round(f.label_from * 10))] and not mask[: int(round(f.label_from * 10))].any()
         assert (tmp_path / f.file).exists()
+
+
+def test_corrections_replay_the_learner_up_to_the_takeover_bit_for_bit(scene, close_call, tmp_path):
+    cfg = CorrectionConfig(runs=1, every=1.0)
+    fixes = record_corrections(scene, [close_call], "orca-backoff", 0, tmp_path, cfg, workers=1)
+    assert len(fixes) >= 2
+    for f in fixes:  # each kept log is the takeover run of the learner itself, replanning
+        again = run_episode(
+            scene, close_call, OrcaBackoffPolicy(), seed=0, run=f.run, takeover=Takeover(ExpertPolicy(), f.label_from)
+        )
+        kept = load_log(tmp_path / f.file)
+        assert np.array_equal(kept.robot_position, again.robot_position)
+        assert np.array_equal(kept.human_position, again.human_position)
+        assert kept.meta["policy"] == again.meta["policy"] == "orca-backoff"
 
 
 def test_diagnose_command_writes_table_and_figure(scene, close_call, tmp_path, capsys):
