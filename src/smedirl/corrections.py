@@ -94,7 +94,7 @@ def correction_times(log: TrajectoryLog, dt: float, period: float, cfg: Correcti
     return sorted(set(takeover_times(gap, dt, period, cfg)) | set(stalls))
 
 
-class Replay:
+class WaypointReplay:
     """A policy run's waypoints again, call by call, under its name: a takeover run is the
     learner's own run (same seed and run) up to the takeover, so its waypoints need no
     replanning (the same states bit for bit, at the cost of the simulation alone)."""
@@ -136,7 +136,7 @@ def _correct_one(job: tuple) -> list[tuple[str, dict]]:
         fixed = run_episode(
             scene,
             episode,
-            Replay(policy.name, waypoints),
+            WaypointReplay(policy.name, waypoints),
             config,
             seed=seed,
             run=run,
