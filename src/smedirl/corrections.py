@@ -31,7 +31,7 @@ from smedirl.episodes import Episode
 from smedirl.metrics import surface_gap
 from smedirl.parallel import LOCAL, Backend, parallel_map
 from smedirl.scene import Scene, shared_scene
-from smedirl.sim import Observation, SimConfig, Takeover, Task, TrajectoryLog, run_episode, save_log
+from smedirl.sim import SimConfig, Takeover, TrajectoryLog, WaypointReplay, run_episode, save_log
 
 
 @dataclass(frozen=True)
@@ -92,28 +92,6 @@ def correction_times(log: TrajectoryLog, dt: float, period: float, cfg: Correcti
     goal = np.asarray(log.meta["episode"]["robot"]["goal"], dtype=float)
     stalls = stall_times(log.robot_position, goal, int(np.argmin(gap)), dt, period, cfg)
     return sorted(set(takeover_times(gap, dt, period, cfg)) | set(stalls))
-
-
-class WaypointReplay:
-    """A policy run's waypoints again, call by call, under its name: a takeover run is the
-    learner's own run (same seed and run) up to the takeover, so its waypoints need no
-    replanning (the same states bit for bit, at the cost of the simulation alone)."""
-
-    privileged = False
-
-    def __init__(self, name: str, waypoints: list[tuple[float, float]]) -> None:
-        self.name = name
-        self.waypoints = waypoints
-        self.calls = 0
-
-    def reset(self, task: Task) -> None:
-        """Start again from the first waypoint."""
-        self.calls = 0
-
-    def act(self, obs: Observation) -> tuple[float, float]:
-        """The recorded waypoint of this call."""
-        self.calls += 1
-        return self.waypoints[self.calls - 1]
 
 
 def _correct_one(job: tuple) -> list[tuple[str, dict]]:

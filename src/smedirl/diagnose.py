@@ -31,7 +31,7 @@ from smedirl.agents import make_policy
 from smedirl.episodes import Episode
 from smedirl.metrics import INTIMATE_ZONE, plan_deviations, surface_gap, surface_gaps
 from smedirl.scene import Grid, Scene
-from smedirl.sim import Observation, Policy, SimConfig, Takeover, TrajectoryLog, run_episode
+from smedirl.sim import Observation, Policy, SimConfig, Takeover, TrajectoryLog, WaypointReplay, run_episode
 
 KEEP = INTIMATE_ZONE  # m, the distance the expert must keep from the point of no return on
 SEARCH_STEP = 0.4  # s between the takeover times tried
@@ -114,11 +114,12 @@ def diagnose_run(
     no_return, correction = None, None
     period = config.policy_period
     t = np.floor(closest / period + 1e-9) * period
+    waypoints = [(float(m.waypoint[0]), float(m.waypoint[1])) for m in moments]
     while t >= max(0.0, closest - SEARCH_SPAN) - 1e-9:
         fixed = run_episode(
             scene,
             episode,
-            make_policy(spec),
+            WaypointReplay(log.meta["policy"], waypoints),
             config,
             seed=seed,
             run=run,

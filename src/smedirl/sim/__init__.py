@@ -11,7 +11,7 @@ from typing import Any
 from smedirl.sim.core import HUMAN_MODELS, SimConfig, Simulation, human_solo_times
 from smedirl.sim.interface import Observation, Policy, Privileged, Task
 from smedirl.sim.log import TrajectoryLog, load_log, save_log
-from smedirl.sim.run import Takeover, make_log, run_episode
+from smedirl.sim.run import Takeover, WaypointReplay, make_log, run_episode
 
 _ENV_NAMES = ("ENV_ID", "DoorCrossingEnv", "register_env")
 
@@ -35,6 +35,7 @@ __all__ = [
     "SimConfig",
     "Simulation",
     "Takeover",
+    "WaypointReplay",
     "Task",
     "TrajectoryLog",
     "human_solo_times",

@@ -12,7 +12,7 @@ import numpy as np
 from smedirl.episodes import Episode, jittered, run_rng, run_seed
 from smedirl.scene import Scene
 from smedirl.sim.core import POSITION, VELOCITY, SimConfig, Simulation, human_solo_times
-from smedirl.sim.interface import Observation, Policy
+from smedirl.sim.interface import Observation, Policy, Task
 from smedirl.sim.log import Plans, TrajectoryLog, headings
 
 
@@ -22,6 +22,28 @@ class Takeover:
 
     policy: Policy
     time: float
+
+
+class WaypointReplay:
+    """A policy run's waypoints again, call by call, under its name: a `Takeover` run of the
+    same (episode, seed, run) is that run up to the takeover, so its waypoints need no
+    replanning (the same states bit for bit, at the cost of the simulation alone)."""
+
+    privileged = False
+
+    def __init__(self, name: str, waypoints: list[tuple[float, float]]) -> None:
+        self.name = name
+        self.waypoints = waypoints
+        self.calls = 0
+
+    def reset(self, task: Task) -> None:
+        """Start again from the first waypoint."""
+        self.calls = 0
+
+    def act(self, obs: Observation) -> tuple[float, float]:
+        """The recorded waypoint of this call."""
+        self.calls += 1
+        return self.waypoints[self.calls - 1]
 
 
 #: Called at every policy call with what the driving policy saw, the policy and its waypoint.
