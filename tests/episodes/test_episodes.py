@@ -26,7 +26,7 @@ def scene():
 def test_shipped_suites_mirror_the_paper(scene):
     """The paper's train/val/test sizes, and the larger val-like `tune` suite, none sharing an episode."""
     suites = {name: load_suite(name, scene) for name in ("train", "val", "test", "tune")}
-    assert [len(suites[n]) for n in ("train", "val", "test", "tune")] == [7, 10, 13, 40]
+    assert [len(s) for s in suites.values()] == [7, 10, 13, 40]
     assert sum(e.conflict for e in suites["test"]) == 10
     assert sum(e.conflict for e in suites["val"]) >= 6
     assert sum(e.conflict for e in suites["tune"]) == 32  # val's share of conflicts, 4x its size
