@@ -16,10 +16,10 @@ from smedirl.agents.spacetime import (
     interpolate,
     make_moves,
 )
-from smedirl.episodes import load_suite
+from smedirl.episodes import Episode, Human, load_suite
 from smedirl.metrics import episode_metrics
 from smedirl.scene import Grid, load_scene
-from smedirl.sim import run_episode
+from smedirl.sim import Takeover, WaypointReplay, run_episode
 
 CONFLICTS = ("test-03", "test-05", "test-09")
 FREE = "test-02"
@@ -100,6 +100,23 @@ def test_expert_is_deterministic(scene, episodes, logs):
     again = run_episode(scene, episodes["test-03"], ExpertPolicy(), seed=0, run=0)
     assert np.array_equal(again.robot_position, logs["test-03"].robot_position)
     assert np.array_equal(again.waypoint, logs["test-03"].waypoint)
+
+
+def test_expert_taking_over_far_from_the_start_plans_around_where_the_robot_is(scene):
+    """A learner that wandered 2.7 m off the start-goal line (farther than the grid's margin)
+    hands over: the expert's grid covers the robot there, and it drives on to the goal (a
+    grid around the start would hold it still, every move being off the grid)."""
+    ep = Episode(
+        "wander", np.array([-2.5, 0.0]), np.array([2.5, 0.0]), (Human(np.array([3.5, 3.0]), np.array([3.5, 2.0])),)
+    )
+    expert = ExpertPolicy()
+    log = run_episode(
+        scene, ep, WaypointReplay("learner", [(-2.5, -2.7)] * 15), jitter=0, takeover=Takeover(expert, 3.0)
+    )
+    here = log.robot_position[30]
+    assert here[1] < -2.6  # where the expert took over: 2.6 m and more below start and goal
+    assert expert.st is not None and expert.st.grid.contains(expert.st.grid.to_cell(here[None]))[0]
+    assert log.meta["outcome"]["status"] == "success"
 
 
 def test_expert_needs_the_privileged_observation(scene, episodes):

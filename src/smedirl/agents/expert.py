@@ -42,7 +42,7 @@ class ExpertConfig:
 
     cell: float = 0.1  # m, planning grid cell (a cell centre sits on the door's centre)
     horizon: float = 20.0  # s of look-ahead
-    margin: float = 1.5  # m around the robot's start, goal and the passages on its way that the grid covers
+    margin: float = 1.5  # m around the robot (when the expert first drives), its goal and the passages on its way
     distance_weight: float = 0.1  # s per metre moved
     motion_weight: float = 0.05  # s per period spent moving
     personal_weight: float = 1.0  # s per period at contact (see PersonalSpace)
@@ -150,23 +150,31 @@ class ExpertPolicy:
         self.config = config
 
     def reset(self, task: Task) -> None:
-        """Build the planning grid, its moves and the static cost-to-go for this episode."""
-        c, scene = self.config, task.scene
+        """Take this episode's task; the planning grid waits for the first `act` (see `_plan_grid`)."""
         self.task = task
         self.reach = task.max_speed * task.policy_period
-        route = shortest_route(scene, task.robot_radius, task.robot_start, task.robot_goal)
-        grid = planning_grid(scene, np.stack([task.robot_start, task.robot_goal]), c.cell, c.margin, route)
+        self.layers = int(round(self.config.horizon / task.policy_period))
+        self.candidates = self._candidate_offsets()
+        self.st: SpaceTimeGrid | None = None
+        self.human_fields: list[PathField] | None = None
+        self.personal: PersonalSpace | None = None
+
+    def _plan_grid(self, here: np.ndarray) -> SpaceTimeGrid:
+        """The planning grid, its moves and the static cost-to-go, around `here` (where the robot
+        is when the expert first drives: its start in its own runs, the learner's position in a
+        takeover) and its goal. A grid around the episode's start would cut off the room a
+        takeover away from it needs to step aside, since moves stay on the grid."""
+        c, task = self.config, self.task
+        route = shortest_route(task.scene, task.robot_radius, here, task.robot_goal)
+        grid = planning_grid(task.scene, np.stack([here, task.robot_goal]), c.cell, c.margin, route)
         self.centres = grid.cell_centers()
-        free = clearance_at(scene, self.centres) >= task.robot_radius
+        free = clearance_at(task.scene, self.centres) >= task.robot_radius
         gap = np.linalg.norm(self.centres - task.robot_goal, axis=-1)
         goal = np.unravel_index(np.argmin(np.where(free, gap, np.inf)), grid.shape)
         offsets, move_cost = make_moves(c.cell, self.reach, c.distance_weight, c.motion_weight)
-        self.st = SpaceTimeGrid(grid, free, (int(goal[0]), int(goal[1])), task.policy_period, offsets, move_cost)
-        self.terminal = cost_to_go(self.st)
-        self.layers = int(round(c.horizon / task.policy_period))
-        self.candidates = self._candidate_offsets()
-        self.human_fields: list[PathField] | None = None
-        self.personal: PersonalSpace | None = None
+        st = SpaceTimeGrid(grid, free, (int(goal[0]), int(goal[1])), task.policy_period, offsets, move_cost)
+        self.terminal = cost_to_go(st)
+        return st
 
     def _candidate_offsets(self) -> np.ndarray:
         """[rings * directions, 2] offsets (m) of the moving first-move candidates."""
@@ -181,15 +189,18 @@ class ExpertPolicy:
         goal, here = self.task.robot_goal, obs.robot_position
         if math.dist(here, goal) <= self.reach:
             return float(goal[0]), float(goal[1])
+        if self.st is None:
+            self.st = self._plan_grid(here)
+        st = self.st
         humans = self._predict(obs)  # [N, L + 1, 2]
         personal = self.personal
         assert personal is not None  # _predict builds it with the humans' path fields
         costs = sum_over_humans(personal, self.centres, humans[:, 1:])  # layers 1..L
-        values = backward_values(self.st, self.terminal, costs[1:])  # values[0] is V_1
-        cell = np.clip(self.st.grid.to_cell(here), 0, np.array(self.st.grid.shape) - 1)
-        if not self.st.offsets[best_move(self.st, cell, costs[0] + values[0])].any():
+        values = backward_values(st, self.terminal, costs[1:])  # values[0] is V_1
+        cell = np.clip(st.grid.to_cell(here), 0, np.array(st.grid.shape) - 1)
+        if not st.offsets[best_move(st, cell, costs[0] + values[0])].any():
             return float(here[0]), float(here[1])  # the plan waits: stand still
-        return self._first_move(here, values[0], humans[:, 1:2], personal)
+        return self._first_move(st.grid, here, values[0], humans[:, 1:2], personal)
 
     def _predict(self, obs: Observation) -> np.ndarray:
         """Each human's predicted positions [N, layers + 1, 2]."""
@@ -213,7 +224,7 @@ class ExpertPolicy:
         )
 
     def _first_move(
-        self, here: np.ndarray, next_values: np.ndarray, humans: np.ndarray, personal: PersonalSpace
+        self, grid: Grid, here: np.ndarray, next_values: np.ndarray, humans: np.ndarray, personal: PersonalSpace
     ) -> tuple[float, float]:
         """The plan moves: the best point on the rings, by move cost + personal space + V_1.
 
@@ -227,9 +238,9 @@ class ExpertPolicy:
         score = (
             c.distance_weight * length
             + sum_over_humans(personal, points, humans)[0]
-            + interpolate(self.st.grid, next_values, points)
+            + interpolate(grid, next_values, points)
         )
-        off_grid = ~self.st.grid.contains(self.st.grid.to_cell(points))  # where the plan has no values
+        off_grid = ~grid.contains(grid.to_cell(points))  # where the plan has no values
         blocked = (clearance_at(self.task.scene, points) < self.task.robot_radius) | off_grid
         if blocked.all():
             return float(here[0]), float(here[1])
