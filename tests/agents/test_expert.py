@@ -119,6 +119,20 @@ def test_expert_taking_over_far_from_the_start_plans_around_where_the_robot_is(s
     assert log.meta["outcome"]["status"] == "success"
 
 
+def test_expert_keeps_off_its_goal_while_a_human_walks_through_it(scene):
+    """The goal lies on the human's way: the expert waits aside until the human has passed,
+    rather than arriving first and standing in its way."""
+    ep = Episode(
+        "goal-on-the-way",
+        np.array([-2.5, 1.2]),
+        np.array([-1.2, 0.0]),
+        (Human(np.array([2.5, 0.0]), np.array([-3.0, 0.0])),),
+    )
+    log = run_episode(scene, ep, ExpertPolicy(), jitter=0)
+    assert log.meta["outcome"]["status"] == "success"
+    assert episode_metrics(log).min_distance >= 0.45
+
+
 def test_expert_needs_the_privileged_observation(scene, episodes):
     from smedirl.sim import Simulation
 
@@ -211,6 +225,21 @@ def test_a_blocked_cell_in_space_time_forces_a_wait():
     assert [c[1] for c in cells[:10]] == [0, 0, 0, 0, 0, 2, 4, 6, 8, 10]
     unblocked = np.broadcast_to(cost_to_go(st), values.shape)
     assert rollout(st, unblocked, np.zeros_like(costs), (1, 0)).index((1, 10)) == 5
+
+
+def test_a_human_passing_the_goal_moves_the_robot_off_it_and_back():
+    """Time stops at the goal but the occupancy cost does not: a robot at its goal steps off
+    it while a human stands on it (layers 3..5), and comes back."""
+    free = np.ones((3, 11), dtype=bool)
+    st = tiny(free, (1, 10))
+    costs = np.zeros((12, 3, 11))
+    costs[2:5, 1, 8:11] = 50.0  # the human's body on the goal and its neighbours, layers 3..5
+    values = backward_values(st, cost_to_go(st), costs)
+    cells = rollout(st, values, costs, (1, 10))
+    assert cells[0] == cells[-1] == (1, 10)
+    assert all(costs[k - 1][c] == 0 for k, c in enumerate(cells) if k)  # never where the human is
+    assert 0 < values[0][st.goal] < 50.0  # stepping aside costs time, far less than standing in the way
+    assert rollout(st, values, np.zeros_like(costs), (1, 10)) != cells
 
 
 def test_interpolate_is_exact_on_a_linear_map():

@@ -9,8 +9,9 @@ one period ahead. Whether to move is the grid plan's first move: "stay" returns 
 own position, which holds it still. Where to move is chosen off-grid, from the robot's true
 position, among points on rings up to max speed * period, each scored by its move cost +
 personal-space cost + the interpolated cost-to-go of layer 1. Within one move of its goal it
-heads straight for it. Going first, waiting aside and going once the door is clear all come
-out of the cost; nothing in here knows about episodes or the doorway's layout."""
+heads straight for it, unless the plan would leave the goal (a human about to walk past it).
+Going first, waiting aside and going once the door is clear all come out of the cost; nothing
+in here knows about episodes or the doorway's layout."""
 
 from __future__ import annotations
 
@@ -185,20 +186,25 @@ class ExpertPolicy:
         return ring.reshape(-1, 2)
 
     def act(self, obs: Observation) -> tuple[float, float]:
-        """The plan's point one period ahead; the goal itself once it is within one move."""
+        """The plan's point one period ahead; the goal itself once it is within one move and
+        the plan would stay there."""
         goal, here = self.task.robot_goal, obs.robot_position
-        if math.dist(here, goal) <= self.reach:
-            return float(goal[0]), float(goal[1])
         if self.st is None:
             self.st = self._plan_grid(here)
         st = self.st
         humans = self._predict(obs)  # [N, L + 1, 2]
         personal = self.personal
         assert personal is not None  # _predict builds it with the humans' path fields
+        near_goal = math.dist(here, goal) <= self.reach
+        if near_goal and not sum_over_humans(personal, self.centres[st.goal], humans[:, 1:]).any():
+            return float(goal[0]), float(goal[1])  # no human comes near the goal: the plan stays there
         costs = sum_over_humans(personal, self.centres, humans[:, 1:])  # layers 1..L
         values = backward_values(st, self.terminal, costs[1:])  # values[0] is V_1
+        ahead = costs[0] + values[0]
+        if near_goal and not st.offsets[best_move(st, st.goal, ahead)].any():
+            return float(goal[0]), float(goal[1])
         cell = np.clip(st.grid.to_cell(here), 0, np.array(st.grid.shape) - 1)
-        if not st.offsets[best_move(st, cell, costs[0] + values[0])].any():
+        if not st.offsets[best_move(st, cell, ahead)].any():
             return float(here[0]), float(here[1])  # the plan waits: stand still
         return self._first_move(st.grid, here, values[0], humans[:, 1:2], personal)
 

@@ -5,13 +5,16 @@ from a cell to any cell within `reach` (max speed * period), staying included. C
 
     V_L(a) = terminal(a)
     V_k(a) = period + min_m [ move_cost_m + C_{k+1}(a + off_m) + V_{k+1}(a + off_m) ]
-    V_k(goal) = 0                      (the goal absorbs: no more time is spent there)
+    V_k(goal) = min_m [ move_cost_m + C_{k+1}(goal + off_m) + V_{k+1}(goal + off_m) ]
+                                       (time stops at the goal, the occupancy cost does not)
 
 with move_cost = distance_weight * |off| + motion_weight * [off != 0] (a little distance, a
 small price on moving, so that waiting is a clean stop), C_k the occupancy cost of layer k
 (`PersonalSpace.cost`) and only free cells as destinations. The static cost-to-go (`cost_to_go`)
 is the fixed point of the same backup with C = 0: the time to the goal along the grid's
-shortest path, the natural terminal value. A move checks only its destination: obstacles must
+shortest path, the natural terminal value. The run goes on after the robot's arrival until the
+humans have arrived too, so a robot standing at its goal still pays for a human walking past
+it, and the plan may step aside and come back. A move checks only its destination: obstacles must
 be at least as thick as the longest move, which inflated ones are (2 radii = 0.6 m > 0.26 m).
 """
 
@@ -36,7 +39,7 @@ class SpaceTimeGrid:
 
     grid: Grid
     free: np.ndarray  # [rows, cols] bool, destinations the robot's disk fits in
-    goal: tuple[int, int]  # (row, col) of the absorbing goal cell
+    goal: tuple[int, int]  # (row, col) of the goal cell, where time stops
     period: float  # s per layer
     offsets: np.ndarray  # [M, 2] int, (d_row, d_col) of each move, (0, 0) included
     move_cost: np.ndarray  # [M] s, distance_weight * length (m) + motion_weight if it moves
@@ -101,8 +104,9 @@ def _backup(st: SpaceTimeGrid, next_total: np.ndarray, padded: np.ndarray) -> np
             np.minimum(nearest, padded[r + di : r + di + rows, r + dj : r + dj + cols], out=nearest)
         nearest += cost
         np.minimum(best, nearest, out=best)
+    at_goal = best[st.goal]  # waiting at the goal costs no time, only its occupancy cost
     best += st.period
-    best[st.goal] = 0.0
+    best[st.goal] = at_goal
     return np.minimum(best, BLOCKED, out=best)
 
 
