@@ -94,9 +94,10 @@ class Demo:
         return (time >= self.label_from - 1e-9) & (time <= upper + 1e-9)
 
 
-def random_episodes(scene: Scene, count: int, seed: int) -> list[Episode]:
-    """`count` distinct random episodes from the suites' distribution, none equal to the
-    scene's shipped val/test episodes (where it ships them)."""
+def random_episodes(scene: Scene, count: int, seed: int, conflict_share: float = CONFLICT_SHARE) -> list[Episode]:
+    """`count` distinct random episodes from the suites' distribution, each a conflict with
+    probability `conflict_share`, none equal to the scene's shipped val/test episodes (where it
+    ships them)."""
     rng = np.random.default_rng(seed)
     shipped = [s for s in ("val", "test") if is_file(builtin_suite_path(scene.name, s))]
     held_out = [e for suite in shipped for e in load_suite(suite, scene)]
@@ -104,7 +105,7 @@ def random_episodes(scene: Scene, count: int, seed: int) -> list[Episode]:
     for _ in range(count + MAX_DRAWS):
         if len(out) == count:
             break
-        conflict = bool(rng.uniform() < CONFLICT_SHARE)
+        conflict = bool(rng.uniform() < conflict_share)
         ep = sample_episode(scene, rng, f"random-{seed}-{len(out) + 1:03d}", conflict)
         if not any(_same_configuration(ep, h) for h in held_out + out):
             out.append(ep)
@@ -115,9 +116,12 @@ def random_episodes(scene: Scene, count: int, seed: int) -> list[Episode]:
     return out
 
 
-def demo_episodes(scene: Scene, suite: str, count: int, seed: int) -> list[Episode]:
-    """The episodes to demonstrate: `count` random ones for "random", else the named suite."""
-    return random_episodes(scene, count, seed) if suite == "random" else load_suite(suite, scene)
+def demo_episodes(
+    scene: Scene, suite: str, count: int, seed: int, conflict_share: float = CONFLICT_SHARE
+) -> list[Episode]:
+    """The episodes to demonstrate: `count` random ones for "random" (`random_episodes`), else
+    the named suite."""
+    return random_episodes(scene, count, seed, conflict_share) if suite == "random" else load_suite(suite, scene)
 
 
 def _same_configuration(a: Episode, b: Episode, tol: float = 0.05) -> bool:

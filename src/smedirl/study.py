@@ -29,7 +29,7 @@ from smedirl.agents.spec import PolicySpec
 from smedirl.configs import check_settings, setting, updated
 from smedirl.corrections import record_corrections
 from smedirl.dataset import DatasetOptions, build_dataset
-from smedirl.demos import demo_episodes, read_demos, record_demos, write_manifest
+from smedirl.demos import CONFLICT_SHARE, demo_episodes, read_demos, record_demos, write_manifest
 from smedirl.episodes import Episode, load_suite
 from smedirl.evaluation import evaluate, policy_label
 from smedirl.irl.config import METHODS, TrainConfig
@@ -80,6 +80,11 @@ class StudyConfig:
         14,
         "random configurations (never val or test) the learner also drives in a correction round",
         within="[0, 1000]",
+    )
+    correction_conflicts: float = setting(
+        CONFLICT_SHARE,
+        "share of conflicts among those random configurations (the shipped suites' share by default)",
+        within="[0, 1]",
     )
     val_episodes: str = setting("val", "the suite checkpoints are selected on")
     val_runs: int = setting(1, "selection runs per val episode", within="[1, 100]")
@@ -155,10 +160,14 @@ def train_models(
 
 def correction_episodes(scene: Scene, demos: Path, cfg: StudyConfig) -> list[Episode]:
     """The configurations a correction round drives in `scene`: those of the demonstrations in
-    the folder `demos`, then `cfg.correction_episodes` random new ones (never val or test)."""
+    the folder `demos`, then `cfg.correction_episodes` random new ones (never val or test), a
+    `cfg.correction_conflicts` share of them conflicts."""
     shown = {d.episode for d, _ in read_demos(demos)}
     demonstrated = [e for e in demo_episodes(scene, cfg.demo_episodes, cfg.demos, cfg.seed) if e.id in shown]
-    return demonstrated + demo_episodes(scene, "random", cfg.correction_episodes, cfg.seed + CORRECTION_SEED_OFFSET)
+    drawn = demo_episodes(
+        scene, "random", cfg.correction_episodes, cfg.seed + CORRECTION_SEED_OFFSET, cfg.correction_conflicts
+    )
+    return demonstrated + drawn
 
 
 def correction_round(

@@ -67,6 +67,13 @@ def test_random_episodes_are_distinct_and_not_held_out(scene):
     assert [e.id for e in random_episodes(scene, 6, seed=3)] == [e.id for e in eps]
 
 
+def test_random_episodes_draw_the_asked_share_of_conflicts(scene):
+    assert not any(e.conflict for e in random_episodes(scene, 8, seed=3, conflict_share=0.0))
+    assert all(e.conflict for e in random_episodes(scene, 8, seed=3, conflict_share=1.0))
+    default = [e.conflict for e in random_episodes(scene, 40, seed=3)]
+    assert 24 <= sum(default) <= 38  # about the suites' 80 %
+
+
 def _csv(path, rows, header="time,robot_x,robot_y,human_x,human_y"):
     path.write_text(header + "\n" + "\n".join(",".join(f"{v}" for v in r) for r in rows) + "\n")
     return path

@@ -16,7 +16,7 @@ from smedirl.irl.net import RewardNetConfig
 from smedirl.irl.trainer import Trainer
 from smedirl.scene import load_scene
 from smedirl.sim import SimConfig
-from smedirl.study import StudyConfig, correction_round
+from smedirl.study import StudyConfig, correction_episodes, correction_round
 
 TINY = TrainConfig(epochs=1, net=RewardNetConfig(channels=(4, 8)))
 
@@ -64,3 +64,15 @@ def test_a_round_corrects_each_model_in_each_of_its_scenes_and_trains_it_on_all(
         config = json.loads((runs[name] / "config.json").read_text())
         assert runs[name] == out / "runs" / name and config["data_path"] == str(out / "data" / name)
         assert config["train"]["seed"] == trained[name][1]
+
+
+def test_the_round_drives_the_demonstrated_configurations_then_random_ones_with_the_asked_conflicts(tmp_path):
+    scene = load_scene("doorway")
+    train = load_suite("train", scene)
+    record_demos(scene, train[:2], 2, 0, tmp_path / "demos", workers=1)
+    for share in (0.0, 1.0):
+        eps = correction_episodes(
+            scene, tmp_path / "demos", StudyConfig(correction_episodes=5, correction_conflicts=share)
+        )
+        assert [e.id for e in eps[:2]] == [e.id for e in train[:2]]
+        assert len(eps) == 7 and all(e.conflict == bool(share) for e in eps[2:])
