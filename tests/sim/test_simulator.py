@@ -8,7 +8,7 @@ from smedirl.episodes import Episode, Human, load_suite
 from smedirl.errors import InputError
 from smedirl.metrics import episode_metrics
 from smedirl.scene import load_scene
-from smedirl.sim import SimConfig, Simulation, load_log, run_episode, save_log
+from smedirl.sim import SimConfig, Simulation, WaypointReplay, load_log, run_episode, save_log
 from smedirl.sim.rvo import AgentParams, RVOWorld
 from standing import Stand
 
@@ -107,3 +107,21 @@ def test_rvo_wrapper_guards_indices():
     assert world.state(i)[0] == pytest.approx(0.1)
     with pytest.raises(Exception, match="out of range"):
         world.state(5)
+
+
+def test_the_robots_safety_layer_stops_it_closing_in_on_a_human(scene):
+    """Driven straight at a standing human, the robot comes within contact without the safety
+    layer; with it, it never moves towards the human once within its gap (the human, stepping
+    aside, may)."""
+    ep = Episode("at-human", [-2.5, 1.0], [2.5, 1.0], (Human([-1.0, 1.0], [2.5, -1.0], 60.0, 1.0),))
+    drive = WaypointReplay("at-human", [(-1.0, 1.0)] * 50)
+    gaps = {}
+    for gap in (0.0, 0.3):
+        log = run_episode(scene, ep, drive, SimConfig(timeout=10.0, robot_stop_gap=gap), jitter=0)
+        gaps[gap] = episode_metrics(log).min_distance
+        robot, human = log.robot_position, log.human_position[:, 0]
+        away = human[:-1] - robot[:-1]
+        near = np.linalg.norm(away, axis=1) - scene.robot_radius - scene.human_radius < 0.3
+        closing = np.einsum("ij,ij->i", np.diff(robot, axis=0), away)
+        assert (closing[near] > 1e-6).any() == (gap == 0)
+    assert gaps[0.0] < 0.10 and gaps[0.3] > 0.29

@@ -10,7 +10,10 @@ blocks it: within `human_stop_gap` of the robot the part of its velocity towards
 is removed too, so it stands and waits. (With the first rule alone ORCA's reciprocity lets the
 human push the robot back out of the door, and face-to-face deadlocks almost never form.) A
 correction that would put the human into a wall keeps it in place instead. Among themselves
-orca humans avoid each other as ORCA agents do. Human model "invisible": the human ignores the
+orca humans avoid each other as ORCA agents do. The same rule can guard the robot, as a safety
+layer below any policy (`robot_stop_gap`, off by default): the robot closes in on a human no
+faster than ends the step at that gap (humans standing still; one walking in may still come
+nearer). Human model "invisible": the human ignores the
 robot and the other humans. Human model "social-force": Helbing & Molnár's social force
 walker (`smedirl.sim.socialforce`) on the same route, seeing the robot and the other humans as
 walkers; it stays in the RVO2 world only so that the others' ORCA sees it.
@@ -64,6 +67,9 @@ class SimConfig:
     )
     human_stop_gap: float = setting(
         0.15, "m; the orca human stops closing in on a robot this near (0: it pushes)", within="[0, 5]"
+    )
+    robot_stop_gap: float = setting(
+        0.0, "m; safety layer: the robot closes in on no human nearer than this (0: none, the default)", within="[0, 5]"
     )
 
     def __post_init__(self) -> None:
@@ -135,6 +141,7 @@ class Simulation:
         self.robot_goal_time = math.nan
         self.human_goal_times = [math.nan] * n
         self._contact = scene.robot_radius + scene.human_radius + c.human_stop_gap
+        self._guard = scene.robot_radius + scene.human_radius + c.robot_stop_gap
         self._min_gap = scene.robot_radius + scene.human_radius - c.collision_tolerance
         self._fine = scene.fine_grid
         self._fine_clear = scene.fine_clearance
@@ -248,7 +255,7 @@ class Simulation:
         self.step_index = k + 1
         self.human_states[k + 1] = new
         if self.robot >= 0:
-            self._robot = w.state(self.robot)
+            self._robot = self._guarded_robot(robot, humans) if c.robot_stop_gap > 0 else w.state(self.robot)
             self.robot_states[k + 1] = self._robot
         self.waypoints[k + 1] = wx, wy
         self._check_end()
@@ -270,17 +277,35 @@ class Simulation:
             changed = True
         if self.robot >= 0 and h.model == "orca" and c.human_stop_gap > 0:
             ex, ey = robot[0] - hx, robot[1] - hy
-            gap = math.hypot(ex, ey)
-            toward = (hvx * ex + hvy * ey) / gap if gap > 0 else 0.0
-            if gap < self._contact and toward > 0:
-                hvx, hvy = hvx - toward * ex / gap, hvy - toward * ey / gap
-                changed = True
+            kept = _capped_approach(hvx, hvy, ex, ey, 0.0 if math.hypot(ex, ey) < self._contact else math.inf)
+            if kept is not None:
+                (hvx, hvy), changed = kept, True
         if changed:
             hx2, hy2 = hx + hvx * c.dt, hy + hvy * c.dt
             if self._clear(hx2, hy2) < self.scene.human_radius:  # the correction met a wall
                 hx2, hy2, hvx, hvy = hx, hy, 0.0, 0.0
             w.set_state(h.index, hx2, hy2, hvx, hvy)
         return hx2, hy2, hvx, hvy
+
+    def _guarded_robot(self, robot: tuple[float, ...], humans: list[tuple[float, ...]]) -> tuple[float, ...]:
+        """The robot's RVO2 step with the safety layer (`SimConfig.robot_stop_gap`), from its
+        state `robot` and the humans' `humans` before the step: its speed towards each human, in
+        turn, cut to what ends the step no nearer than the gap; returns its new (x, y, vx, vy)."""
+        c, w = self.config, self.world
+        x, y = robot[0], robot[1]
+        x2, y2, vx, vy = w.state(self.robot)
+        changed = False
+        for row in humans:
+            ex, ey = row[0] - x, row[1] - y
+            kept = _capped_approach(vx, vy, ex, ey, max(0.0, math.hypot(ex, ey) - self._guard) / c.dt)
+            if kept is not None:
+                (vx, vy), changed = kept, True
+        if changed:
+            x2, y2 = x + vx * c.dt, y + vy * c.dt
+            if self._clear(x2, y2) < self.scene.robot_radius:  # the correction met a wall
+                x2, y2, vx, vy = x, y, 0.0, 0.0
+            w.set_state(self.robot, x2, y2, vx, vy)
+        return x2, y2, vx, vy
 
     def _social_force(self, n: int, preferred: tuple[float, float]) -> tuple[float, float, float, float]:
         """Social-force human n's next (x, y, vx, vy) from the current states, with desired
@@ -339,3 +364,13 @@ def human_solo_times(scene: Scene, episode: Episode, config: SimConfig = SimConf
     while not sim.done:
         sim.advance((0.0, 0.0))
     return list(sim.human_goal_times)
+
+
+def _capped_approach(vx: float, vy: float, ex: float, ey: float, cap: float) -> tuple[float, float] | None:
+    """The velocity (vx, vy) with its speed towards another agent at offset (ex, ey) (centre to
+    centre) cut to `cap` (m/s); None where it closes in no faster than that."""
+    gap = math.hypot(ex, ey)
+    toward = (vx * ex + vy * ey) / gap if gap > 0 else 0.0
+    if toward <= cap:
+        return None
+    return vx - (toward - cap) * ex / gap, vy - (toward - cap) * ey / gap
