@@ -281,30 +281,35 @@ class Simulation:
             if kept is not None:
                 (hvx, hvy), changed = kept, True
         if changed:
-            hx2, hy2 = hx + hvx * c.dt, hy + hvy * c.dt
-            if self._clear(hx2, hy2) < self.scene.human_radius:  # the correction met a wall
-                hx2, hy2, hvx, hvy = hx, hy, 0.0, 0.0
-            w.set_state(h.index, hx2, hy2, hvx, hvy)
+            return self._corrected(h.index, hx, hy, hvx, hvy, self.scene.human_radius)
         return hx2, hy2, hvx, hvy
 
     def _guarded_robot(self, robot: tuple[float, ...], humans: list[tuple[float, ...]]) -> tuple[float, ...]:
         """The robot's RVO2 step with the safety layer (`SimConfig.robot_stop_gap`), from its
         state `robot` and the humans' `humans` before the step: its speed towards each human, in
         turn, cut to what ends the step no nearer than the gap; returns its new (x, y, vx, vy)."""
-        c, w = self.config, self.world
         x, y = robot[0], robot[1]
-        x2, y2, vx, vy = w.state(self.robot)
+        x2, y2, vx, vy = self.world.state(self.robot)
         changed = False
         for row in humans:
             ex, ey = row[0] - x, row[1] - y
-            kept = _capped_approach(vx, vy, ex, ey, max(0.0, math.hypot(ex, ey) - self._guard) / c.dt)
+            kept = _capped_approach(vx, vy, ex, ey, max(0.0, math.hypot(ex, ey) - self._guard) / self.config.dt)
             if kept is not None:
                 (vx, vy), changed = kept, True
         if changed:
-            x2, y2 = x + vx * c.dt, y + vy * c.dt
-            if self._clear(x2, y2) < self.scene.robot_radius:  # the correction met a wall
-                x2, y2, vx, vy = x, y, 0.0, 0.0
-            w.set_state(self.robot, x2, y2, vx, vy)
+            return self._corrected(self.robot, x, y, vx, vy, self.scene.robot_radius)
+        return x2, y2, vx, vy
+
+    def _corrected(
+        self, agent: int, x: float, y: float, vx: float, vy: float, radius: float
+    ) -> tuple[float, float, float, float]:
+        """Agent `agent` (of `radius`), at (x, y) before the step, moved one step with the
+        corrected velocity (vx, vy) instead of RVO2's, or kept in place where that would put it
+        into a wall; written back to RVO2 and returned as (x, y, vx, vy)."""
+        x2, y2 = x + vx * self.config.dt, y + vy * self.config.dt
+        if self._clear(x2, y2) < radius:  # the correction met a wall
+            x2, y2, vx, vy = x, y, 0.0, 0.0
+        self.world.set_state(agent, x2, y2, vx, vy)
         return x2, y2, vx, vy
 
     def _social_force(self, n: int, preferred: tuple[float, float]) -> tuple[float, float, float, float]:
