@@ -1,7 +1,7 @@
 """Every Markdown table and report the commands write, built by one helper (`markdown_table`).
 
 The evaluation summary (`simulate`/`evaluate`), the study's report (`reproduce`: per policy,
-per learned method and seed, checkpoint selection), the data-scaling table (`scaling`) and the
+per learned method and seed, where its contacts fall, checkpoint selection), the data-scaling table (`scaling`) and the
 closest-approach diagnosis (`diagnose`). Conflict-episode times follow the paper's figure: a run
 that fails counts with the timeout (120 s) as its time, so a policy that deadlocks cannot look
 fast by succeeding rarely. With several humans per run, the distance terms are the nearest
@@ -11,6 +11,7 @@ humans' (docs/metrics.md).
 
 from __future__ import annotations
 
+from collections import Counter
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -128,6 +129,25 @@ def method_table(metrics: list[EpisodeMetrics], models: dict[str, list[str]]) ->
         rows += [[method, str(k), *manners_cells(metrics, {policy})] for k, policy in enumerate(policies)]
         rows.append([method, "pooled", *manners_cells(metrics, set(policies))])
     return markdown_table(["method", "seed", *MANNERS_HEAD], rows)
+
+
+def contact_table(metrics: list[EpisodeMetrics], models: dict[str, list[str]], conflict: dict[str, bool | None]) -> str:
+    """Markdown: per learned model (every seed), success and contacts on the conflict and on the
+    non-conflict episodes apart (by the episodes' `conflict` label, `conflict[episode id]`;
+    unlabelled ones count in neither), and the episodes its contacts fell in, most first."""
+    rows = []
+    for policy in (p for policies in models.values() for p in policies):
+        ms = [m for m in metrics if m.policy == policy]
+        cells = []
+        for label in (True, False):
+            group = [m for m in ms if conflict.get(m.episode) is label]
+            n = len(group)
+            success = f"{100 * np.mean([m.success for m in group]):.0f} % of {n}" if n else "-"
+            cells += [success, f"{sum(m.contact for m in group)} of {n}" if n else "-"]
+        by_episode = Counter(m.episode for m in ms if m.contact).most_common()
+        rows.append([policy, *cells, ", ".join(f"{e} ({k})" for e, k in by_episode) or "none"])
+    head = ["model", "conflicts: success", "conflicts: contact", "non-conflicts: success", "non-conflicts: contact"]
+    return markdown_table([*head, "runs with contact, by episode"], rows)
 
 
 def summary_table(summary: dict[str, dict]) -> str:
@@ -279,6 +299,12 @@ def study_report(result: dict, cfg: StudyConfig, figures: list[str], total: floa
         "expert's on the same runs.",
         "",
         method_table(metrics, result["method_policies"]),
+        "## Where the contacts fall",
+        "",
+        "Each learned model's runs on the conflict episodes (designed to meet in the door) and on the",
+        "others (the human starts late), apart.",
+        "",
+        contact_table(metrics, result["method_policies"], {e.id: e.conflict for e in result["episodes"]}),
         "## Every policy",
         "",
         "Conflict times count a failed run as 120 s, as the paper's figure does (the human time is the",

@@ -52,6 +52,7 @@ def test_reproduce_tiny(tmp_path):
         "Learned methods",
         "| s-medirl | 0 |",
         "| s-medirl | pooled |",
+        "Where the contacts fall",
         "contact",
         "| irl-sample:medirl_s0?horizon=20 |",
         "| orca-backoff |",

@@ -1,12 +1,13 @@
 """Metrics from hand-made logs, where every figure is known in advance."""
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
 
 from smedirl.metrics import episode_metrics, summarize
-from smedirl.report import summary_table
+from smedirl.report import contact_table, summary_table
 from smedirl.sim import SimConfig
 from smedirl.sim.log import TrajectoryLog
 
@@ -123,3 +124,14 @@ def test_plan_deviation_is_zero_when_followed_and_the_reach_when_blocked():
     still = _log(np.zeros((21, 2)), human)
     still.waypoint[:] = [5.0, 0.0]  # far ahead: the plan wanted the full 1.3 m/s x 0.2 s
     assert episode_metrics(still).plan_deviation == pytest.approx(0.26)
+
+
+def test_contact_table_splits_the_conflicts_from_the_late_humans_and_names_the_episodes():
+    t = np.arange(31) * 0.1
+    base = episode_metrics(_log(np.stack([t, 0 * t], 1), np.stack([t, 0 * t + 2], 1), robot_time=3.0, human_time=3.0))
+    runs = [("a", "c1", True, False), ("a", "c1", False, True), ("a", "f1", True, True), ("a", "f1", True, True)]
+    runs += [("a", "u", True, True), ("b", "c1", True, False)]
+    ms = [replace(base, policy=p, episode=e, success=ok, contact=touch) for p, e, ok, touch in runs]
+    table = contact_table(ms, {"m": ["a", "b"]}, {"c1": True, "f1": False, "u": None})
+    assert "| a | 50 % of 2 | 1 of 2 | 100 % of 2 | 2 of 2 | f1 (2), c1 (1), u (1) |" in table
+    assert "| b | 100 % of 1 | 0 of 1 | - | - | none |" in table
