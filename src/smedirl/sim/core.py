@@ -277,7 +277,7 @@ class Simulation:
             changed = True
         if self.robot >= 0 and h.model == "orca" and c.human_stop_gap > 0:
             ex, ey = robot[0] - hx, robot[1] - hy
-            kept = _capped_approach(hvx, hvy, ex, ey, 0.0 if math.hypot(ex, ey) < self._contact else math.inf)
+            kept = _capped_approach(hvx, hvy, ex, ey, 0.0) if math.hypot(ex, ey) < self._contact else None
             if kept is not None:
                 (hvx, hvy), changed = kept, True
         if changed:
