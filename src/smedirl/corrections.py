@@ -8,7 +8,8 @@ is below `near` (up to its closest approach to any human, at most `max_takeovers
 times), the expert takes over the learner's state (`smedirl.sim.Takeover`) and drives to the
 end. Each takeover that succeeds is a demonstration labelled over the `label_seconds` after
 the takeover only (`Demo.label_from`, `label_until`): before it the learner drove, and later
-frames are ordinary expert behaviour that the first demonstrations already show.
+frames are ordinary expert behaviour that the first demonstrations already show. The expert is
+a policy spec, the study's teacher (`StudyConfig.teacher`: "expert" or e.g. "expert?starts=now").
 
 A learner that freezes does so after its closest approach, where the first rule never looks:
 so the expert also takes over where the learner stands still after it (moved less than 0.1 m
@@ -96,7 +97,7 @@ def correction_times(log: TrajectoryLog, dt: float, period: float, cfg: Correcti
 
 def _correct_one(job: tuple) -> list[tuple[str, dict]]:
     """Worker: one learner run and its corrections; returns (log path, demo fields) per kept one."""
-    scene_source, episode, learner, seed, run, cfg, config, folder, stem = job
+    scene_source, episode, learner, teacher, seed, run, cfg, config, folder, stem = job
     scene = shared_scene(scene_source)
     policy = make_policy(learner)
     waypoints: list[tuple[float, float]] = []
@@ -118,7 +119,7 @@ def _correct_one(job: tuple) -> list[tuple[str, dict]]:
             config,
             seed=seed,
             run=run,
-            takeover=Takeover(make_policy("expert"), t),
+            takeover=Takeover(make_policy(teacher), t),
         )
         if fixed.status != "success":
             continue
@@ -131,7 +132,7 @@ def _correct_one(job: tuple) -> list[tuple[str, dict]]:
                     "episode": episode.id,
                     "run": run,
                     "seed": seed,
-                    "policy": f"expert>{fixed.meta['policy']}",
+                    "policy": f"{teacher}>{fixed.meta['policy']}",
                     "status": fixed.status,
                     "label_from": t,
                     "label_until": t + cfg.label_seconds,
@@ -151,16 +152,17 @@ def record_corrections(
     config: SimConfig = SimConfig(),
     workers: int | None = None,
     backend: Backend = LOCAL,
+    teacher: str = "expert",
 ) -> list[Demo]:
-    """Correct `learner` (a policy spec) on `cfg.runs` runs of each episode (on `backend`); logs
-    go into `out`.
+    """Correct `learner` (a policy spec) with `teacher` (a policy spec) on `cfg.runs` runs of
+    each episode (on `backend`); logs go into `out`.
 
     Runs are numbered from 1000 on, so that they are not the runs the demonstrations came from.
     """
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     jobs = [
-        (scene.source, ep, learner, seed, 1000 + r, cfg, config, str(out), f"fix_{ep.id}_r{r}")
+        (scene.source, ep, learner, teacher, seed, 1000 + r, cfg, config, str(out), f"fix_{ep.id}_r{r}")
         for ep in episodes
         for r in range(cfg.runs)
     ]

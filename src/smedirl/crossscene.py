@@ -121,7 +121,8 @@ def run_cross_scene(
     scenes = tuple(loaded)
     for name, scene in loaded.items():
         episodes = demo_episodes(scene, cfg.demo_episodes, cfg.demos, cfg.seed)
-        record_demos(scene, episodes, cfg.demos, cfg.seed, out / "demos" / name, workers=cfg.workers, backend=backend)
+        folder = out / "demos" / name
+        record_demos(scene, episodes, cfg.demos, cfg.seed, folder, cfg.teacher, workers=cfg.workers, backend=backend)
     stage("expert demonstrations")
     models = study_models(scenes, cfg, held_out)
     for dataset in dict.fromkeys(d for _, _, d in models.values()):

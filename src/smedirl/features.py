@@ -21,6 +21,11 @@ Feature sets (channels in this order):
     disk), and a walking one as a 2-cell disk; HUMAN_FUTURE shows its body where it is now
     and where it will be if it keeps its velocity.
 
+`contact` (9 channels): the `paper` channels, then HUMAN_CONTACT: HUMAN_FUTURE's sweep drawn
+    at the human's radius plus the robot's, so that it covers every cell where the robot's
+    centre would touch the human (now, or later if it keeps its velocity), not only the cells
+    of its body.
+
 `guided` (10 channels): the `social` channels, then GOAL_PROGRESS, for scenes whose goals lie
     beyond the window (every suite scene but `doorway`): the goal disk at the window's exit is
     a few metres from the robot, and where the way runs past a human or a wall the net must
@@ -39,7 +44,7 @@ Feature sets (channels in this order):
     FREE                         1 where the robot's disk fits
 
 Every human channel shows every human. Trails (HUMAN_PAST, HUMAN_RECENT) and futures
-(HUMAN_FUTURE) take the maximum where humans share a cell. The disk channels (HUMAN_HEADING,
+(HUMAN_FUTURE, HUMAN_CONTACT) take the maximum where humans share a cell. The disk channels (HUMAN_HEADING,
 HUMAN_SPEED, HUMAN_VX, HUMAN_VY) carry one human's value per cell: where disks overlap, the
 human nearest the cell's centre wins (the lower index on a tie), so each human keeps its own
 value around itself and no angle or velocity is mixed. One human gives exactly the arrays of
@@ -72,6 +77,7 @@ class Channel(enum.Enum):
     HUMAN_VX = "human_vx"
     HUMAN_VY = "human_vy"
     HUMAN_FUTURE = "human_future"
+    HUMAN_CONTACT = "human_contact"
     GOAL_DISTANCE = "goal_distance"
     GOAL_PROGRESS = "goal_progress"
     FREE = "free"
@@ -82,6 +88,7 @@ class FeatureSet(enum.Enum):
 
     PAPER = "paper"
     SOCIAL = "social"
+    CONTACT = "contact"
     GUIDED = "guided"
     IMPROVED = "improved"
 
@@ -94,6 +101,8 @@ class FeatureSet(enum.Enum):
             return paper
         if self is FeatureSet.SOCIAL:
             return (*paper, C.HUMAN_FUTURE)
+        if self is FeatureSet.CONTACT:
+            return (*paper, C.HUMAN_CONTACT)
         if self is FeatureSet.GUIDED:
             return (*paper, C.HUMAN_FUTURE, C.GOAL_PROGRESS)
         return (
@@ -254,13 +263,13 @@ def _on_disks(owner: np.ndarray, values: np.ndarray) -> np.ndarray:
     return np.where(owner >= 0, values[owner], 0.0).astype(np.float32)  # -1 cells are masked out
 
 
-def _future(scene: Scene, w: Grid, position: np.ndarray, velocity: np.ndarray) -> np.ndarray:
-    """exp(-t / tau) over the disk the human sweeps at constant velocity for FUTURE_SECONDS
-    (sampled every FUTURE_STEP s; every sample at once, on the cells around the sweep only)."""
+def _future(scene: Scene, w: Grid, position: np.ndarray, velocity: np.ndarray, r: float) -> np.ndarray:
+    """exp(-t / tau) over the disk of radius `r` (m) that the human sweeps at constant velocity
+    for FUTURE_SECONDS (sampled every FUTURE_STEP s; every sample at once, on the cells around
+    the sweep only)."""
     t = np.arange(0.0, FUTURE_SECONDS + 1e-9, FUTURE_STEP)
     p = position + velocity * t[:, None]  # [K, 2]
     out = np.zeros(w.shape, dtype=np.float32)
-    r = scene.human_radius
     (i0, j0), (i1, j1) = w.to_cell(p.min(axis=0) - r), w.to_cell(p.max(axis=0) + r)
     rows, cols = _clip(w.rows, i0 - 1, i1 + 1), _clip(w.cols, j0 - 1, j1 + 1)  # a cell's margin
     c = _static(scene, w)["centers"][rows, cols]
@@ -332,8 +341,9 @@ def rasterize(
             maps[ch] = _mark(w, *_trails(human_history, dt))
         elif ch in (Channel.HUMAN_VX, Channel.HUMAN_VY):
             maps[ch] = _on_disks(owner, vel[:, 0 if ch is Channel.HUMAN_VX else 1])
-        elif ch is Channel.HUMAN_FUTURE:
-            maps[ch] = np.max([_future(scene, w, p, v) for p, v in zip(humans, vel)], axis=0)
+        elif ch in (Channel.HUMAN_FUTURE, Channel.HUMAN_CONTACT):
+            r = scene.human_radius + (scene.robot_radius if ch is Channel.HUMAN_CONTACT else 0.0)
+            maps[ch] = np.max([_future(scene, w, p, v, r) for p, v in zip(humans, vel)], axis=0)
         elif ch is Channel.GOAL_PROGRESS:
             maps[ch] = _goal_progress(scene, w, np.asarray(robot_goal, dtype=np.float64), robot_history[-1])
         elif ch is Channel.GOAL_DISTANCE:

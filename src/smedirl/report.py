@@ -12,6 +12,7 @@ humans' (docs/metrics.md).
 from __future__ import annotations
 
 from collections import Counter
+from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -122,11 +123,13 @@ def policy_table(metrics: list[EpisodeMetrics], conflicts: set[str], timeout: fl
     return markdown_table(head, rows)
 
 
-def method_table(metrics: list[EpisodeMetrics], models: dict[str, list[str]]) -> str:
-    """Markdown: per learned method one row per seed (its manners), then the seeds pooled."""
+def method_table(metrics: list[EpisodeMetrics], models: dict[str, list[str]], seeds: Sequence[int] = ()) -> str:
+    """Markdown: per learned method one row per seed (its manners; `models`: method -> its
+    policies, those of the training `seeds`, by default 0, 1, ...), then the seeds pooled."""
     rows = []
     for method, policies in models.items():
-        rows += [[method, str(k), *manners_cells(metrics, {policy})] for k, policy in enumerate(policies)]
+        named = seeds or range(len(policies))
+        rows += [[method, str(k), *manners_cells(metrics, {policy})] for k, policy in zip(named, policies)]
         rows.append([method, "pooled", *manners_cells(metrics, set(policies))])
     return markdown_table(["method", "seed", *MANNERS_HEAD], rows)
 
@@ -270,9 +273,9 @@ def study_recipe(cfg: StudyConfig, resolution: float) -> str:
         if t.extrapolate_clearance > 0
         else "human-blind as the paper's"
     )
-    fixes = f"{cfg.corrections} round(s) of expert corrections; " if cfg.corrections else ""
+    fixes = f"{cfg.corrections} round(s) of `{cfg.teacher}` corrections; " if cfg.corrections else ""
     return (
-        f"Seed {cfg.seed}; {cfg.demos} expert demonstrations on `{cfg.demo_episodes}`; features "
+        f"Seed {cfg.seed}; {cfg.demos} `{cfg.teacher}` demonstrations on `{cfg.demo_episodes}`; features "
         f"`{cfg.dataset.features}`; training seeds {', '.join(map(str, cfg.seeds))} per method, {t.epochs} epochs, "
         f"counter-stop threshold {t.stop_threshold} s, extrapolated demonstrations within "
         f"{t.extrapolate_radius * resolution:g} m (S-MEDIRL), {aware}; {fixes}"
@@ -298,7 +301,7 @@ def study_report(result: dict, cfg: StudyConfig, figures: list[str], total: floa
         "mean seconds inside 0.45 m / 1.2 m; time vs expert: the median of the robot's time over the",
         "expert's on the same runs.",
         "",
-        method_table(metrics, result["method_policies"]),
+        method_table(metrics, result["method_policies"], cfg.seeds),
         "## Where the contacts fall",
         "",
         "Each learned model's runs on the conflict episodes (designed to meet in the door) and on the",

@@ -1,7 +1,8 @@
 """The whole experiment as library functions: demos -> dataset -> training -> selection -> test.
 
-`run_study` is what `smedirl reproduce` calls. Learned methods are trained with several seeds
-(the spread is reported, never only the best), then corrected `corrections` times: the expert
+`run_study` is what `smedirl reproduce` calls. The `teacher` (a policy spec, `TEACHER` by
+default) records the demonstrations. Learned methods are trained with several seeds
+(the spread is reported, never only the best), then corrected `corrections` times: the teacher
 takes over each model's own runs near the human and where it stalls, on the demonstrations'
 configurations and `correction_episodes` random new ones, and the model is trained again on
 its demonstrations plus these corrections (`correction_round`). Each seed's checkpoint is
@@ -25,12 +26,14 @@ from typing import Any
 
 import numpy as np
 
+from smedirl.agents import make_policy
 from smedirl.agents.spec import PolicySpec
 from smedirl.configs import check_settings, setting, updated
 from smedirl.corrections import record_corrections
 from smedirl.dataset import DatasetOptions, build_dataset
 from smedirl.demos import CONFLICT_SHARE, demo_episodes, read_demos, record_demos, write_manifest
 from smedirl.episodes import Episode, load_suite
+from smedirl.errors import InputError
 from smedirl.evaluation import evaluate, policy_label
 from smedirl.irl.config import METHODS, TrainConfig
 from smedirl.metrics import EpisodeMetrics
@@ -38,7 +41,12 @@ from smedirl.parallel import LOCAL, Backend, parallel_map
 from smedirl.scene import Scene, load_scene
 from smedirl.sim import SimConfig
 
-BASELINES = ("orca", "orca-backoff", "expert")
+#: The study's demonstrator and corrector: the expert, blind to when a standing human will set off
+#: (it expects each to start now, as a person demonstrating would have to), so that its
+#: demonstrations keep clear of standing humans too (tuned on `tune`, see the README).
+TEACHER = "expert?starts=now"
+#: The privileged expert (the reference of "time vs expert") and the teacher among them.
+BASELINES = ("orca", "orca-backoff", "expert", TEACHER)
 
 
 #: The study's training recipe, where it differs from `TrainConfig`'s defaults (tuned on val): the
@@ -64,6 +72,11 @@ class StudyConfig:
     seed: int = setting(0, "seed of the demos, the evaluation jitter and the sampled plans", within="[0, 4294967295]")
     demos: int = setting(15, "expert demonstrations (the paper's 15)", within="[1, 100000]")
     demo_episodes: str = setting("train", "suite the demos come from, or 'random' configurations")
+    teacher: str = setting(
+        TEACHER,
+        "policy spec that records the demonstrations and the corrections (expert: the privileged one, "
+        "who knows when each human sets off)",
+    )
     methods: tuple[str, ...] = setting(("medirl", "s-medirl"), "learned methods", choices=tuple(METHODS))
     train_seeds: int = setting(3, "training seeds per method (every seed is reported)", within="[1, 100]")
     first_seed: int = setting(
@@ -71,7 +84,7 @@ class StudyConfig:
         "the first training seed (seeds first .. first + n - 1: a study's seeds split over runs)",
         within="[0, 10000]",
     )
-    dataset: DatasetOptions = setting(help="samples", default_factory=lambda: DatasetOptions(features="social"))
+    dataset: DatasetOptions = setting(help="samples", default_factory=lambda: DatasetOptions(features="contact"))
     train: TrainConfig = setting(help="training", default_factory=lambda: STUDY_TRAINING)
     corrections: int = setting(
         1, "DAgger-style expert correction rounds after the first training (smedirl.corrections)", within="[0, 10]"
@@ -100,6 +113,10 @@ class StudyConfig:
 
     def __post_init__(self) -> None:
         check_settings(self)
+        try:
+            make_policy(self.teacher)
+        except InputError as err:
+            raise ValueError(f"teacher: {err.reason}") from None
 
     @property
     def seeds(self) -> range:
@@ -198,7 +215,15 @@ def correction_round(
             folder = out / "demos" / name / scene_name
             shutil.copytree(source, folder)
             fixes = record_corrections(
-                scene, episodes, irl_spec(run, cfg), cfg.seed, folder, config=sim, workers=cfg.workers, backend=backend
+                scene,
+                episodes,
+                irl_spec(run, cfg),
+                cfg.seed,
+                folder,
+                config=sim,
+                workers=cfg.workers,
+                backend=backend,
+                teacher=cfg.teacher,
             )
             write_manifest(folder, scene, [d for d, _ in read_demos(source)] + fixes)
             new_demos[name][scene_name] = folder
@@ -294,7 +319,7 @@ def run_study(
     t0 = time.perf_counter()
     demo_eps = demo_episodes(scene, cfg.demo_episodes, cfg.demos, cfg.seed)
     (out / "demos").mkdir(parents=True)
-    record_demos(scene, demo_eps, cfg.demos, cfg.seed, out / "demos", workers=cfg.workers, backend=backend)
+    record_demos(scene, demo_eps, cfg.demos, cfg.seed, out / "demos", cfg.teacher, workers=cfg.workers, backend=backend)
     stage("expert demonstrations", t0)
     t0 = time.perf_counter()
     build_dataset(out / "demos", out / "data", cfg.dataset)

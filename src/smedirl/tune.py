@@ -227,7 +227,7 @@ def _prepare(scene: Scene, folder: Path, cfg: StudyConfig) -> None:
         shutil.rmtree(folder)
     (folder / "demos").mkdir(parents=True)
     episodes = demo_episodes(scene, cfg.demo_episodes, cfg.demos, cfg.seed)
-    record_demos(scene, episodes, cfg.demos, cfg.seed, folder / "demos", workers=cfg.workers)  # and the manifest
+    record_demos(scene, episodes, cfg.demos, cfg.seed, folder / "demos", cfg.teacher, workers=cfg.workers)
     build_dataset(folder / "demos", folder / "data", cfg.dataset)
 
 

@@ -133,6 +133,44 @@ def test_expert_keeps_off_its_goal_while_a_human_walks_through_it(scene):
     assert episode_metrics(log).min_distance >= 0.45
 
 
+def test_an_expert_blind_to_start_times_expects_a_standing_human_to_start_now(scene):
+    """`expert?starts=now`: a human who stands until 3 s is predicted walking from the first
+    period on; the privileged expert predicts it standing until 3 s. Both are named by their spec."""
+    from smedirl.sim import Simulation
+
+    human = Human(np.array([2.0, 0.0]), np.array([-2.5, 0.0]), delay=3.0)
+    sim = Simulation(scene, Episode("late", np.array([-2.5, 0.0]), np.array([2.5, 0.0]), (human,)))
+    predicted = {}
+    for spec in ("expert", "expert?starts=now"):
+        policy = make_policy(spec)
+        policy.reset(sim.task())
+        predicted[spec] = policy._predict(sim.observation(privileged=True))[0]  # [layers + 1, 2]
+        assert policy.name == spec
+    period = sim.task().policy_period
+    known, blind = predicted["expert"], predicted["expert?starts=now"]
+    standing = int(round(3.0 / period))
+    assert np.allclose(known[: standing + 1], [2.0, 0.0])  # stands until its start time
+    assert not np.allclose(known[standing + 2], [2.0, 0.0])
+    assert blind[1, 0] == pytest.approx(2.0 - period, abs=0.03)  # walks west at 1 m/s from now on
+
+
+@pytest.mark.parametrize(
+    "spec, why",
+    [
+        ("expert?starts=later", "starts: must be one of known, now"),
+        ("expert?cell=0", "cell: must be in"),
+        ("expert?sigma=1", "unknown or repeated option 'sigma'"),
+        ("expert:somewhere", "takes no target"),
+    ],
+)
+def test_a_bad_expert_option_names_the_option_and_the_spec(spec, why):
+    from smedirl.errors import InputError
+
+    with pytest.raises(InputError, match=why) as err:
+        make_policy(spec)
+    assert "field 'policy'" in str(err.value) and spec.partition("?")[0] in str(err.value)
+
+
 def test_expert_needs_the_privileged_observation(scene, episodes):
     from smedirl.sim import Simulation
 

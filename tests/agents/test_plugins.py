@@ -55,7 +55,7 @@ def test_a_module_path_spec_calls_the_factory_with_its_options_as_text(rules_dir
 
 def test_registry_names_win_over_a_module_of_the_same_name(rules_dir):
     (rules_dir / "expert.py").write_text("def make():\n    raise AssertionError('imported')\n")
-    with pytest.raises(InputError, match="expert takes no target or options"):
+    with pytest.raises(InputError, match="expert takes no target"):
         make_policy("expert:make")
     assert "expert" not in sys.modules or not hasattr(sys.modules["expert"], "make")
 

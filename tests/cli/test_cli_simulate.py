@@ -114,3 +114,12 @@ def test_evaluate_draws_the_figures(tmp_path, small_suite):
     names = {p.name for p in (out / "figures").iterdir()}
     assert {"success_per_episode.png", "conflict_times.png", "timelapse.png"} <= names
     assert sum(n.endswith(".gif") for n in names) == 2
+
+
+@pytest.mark.parametrize("teacher", ["expert?starts=later", "teleport"])
+def test_reproduce_refuses_a_bad_teacher_before_it_starts(tmp_path, capsys, teacher):
+    out = tmp_path / "out"
+    assert main(["reproduce", "--teacher", teacher, "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert "teacher" in err and teacher in err
+    assert list(tmp_path.iterdir()) == []

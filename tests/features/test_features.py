@@ -49,6 +49,22 @@ def test_social_is_the_paper_set_plus_the_human_future_and_shows_a_standing_huma
     assert 2 <= reach <= 3  # 0.3 m radius at 0.1 m cells, nothing further ahead: it stands
 
 
+def test_contact_draws_the_human_future_out_to_where_the_robots_centre_would_touch_it(scene):
+    """`contact`: the paper's channels, then HUMAN_CONTACT: the same sweep as HUMAN_FUTURE with
+    the human's radius plus the robot's (every cell centre within 0.6 m of a standing human)."""
+    assert FeatureSet.CONTACT.channels == (*FeatureSet.PAPER.channels, Channel.HUMAN_CONTACT)
+    robot = np.array([[-2.0, -1.0], [-1.9, -1.0]])
+    standing = np.array([[[0.5, 0.2]], [[0.5, 0.2]]])
+    goal = np.array([2.0, -1.5])
+    social = rasterize(scene, robot, standing, goal, 0.1, FeatureSet.SOCIAL)
+    contact = rasterize(scene, robot, standing, goal, 0.1, FeatureSet.CONTACT)
+    assert np.array_equal(contact[:8], social[:8])
+    gap = np.linalg.norm(scene.window.cell_centers() - standing[-1, 0], axis=-1)
+    assert np.array_equal(contact[8] > 0, gap <= scene.human_radius + scene.robot_radius)
+    assert np.array_equal(social[8] > 0, gap <= scene.human_radius)
+    assert (contact[8] >= social[8]).all() and (contact[8] > social[8]).sum() > 50
+
+
 def test_guided_adds_the_slope_toward_a_goal_beyond_the_window():
     """In an office window whose goal lies two rooms on, the goal progress rises along the
     corridor toward the goal, is 0 at the robot's cell and -1 off the free space."""

@@ -1,4 +1,5 @@
-"""A correction round corrects each model in every scene it was trained on, and retrains it on them all."""
+"""A correction round corrects each model in every scene it was trained on (with the study's
+teacher), and retrains it on them all."""
 
 import json
 
@@ -32,7 +33,7 @@ def _learner(root):
 
 @pytest.mark.slow
 def test_a_round_corrects_each_model_in_each_of_its_scenes_and_trains_it_on_all(tmp_path):
-    cfg = StudyConfig(dataset=DatasetOptions(features="paper"), train=TINY, workers=2)
+    cfg = StudyConfig(dataset=DatasetOptions(features="paper"), train=TINY, workers=2, teacher="expert?starts=now")
     scenes = {name: load_scene(name) for name in ("doorway", "hallway")}
     drives, folders = {}, {}
     for name, scene in scenes.items():
@@ -56,7 +57,7 @@ def test_a_round_corrects_each_model_in_each_of_its_scenes_and_trains_it_on_all(
             entries = [d for d, _ in read_demos(folder)]
             assert entries[0] == read_demos(folders[scene])[0][0]  # the scene's demonstration first
             fixes = entries[1:]
-            assert fixes and all(d.policy.startswith("expert>") and d.label_from > 0 for d in fixes)
+            assert fixes and all(d.policy.startswith("expert?starts=now>") and d.label_from > 0 for d in fixes)
             assert json.loads((folder / "manifest.json").read_text())["scene"]["name"] == scene
         provenance = read_dataset(out / "data" / name).meta.provenance
         assert provenance["scenes"] == sorted(per_scene)

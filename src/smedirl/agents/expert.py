@@ -11,12 +11,15 @@ position, among points on rings up to max speed * period, each scored by its mov
 personal-space cost + the interpolated cost-to-go of layer 1. Within one move of its goal it
 heads straight for it, unless the plan would leave the goal (a human about to walk past it).
 Going first, waiting aside and going once the door is clear all come out of the cost; nothing
-in here knows about episodes or the doorway's layout."""
+in here knows about episodes or the doorway's layout.
+
+Its spec's options set `ExpertConfig` (e.g. "expert?starts=now": a teacher that does not know
+when a standing human will set off and expects each to start now)."""
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
 
@@ -29,6 +32,9 @@ from smedirl.agents.spacetime import (
     interpolate,
     make_moves,
 )
+from smedirl.agents.spec import PolicySpec
+from smedirl.configs import check_settings, config_from_text, setting
+from smedirl.errors import InputError
 from smedirl.scene import Grid, PathField, Scene, path_field
 from smedirl.scene.paths import shortest_route
 from smedirl.sim import Observation, Task
@@ -39,19 +45,42 @@ ROUTE_PAD = 0.5
 
 @dataclass(frozen=True)
 class ExpertConfig:
-    """The expert's planning grid and cost weights (generic: never set per episode)."""
+    """The expert's planning grid and cost weights (generic: never set per episode); the
+    options of its spec ("expert?starts=now&personal_sigma=0.5")."""
 
-    cell: float = 0.1  # m, planning grid cell (a cell centre sits on the door's centre)
-    horizon: float = 20.0  # s of look-ahead
-    margin: float = 1.5  # m around the robot (when the expert first drives), its goal and the passages on its way
-    distance_weight: float = 0.1  # s per metre moved
-    motion_weight: float = 0.05  # s per period spent moving
-    personal_weight: float = 1.0  # s per period at contact (see PersonalSpace)
-    personal_sigma: float = 0.35  # m
-    overlap: float = 0.75  # m, centre distance priced with `overlap_penalty`
-    overlap_penalty: float = 50.0  # s per period
-    directions: int = 16  # headings of the first-move candidates
-    rings: int = 3  # speeds of the first-move candidates (fractions of max speed)
+    cell: float = setting(0.1, "m, planning grid cell (a cell centre sits on the door's centre)", within="(0, 1]")
+    horizon: float = setting(20.0, "s of look-ahead", within="(0, 120]")
+    margin: float = setting(
+        1.5, "m around the robot (when the expert first drives), its goal and the passages on its way", within="[0, 10]"
+    )
+    distance_weight: float = setting(0.1, "s per metre moved", within="[0, 100]")
+    motion_weight: float = setting(0.05, "s per period spent moving", within="[0, 100]")
+    personal_weight: float = setting(1.0, "s per period at contact (see PersonalSpace)", within="[0, 1000]")
+    personal_sigma: float = setting(0.35, "m", within="(0, 10]")
+    overlap: float = setting(0.75, "m, centre distance priced with overlap_penalty", within="[0, 10]")
+    overlap_penalty: float = setting(50.0, "s per period", within="[0, 100000]")
+    directions: int = setting(16, "headings of the first-move candidates", within="[1, 360]")
+    rings: int = setting(3, "speeds of the first-move candidates (fractions of max speed)", within="[1, 100]")
+    starts: str = setting(
+        "known",
+        "when a standing human sets off: known (its start time, privileged) or now (every standing human "
+        "is expected to start at once: a teacher blind to start times)",
+        choices=("known", "now"),
+    )
+
+    def __post_init__(self) -> None:
+        check_settings(self)
+
+    @classmethod
+    def from_spec(cls, spec: str | PolicySpec) -> ExpertConfig:
+        """The config of an expert spec's options; a target or a bad option names the spec."""
+        parsed = PolicySpec.parse(spec)
+        if parsed.target:
+            raise InputError(None, "policy", f"expert takes no target, got {str(parsed)!r}")
+        try:
+            return config_from_text(cls, parsed.options)
+        except ValueError as err:
+            raise InputError(None, "policy", f"{err} in {str(parsed)!r}") from None
 
 
 def predict_human(
@@ -144,11 +173,14 @@ def sum_over_humans(personal: PersonalSpace, points: np.ndarray, humans: np.ndar
 class ExpertPolicy:
     """Privileged space-time planner (see the module docstring); replans at every `act`."""
 
-    name = "expert"
     privileged = True
 
     def __init__(self, config: ExpertConfig = ExpertConfig()):
         self.config = config
+        changed = [
+            (f.name, str(getattr(config, f.name))) for f in fields(config) if getattr(config, f.name) != f.default
+        ]
+        self.name = str(PolicySpec("expert", options=tuple(changed)))  # "expert", or its spec with the options set
 
     def reset(self, task: Task) -> None:
         """Take this episode's task; the planning grid waits for the first `act` (see `_plan_grid`)."""
@@ -220,10 +252,18 @@ class ExpertPolicy:
             self.personal = PersonalSpace(
                 task.robot_radius + infos[0].radius, c.personal_weight, c.personal_sigma, c.overlap, c.overlap_penalty
             )
+        known = self.config.starts == "known"
         return np.stack(
             [
                 predict_human(
-                    field, position, info.speed, info.start_time, obs.time, task.dt, task.policy_period, self.layers
+                    field,
+                    position,
+                    info.speed,
+                    info.start_time if known else obs.time,
+                    obs.time,
+                    task.dt,
+                    task.policy_period,
+                    self.layers,
                 )
                 for field, position, info in zip(self.human_fields, obs.human_position, infos)
             ]

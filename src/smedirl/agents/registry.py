@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from smedirl.agents.baselines import OrcaBackoffPolicy, OrcaPolicy
-from smedirl.agents.expert import ExpertPolicy
+from smedirl.agents.expert import ExpertConfig, ExpertPolicy
 from smedirl.agents.plugins import entry_point_names, make_plugin, plugin_factory
 from smedirl.agents.spec import PolicySpec
 from smedirl.errors import InputError
@@ -38,7 +38,7 @@ def _irl(sample: bool) -> Callable[[PolicySpec], Policy]:
 POLICIES: dict[str, Callable[[PolicySpec], Policy]] = {
     "orca": _plain(OrcaPolicy),
     "orca-backoff": _plain(OrcaBackoffPolicy),
-    "expert": _plain(ExpertPolicy),
+    "expert": lambda spec: ExpertPolicy(ExpertConfig.from_spec(spec)),  # expert?starts=now&...
     "irl": _irl(sample=False),  # most likely path
     "irl-sample": _irl(sample=True),  # a path sampled with the run's seed
 }
