@@ -9,7 +9,7 @@ times), the expert takes over the learner's state (`smedirl.sim.Takeover`) and d
 end. Each takeover that succeeds is a demonstration labelled over the `label_seconds` after
 the takeover only (`Demo.label_from`, `label_until`): before it the learner drove, and later
 frames are ordinary expert behaviour that the first demonstrations already show. The expert is
-a policy spec, the study's teacher (`StudyConfig.teacher`: "expert" or e.g. "expert?starts=now").
+a policy spec, the study's teacher (`smedirl.demos.TEACHER` unless `StudyConfig.teacher` says otherwise).
 
 A learner that freezes does so after its closest approach, where the first rule never looks:
 so the expert also takes over where the learner stands still after it (moved less than 0.1 m
@@ -27,7 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from smedirl.agents import make_policy
-from smedirl.demos import Demo
+from smedirl.demos import TEACHER, Demo
 from smedirl.episodes import Episode
 from smedirl.metrics import surface_gap
 from smedirl.parallel import LOCAL, Backend, parallel_map
@@ -152,7 +152,7 @@ def record_corrections(
     config: SimConfig = SimConfig(),
     workers: int | None = None,
     backend: Backend = LOCAL,
-    teacher: str = "expert",
+    teacher: str = TEACHER,
 ) -> list[Demo]:
     """Correct `learner` (a policy spec) with `teacher` (a policy spec) on `cfg.runs` runs of
     each episode (on `backend`); logs go into `out`.

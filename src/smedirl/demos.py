@@ -59,6 +59,10 @@ from smedirl.sim.run import finite_or_none
 MANIFEST = "manifest.json"
 DEMOS_FORMAT = "smedirl-demos"
 CONFLICT_SHARE = 0.8  # share of conflicts among random demo episodes, as in the shipped suites
+#: The default demonstrator (and the study's corrector): the expert, blind to when a standing
+#: human will set off (it expects each to start now, as a person demonstrating would have to),
+#: so that its demonstrations keep clear of standing humans too (tuned on `tune`, see the README).
+TEACHER = "expert?starts=now"
 #: Most demonstrations in a folder, and the longest demo file name (corrections add a suffix).
 MAX_DEMOS = 100_000
 MAX_FILE_NAME = 128
@@ -152,7 +156,7 @@ def record_demos(
     count: int,
     seed: int,
     out: Path,
-    policy: str | PolicySpec | Policy = "expert",
+    policy: str | PolicySpec | Policy = TEACHER,
     config: SimConfig = SimConfig(),
     workers: int | None = None,
     backend: Backend = LOCAL,

@@ -1,7 +1,7 @@
 """The whole experiment as library functions: demos -> dataset -> training -> selection -> test.
 
-`run_study` is what `smedirl reproduce` calls. The `teacher` (a policy spec, `TEACHER` by
-default) records the demonstrations. Learned methods are trained with several seeds
+`run_study` is what `smedirl reproduce` calls. The `teacher` (a policy spec,
+`smedirl.demos.TEACHER` by default) records the demonstrations. Learned methods are trained with several seeds
 (the spread is reported, never only the best), then corrected `corrections` times: the teacher
 takes over each model's own runs near the human and where it stalls, on the demonstrations'
 configurations and `correction_episodes` random new ones, and the model is trained again on
@@ -31,7 +31,7 @@ from smedirl.agents.spec import PolicySpec
 from smedirl.configs import check_settings, setting, updated
 from smedirl.corrections import record_corrections
 from smedirl.dataset import DatasetOptions, build_dataset
-from smedirl.demos import CONFLICT_SHARE, demo_episodes, read_demos, record_demos, write_manifest
+from smedirl.demos import CONFLICT_SHARE, TEACHER, demo_episodes, read_demos, record_demos, write_manifest
 from smedirl.episodes import Episode, load_suite
 from smedirl.errors import InputError
 from smedirl.evaluation import evaluate, policy_label
@@ -41,11 +41,7 @@ from smedirl.parallel import LOCAL, Backend, parallel_map
 from smedirl.scene import Scene, load_scene
 from smedirl.sim import SimConfig
 
-#: The study's demonstrator and corrector: the expert, blind to when a standing human will set off
-#: (it expects each to start now, as a person demonstrating would have to), so that its
-#: demonstrations keep clear of standing humans too (tuned on `tune`, see the README).
-TEACHER = "expert?starts=now"
-#: The privileged expert (the reference of "time vs expert") and the teacher among them.
+#: The privileged expert (the reference of "time vs expert") and the default teacher among them.
 BASELINES = ("orca", "orca-backoff", "expert", TEACHER)
 
 

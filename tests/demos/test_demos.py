@@ -409,7 +409,7 @@ def test_expert_demos_of_a_crowd_carry_every_human_into_the_dataset(scene, demo_
     one = [d for d, _ in read_demos(folder)]
     write_manifest(folder, scene, [*one, dataclasses.replace(crowd[0], file="demo_crowd.npz")])
     log = read_demos(folder)[2][1]
-    assert log.humans == 3 and log.meta["policy"] == "expert" and len(log.meta["human_goal_time"]) == 3
+    assert log.humans == 3 and log.meta["policy"] == "expert?starts=now" and len(log.meta["human_goal_time"]) == 3
     build_dataset(folder, tmp_path / "data")
     s = read_dataset(tmp_path / "data").samples
     assert s.human_path.shape[1:] == (11, 3, 2)

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from smedirl.metrics import episode_metrics, summarize
-from smedirl.report import contact_table, summary_table
+from smedirl.report import contact_table, method_table, summary_table
 from smedirl.sim import SimConfig
 from smedirl.sim.log import TrajectoryLog
 
@@ -135,3 +135,12 @@ def test_contact_table_splits_the_conflicts_from_the_late_humans_and_names_the_e
     table = contact_table(ms, {"m": ["a", "b"]}, {"c1": True, "f1": False, "u": None})
     assert "| a | 50 % of 2 | 1 of 2 | 100 % of 2 | 2 of 2 | f1 (2), c1 (1), u (1) |" in table
     assert "| b | 100 % of 1 | 0 of 1 | - | - | none |" in table
+
+
+def test_method_table_names_each_row_by_its_training_seed():
+    t = np.arange(31) * 0.1
+    base = episode_metrics(_log(np.stack([t, 0 * t], 1), np.stack([t, 0 * t + 2], 1), robot_time=3.0, human_time=3.0))
+    ms = [replace(base, policy="p3", success=True), replace(base, policy="p4", success=False)]
+    table = method_table(ms, {"s-medirl": ["p3", "p4"]}, range(3, 5))
+    assert "| s-medirl | 3 | 100 % |" in table and "| s-medirl | 4 | 0 % |" in table
+    assert "| s-medirl | 0 |" in method_table(ms, {"s-medirl": ["p3", "p4"]})  # no seeds given: 0, 1, ...

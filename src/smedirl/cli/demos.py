@@ -13,7 +13,7 @@ from pathlib import Path
 from smedirl.cli import example
 from smedirl.cli.common import POLICY_HELP, add_out_args, add_workers_args, backend, staged
 from smedirl.cli.config_flags import bounded
-from smedirl.demos import Demo, demo_episodes, import_csv, read_demos, record_demos, write_manifest
+from smedirl.demos import TEACHER, Demo, demo_episodes, import_csv, read_demos, record_demos, write_manifest
 from smedirl.episodes import load_suite
 from smedirl.errors import InputError
 from smedirl.scene import load_scene
@@ -34,7 +34,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--seed", type=bounded(int, "[0, 4294967295]"), default=0, help="seed of the episodes and the jitter"
     )
-    p.add_argument("--policy", default="expert", help="the demonstrator (default: expert), a " + POLICY_HELP)
+    p.add_argument("--policy", default=TEACHER, help=f"the demonstrator (default: {TEACHER}), a {POLICY_HELP}")
     add_workers_args(p)
     add_out_args(p, required=False)
     p.set_defaults(func=run_record)
