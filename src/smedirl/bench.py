@@ -111,7 +111,7 @@ def bench_expert(humans: int = 1) -> dict[str, float]:
 
 
 def bench_replan(
-    repeats: int = 400, feature_set: FeatureSet = FeatureSet.SOCIAL, horizon: int = 20, humans: int = 1
+    repeats: int = 400, feature_set: FeatureSet = FeatureSet.CONTACT, horizon: int = 20, humans: int = 1
 ) -> dict[str, float]:
     """Median and p95 ms of `IRLPolicy.act` over real observations of a doorway conflict with
     `humans` humans (the first of `bench_episodes(humans)`).
