@@ -58,6 +58,8 @@ def test_reproduce_tiny(tmp_path):
         "| orca-backoff |",
         "Checkpoint selection on val",
         "Stage timings",
+        "2 `expert?starts=now` demonstrations",  # the teacher
+        "| expert?starts=now |",  # evaluated beside the privileged expert
     ):
         assert needle in report
     study = json.loads((out / "study.json").read_text())
@@ -68,15 +70,16 @@ def test_reproduce_tiny(tmp_path):
     config = load_checkpoint(out / "models" / "s-medirl_s0").config
     assert config["train"]["extrapolate_radius"] == StudyConfig().train.extrapolate_radius
     assert config["train"]["extrapolate_clearance"] == StudyConfig().train.extrapolate_clearance > 0
-    assert read_dataset(out / "data").samples.features.shape[1] == 9  # the social features
+    channels = read_dataset(out / "data").meta.channels
+    assert len(channels) == 9 and channels[-1] == "human_contact"  # the contact features
     rows = list(csv.DictReader(open(out / "evaluation" / "metrics.csv")))
-    assert len(rows) == 2 * 5 and {r["policy"] for r in rows} >= {"expert", "irl-sample:s-medirl_s0?horizon=20"}
+    assert len(rows) == 2 * 6 and {r["policy"] for r in rows} >= {"expert", "irl-sample:s-medirl_s0?horizon=20"}
     assert json.loads((out / "evaluation" / "summary.json").read_text())["expert"]["runs"] == 2
     for log in (out / "evaluation" / "logs").rglob("*.npz"):
         load_log(log)
     figures = {p.name for p in (out / "evaluation" / "figures").iterdir()}
     assert {"success_per_episode.png", "conflict_times.png", "timelapse.png", "reward_maps.png"} <= figures
-    assert sum(n.endswith(".gif") for n in figures) == 5
+    assert sum(n.endswith(".gif") for n in figures) == 6
     assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]
 
 
