@@ -4,9 +4,9 @@ The evaluation summary (`simulate`/`evaluate`), the study's report (`reproduce`:
 per learned method and seed, where its contacts fall, checkpoint selection), the data-scaling
 table (`scaling`) and the closest-approach diagnosis (`diagnose`). Conflict-episode times
 follow the paper's figure: a run that fails counts with the timeout (120 s) as its time, so a
-policy that deadlocks cannot look fast by succeeding rarely. With several humans per run, the distance terms are the nearest
-human's, the human time the last human's arrival and the human delay the largest of the
-humans' (docs/metrics.md).
+policy that deadlocks cannot look fast by succeeding rarely. With several humans per run, the
+distance terms are the nearest human's, the human time the last human's arrival and the human
+delay the largest of the humans' (docs/metrics.md).
 """
 
 from __future__ import annotations

@@ -32,8 +32,8 @@ from smedirl.agents.spacetime import (
     interpolate,
     make_moves,
 )
-from smedirl.agents.spec import PolicySpec
-from smedirl.configs import check_settings, config_from_text, setting
+from smedirl.agents.spec import PolicySpec, options_config
+from smedirl.configs import check_settings, setting
 from smedirl.errors import InputError
 from smedirl.scene import Grid, PathField, Scene, path_field
 from smedirl.scene.paths import shortest_route
@@ -77,10 +77,7 @@ class ExpertConfig:
         parsed = PolicySpec.parse(spec)
         if parsed.target:
             raise InputError(None, "policy", f"expert takes no target, got {str(parsed)!r}")
-        try:
-            return config_from_text(cls, parsed.options)
-        except ValueError as err:
-            raise InputError(None, "policy", f"{err} in {str(parsed)!r}") from None
+        return options_config(cls, parsed.options, str(parsed))
 
 
 def predict_human(

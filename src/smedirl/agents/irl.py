@@ -24,8 +24,8 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from smedirl.agents.spec import PolicySpec
-from smedirl.configs import check_settings, config_from_text, setting
+from smedirl.agents.spec import PolicySpec, options_config
+from smedirl.configs import check_settings, setting
 from smedirl.errors import InputError
 from smedirl.features import FeatureSet, irl_free, rasterize, window_goal
 from smedirl.irl.inference import RewardModel, load_reward_model, predict_reward, soft_policy
@@ -50,10 +50,7 @@ class DeployConfig:
     @classmethod
     def from_options(cls, options: tuple[tuple[str, str], ...], where: str) -> DeployConfig:
         """The config of a spec's options (text values); a bad one names the option and the spec."""
-        try:
-            return config_from_text(cls, options)
-        except ValueError as err:
-            raise InputError(None, "policy", f"{err} in {where}") from None
+        return options_config(cls, options, where)
 
 
 class IRLPolicy:

@@ -10,8 +10,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 from urllib.parse import parse_qsl, urlencode
 
+from smedirl.configs import config_from_text
 from smedirl.errors import InputError
 
 
@@ -52,3 +54,12 @@ class PolicySpec:
         """A copy with `options` set (replacing those of the same key, in place)."""
         kept = [(k, v) for k, v in self.options if k not in options]
         return PolicySpec(self.name, self.target, (*kept, *((k, str(v)) for k, v in options.items())))
+
+
+def options_config(cls: type, options: tuple[tuple[str, str], ...], where: str) -> Any:
+    """The `cls` config of a spec's options (text values, read as `config_from_text` reads them);
+    a bad one raises InputError naming the option and `where` (the spec)."""
+    try:
+        return config_from_text(cls, options)
+    except ValueError as err:
+        raise InputError(None, "policy", f"{err} in {where}") from None
