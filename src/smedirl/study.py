@@ -86,7 +86,7 @@ class StudyConfig:
         1, "DAgger-style expert correction rounds after the first training (smedirl.corrections)", within="[0, 10]"
     )
     correction_episodes: int = setting(
-        14,
+        28,
         "random configurations (never val or test) the learner also drives in a correction round",
         within="[0, 1000]",
     )
