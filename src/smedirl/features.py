@@ -47,8 +47,8 @@ Every human channel shows every human. Trails (HUMAN_PAST, HUMAN_RECENT) and fut
 (HUMAN_FUTURE, HUMAN_CONTACT) take the maximum where humans share a cell. The disk channels
 (HUMAN_HEADING, HUMAN_SPEED, HUMAN_VX, HUMAN_VY) carry one human's value per cell: where disks
 overlap, the human nearest the cell's centre wins (the lower index on a tie), so each human
-keeps its own value around itself and no angle or velocity is mixed. One human gives exactly the arrays of
-the one-human encoding.
+keeps its own value around itself and no angle or velocity is mixed. One human gives exactly
+the arrays of the one-human encoding.
 """
 
 from __future__ import annotations

@@ -10,11 +10,13 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TypeVar
 from urllib.parse import parse_qsl, urlencode
 
 from smedirl.configs import config_from_text
 from smedirl.errors import InputError
+
+C = TypeVar("C")
 
 
 @dataclass(frozen=True)
@@ -56,7 +58,7 @@ class PolicySpec:
         return PolicySpec(self.name, self.target, (*kept, *((k, str(v)) for k, v in options.items())))
 
 
-def options_config(cls: type, options: tuple[tuple[str, str], ...], where: str) -> Any:
+def options_config(cls: type[C], options: tuple[tuple[str, str], ...], where: str) -> C:
     """The `cls` config of a spec's options (text values, read as `config_from_text` reads them);
     a bad one raises InputError naming the option and `where` (the spec)."""
     try:
