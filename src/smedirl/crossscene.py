@@ -5,9 +5,11 @@ For each scene, the expert's demonstrations on its `train` suite (`demos/<scene>
 learned method and training seed, one model trained on every scene's demonstrations
 (`<method>_sK`, dataset `data/all`); for S-MEDIRL also one per scene trained without it
 (leave-one-scene-out, `s-medirl-without-<scene>_sK`, dataset `data/without-<scene>`). Each
-model's checkpoint is selected as the doorway study selects it, on the pooled `val` suites of
-the scenes it was trained on: a held-out model has seen nothing of its held-out scene, not even
-for selection. Every policy is then reported on each scene's `test` suite beside the baselines
+model's checkpoint is selected by the doorway study's rule (`smedirl.study.select_models`), but
+between its final and best-stay epochs only and on one run of each `val` suite of the scenes it
+was trained on, pooled (the other scenes have no `sel` suite; every epoch x 2 runs would
+quadruple the stage): a held-out model has seen nothing of its held-out scene, not even for
+selection. Every policy is then reported on each scene's `test` suite beside the baselines
 (the held-out models on their own held-out scene), and on `SOCIAL_FORCE_SCENES` once more with
 social-force humans, which no demonstration had. Each scene keeps its own human models.
 
@@ -50,7 +52,7 @@ SOCIAL_FORCE_SCENES = ("doorway", "hallway")
 #: The method trained once per held-out scene.
 HELD_OUT_METHOD = "s-medirl"
 #: The cross-scene study's defaults where they differ from the doorway study's.
-CROSS_SCENE = StudyConfig(corrections=0)
+CROSS_SCENE = StudyConfig(corrections=0, val_episodes="val", val_runs=1, candidates="final-and-best")
 #: `smedirl study --quick`: a minute-scale run of every stage (for tests and a first look),
 #: simulated with QUICK_SIM (runs end after 20 s).
 QUICK = replace(

@@ -198,15 +198,15 @@ def motion_table(summary: dict[str, dict]) -> str:
 
 
 def selection_table(selection: list[dict]) -> str:
-    """The study's checkpoint candidates on val and which was selected."""
-    head = ["model", "checkpoint", "val polite", "val success", "val contact", "held-out stay accuracy", "selected"]
+    """The study's checkpoint candidates on its selection suite and which was selected."""
+    head = ["model", "checkpoint", "polite", "success", "contact", "held-out stay accuracy", "selected"]
     rows = [
         [
             r["model"],
             r["checkpoint"],
-            f"{100 * r['val_polite']:.0f} %",
-            f"{100 * r['val_success']:.0f} %",
-            f"{100 * r['val_contact']:.0f} %",
+            f"{100 * r['polite']:.0f} %",
+            f"{100 * r['success']:.0f} %",
+            f"{100 * r['contact']:.0f} %",
             f"{r['val_stay_accuracy']:.2f}",
             "yes" if r.get("selected") else "",
         ]
@@ -220,7 +220,7 @@ def scaling_table(rows: list[dict]) -> str:
     head = [
         "demos",
         "model",
-        "val success",
+        "selection success",
         "test success",
         "test collisions",
         "test contact",
@@ -233,7 +233,7 @@ def scaling_table(rows: list[dict]) -> str:
             [
                 r["demos"],
                 r["model"],
-                f"{100 * r['val_success']:.0f} %",
+                f"{100 * r['selection_success']:.0f} %",
                 f"{100 * r['test_success']:.0f} %",
                 r["test_collisions"],
                 f"{100 * r['test_contact']:.0f} %",
@@ -274,13 +274,14 @@ def study_recipe(cfg: StudyConfig, resolution: float) -> str:
         else "human-blind as the paper's"
     )
     fixes = f"{cfg.corrections} round(s) of `{cfg.teacher}` corrections; " if cfg.corrections else ""
+    pool = "every epoch" if cfg.candidates == "every" else "the final and best-stay epochs"
     return (
         f"Seed {cfg.seed}; {cfg.demos} `{cfg.teacher}` demonstrations on `{cfg.demo_episodes}`; features "
         f"`{cfg.dataset.features}`; training seeds {', '.join(map(str, cfg.seeds))} per method, {t.epochs} epochs, "
         f"counter-stop threshold {t.stop_threshold} s, extrapolated demonstrations within "
         f"{t.extrapolate_radius * resolution:g} m (S-MEDIRL), {aware}; {fixes}"
         f"{'sampled' if cfg.sample_plan else 'most likely'} plans of {cfg.plan_horizon} steps at "
-        f"deployment; checkpoints selected on `{cfg.val_episodes}` ({cfg.val_runs} run per episode); "
+        f"deployment; checkpoints selected among {pool} on `{cfg.val_episodes}` x {cfg.val_runs} runs; "
         f"reported on `{cfg.episodes}` x {cfg.runs} runs."
     )
 
@@ -315,9 +316,10 @@ def study_report(result: dict, cfg: StudyConfig, figures: list[str], total: floa
         "successful runs; plan deviation is how far ORCA had to depart from the plan.",
         "",
         policy_table(metrics, conflicts, SimConfig().timeout),
-        "## Checkpoint selection on val",
+        f"## Checkpoint selection on {cfg.val_episodes}",
         "",
-        "Polite: runs that succeed without contact; the most polite candidate is selected.",
+        f"`{cfg.val_episodes}` x {cfg.val_runs} runs. Polite: runs that succeed without contact; the most polite",
+        "candidate is selected (ties: the higher success, then the later epoch).",
         "",
         selection_table(result["selection"]),
         "## Figures",

@@ -6,10 +6,12 @@
 takes over each model's own runs near the human and where it stalls, on the demonstrations'
 configurations and `correction_episodes` random new ones, and the model is trained again on
 its demonstrations plus these corrections (`correction_round`). Each seed's checkpoint is
-selected on the `val` episodes, never on `test`: the candidates are the final epoch and the
-epoch with the best stay accuracy on held-out demo frames; the one with more polite successes
-on `val` wins (runs that reach the goal without contact, min surface distance to every human
->= 0.10 m; ties: the higher success, then the better stay accuracy). Only then is the `test` suite run, once.
+selected on the val-like `sel` suite (40 episodes x 2 runs), never on `test`: the candidates are
+every epoch (`candidates="every"`) or only the final one and the one with the best stay accuracy
+on held-out demo frames (`"final-and-best"`, the cross-scene study's); the one with the most
+polite successes wins (runs that reach the goal without contact, min surface distance to every
+human >= 0.10 m; ties: the higher success, then the later epoch). Only then is the `test` suite
+run, once.
 Learned models are deployed as `irl_spec` says: a seeded sampled plan of `plan_horizon` steps
 by default.
 """
@@ -56,6 +58,9 @@ STUDY_TRAINING = TrainConfig(epochs=8, stop_threshold=1.0, extrapolate_radius=15
 #: are not those of random demonstrations (`--demo-episodes random`, drawn with the seed itself).
 CORRECTION_SEED_OFFSET = 7919
 
+#: What checkpoint selection chooses among (`StudyConfig.candidates`, `_candidates`).
+CANDIDATES = ("every", "final-and-best")
+
 #: Settings the study sets per model (method, training seed), so they are no flags of
 #: `reproduce` and `scaling`.
 STUDY_FLAGS_SKIP = ("train.method", "train.seed")
@@ -95,8 +100,13 @@ class StudyConfig:
         "share of conflicts among those random configurations (the shipped suites' share by default)",
         within="[0, 1]",
     )
-    val_episodes: str = setting("val", "the suite checkpoints are selected on")
-    val_runs: int = setting(1, "selection runs per val episode", within="[1, 100]")
+    val_episodes: str = setting("sel", "the suite checkpoints are selected on (never test)")
+    val_runs: int = setting(2, "selection runs per episode of that suite", within="[1, 100]")
+    candidates: str = setting(
+        "every",
+        "checkpoints selection chooses among: every epoch, or the final and the best-stay epoch",
+        choices=CANDIDATES,
+    )
     episodes: str = setting("test", "the suite reported on")
     runs: int = setting(5, "reported runs per episode (jitter seeds)", within="[1, 1000]")
     plan_horizon: int = setting(20, "planning steps at deployment (training windows are 10)", within="[1, 200]")
@@ -228,11 +238,13 @@ def correction_round(
     return train_models(data, out / "runs", cfg, backend, trained), new_demos
 
 
-def _candidates(run: Path) -> list[tuple[Path, float]]:
-    """(checkpoint, held-out stay accuracy) of the final epoch and of the best-stay epoch."""
+def _candidates(run: Path, which: str) -> list[tuple[int, Path, float]]:
+    """(epoch, checkpoint, held-out stay accuracy) of every epoch, or (`which`="final-and-best")
+    of the final epoch and of the best-stay epoch."""
     rows = {int(r["epoch"]): float(r["val_stay_accuracy"]) for r in csv.DictReader(open(run / "metrics.csv"))}
     best = max(rows, key=lambda e: (rows[e], e))
-    return [(run / "epochs" / f"epoch_{e:03d}", rows[e]) for e in dict.fromkeys([max(rows), best])]
+    epochs = sorted(rows) if which == "every" else dict.fromkeys([max(rows), best])
+    return [(e, run / "epochs" / f"epoch_{e:03d}", rows[e]) for e in epochs]
 
 
 def select_models(
@@ -244,22 +256,22 @@ def select_models(
     backend: Backend = LOCAL,
     sim: SimConfig = SimConfig(),
 ) -> tuple[dict[str, Path], list[dict]]:
-    """Pick each run's checkpoint on `val` (see the module docstring), of one scene or of
-    several pooled (their runs in out/<scene>), simulated with `sim`; copy it to models_dir."""
+    """Pick each run's checkpoint on `cfg.val_episodes` (see the module docstring), of one scene
+    or of several pooled (their runs in out/<scene>), simulated with `sim`; copy it to models_dir."""
     scenes = [scenes] if isinstance(scenes, Scene) else scenes
-    candidates = []  # (model name, epoch checkpoint, stay accuracy, its staged copy, policy spec)
+    candidates = []  # (model name, epoch, checkpoint, stay accuracy, its staged copy, policy spec)
     for name, run in runs.items():
-        for ckpt, stay in _candidates(run):
+        for epoch, ckpt, stay in _candidates(run, cfg.candidates):
             tmp = models_dir / ".candidates" / f"{name}@{ckpt.name}"
             shutil.copytree(ckpt, tmp)
-            candidates.append((name, ckpt, stay, tmp, irl_spec(tmp, cfg)))
+            candidates.append((name, epoch, ckpt, stay, tmp, irl_spec(tmp, cfg)))
     metrics = [
         m
         for scene in scenes
         for m in evaluate(
             scene,
             load_suite(cfg.val_episodes, scene),
-            [c[4] for c in candidates],
+            [c[5] for c in candidates],
             cfg.val_runs,
             cfg.seed,
             out if len(scenes) == 1 else out / scene.name,
@@ -272,7 +284,7 @@ def select_models(
     table, chosen = [], {}
     for name in runs:
         rows: list[dict[str, Any]] = []
-        for model, ckpt, stay, tmp, spec in candidates:
+        for model, epoch, ckpt, stay, tmp, spec in candidates:
             if model != name:
                 continue
             ms = [m for m in metrics if m.policy == policy_label(spec)]
@@ -280,14 +292,15 @@ def select_models(
                 {
                     "model": name,
                     "checkpoint": ckpt.name,
-                    "val_polite": sum(m.success and not m.contact for m in ms) / max(1, len(ms)),
-                    "val_success": sum(m.success for m in ms) / max(1, len(ms)),
-                    "val_contact": sum(m.contact for m in ms) / max(1, len(ms)),
+                    "epoch": epoch,
+                    "polite": sum(m.success and not m.contact for m in ms) / max(1, len(ms)),
+                    "success": sum(m.success for m in ms) / max(1, len(ms)),
+                    "contact": sum(m.contact for m in ms) / max(1, len(ms)),
                     "val_stay_accuracy": stay,
                     "staged": tmp,
                 }
             )
-        best = max(rows, key=lambda r: (r["val_polite"], r["val_success"], r["val_stay_accuracy"]))
+        best = max(rows, key=lambda r: (r["polite"], r["success"], r["epoch"]))
         best["selected"] = True
         shutil.move(best["staged"], models_dir / name)
         chosen[name] = models_dir / name
@@ -331,7 +344,7 @@ def run_study(
         stage(f"correction round {k + 1}", t0)
     t0 = time.perf_counter()
     models, selection = select_models(scene, runs, out / "models", out / "selection", cfg, backend)
-    stage("checkpoint selection on val", t0)
+    stage(f"checkpoint selection on {cfg.val_episodes}", t0)
     t0 = time.perf_counter()
     policies = list(cfg.baselines) + [irl_spec(p, cfg) for p in models.values()]
     episodes = load_suite(cfg.episodes, scene)
@@ -378,7 +391,7 @@ def run_scaling(
                 {
                     "demos": n,
                     "model": r["model"],
-                    "val_success": r["val_success"],
+                    "selection_success": r["success"],
                     "test_success": sum(m.success for m in ms) / len(ms),
                     "test_collisions": sum(m.collision for m in ms),
                     "test_contact": sum(m.contact for m in ms) / len(ms),

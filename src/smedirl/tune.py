@@ -8,9 +8,10 @@ A space file names `StudyConfig` settings by dotted path, each with one distribu
     train.epochs: {choice: [4, 8]}                     # any of these values
 
 Each trial is the study's own pipeline for one method (expert demonstrations, the dataset, then
-per training seed: training, the correction rounds, checkpoint selection on val) and is scored
-by closed-loop runs on val of each seed's selected model: success, contact rate and the median
-of the runs' minimum distance to the human. A trial's score is its worst seed's success (ties
+per training seed: training, the correction rounds, checkpoint selection) and is scored by the
+closed-loop runs of each seed's selected model on the study's selection suite ("val" here:
+`val_episodes` x `val_runs`, by default the val-like `sel` x 2): success, contact rate and the
+median of the runs' minimum distance to the human. A trial's score is its worst seed's success (ties
 broken by that seed's lower contact rate): the worst seed is what counts. Seeds are trained
 one after the other and the score so far is reported after each, so that ASHA (successive
 halving over seeds) stops the trials whose first seeds already score worse than their peers'.

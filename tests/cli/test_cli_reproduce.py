@@ -48,7 +48,7 @@ def test_reproduce_tiny(tmp_path):
     report = (out / "report.md").read_text()
     for needle in (
         "human-aware",
-        "val polite",
+        "| polite |",
         "Learned methods",
         "| s-medirl | 0 |",
         "| s-medirl | pooled |",
@@ -56,7 +56,7 @@ def test_reproduce_tiny(tmp_path):
         "contact",
         "| irl-sample:medirl_s0?horizon=20 |",
         "| orca-backoff |",
-        "Checkpoint selection on val",
+        "## Checkpoint selection on",
         "Stage timings",
         "2 `expert?starts=now` demonstrations",  # the teacher
         "| expert?starts=now |",  # evaluated beside the privileged expert

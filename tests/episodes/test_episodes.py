@@ -24,12 +24,14 @@ def scene():
 
 
 def test_shipped_suites_mirror_the_paper(scene):
-    """The paper's train/val/test sizes, and the larger val-like `tune` suite, none sharing an episode."""
-    suites = {name: load_suite(name, scene) for name in ("train", "val", "test", "tune")}
-    assert [len(s) for s in suites.values()] == [7, 10, 13, 40]
+    """The paper's train/val/test sizes, and the larger val-like `tune` and `sel` (selection) suites,
+    none sharing an episode."""
+    suites = {name: load_suite(name, scene) for name in ("train", "val", "test", "tune", "sel")}
+    assert [len(s) for s in suites.values()] == [7, 10, 13, 40, 40]
     assert sum(e.conflict for e in suites["test"]) == 10
     assert sum(e.conflict for e in suites["val"]) >= 6
-    assert sum(e.conflict for e in suites["tune"]) == 32  # val's share of conflicts, 4x its size
+    for name in ("tune", "sel"):
+        assert sum(e.conflict for e in suites[name]) == 32  # val's share of conflicts, 4x its size
     starts = [tuple(e.robot_start) for s in suites.values() for e in s]
     assert len(set(starts)) == len(starts)  # no episode repeated across suites
 

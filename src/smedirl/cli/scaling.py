@@ -3,7 +3,7 @@
     smedirl scaling --out DIR --sizes 15,30,60,120 [--features paper|social] [--train-seeds 3]
 
 Each size draws that many distinct random configurations (`--demo-episodes random`, never a
-val or test episode), records the expert on them and trains, selects on val and evaluates on
+val or test episode), records the expert on them and trains, selects a checkpoint and evaluates on
 the reported suite exactly as `reproduce` does; every other `StudyConfig` setting is a flag as
 in `reproduce`. Writes DIR/scaling.csv, DIR/scaling.md and DIR/scaling.png beside one folder
 per size.

@@ -102,11 +102,11 @@ def draw_evaluation_figures(
 
 
 def plot_scaling(rows: list[dict], out: Path) -> None:
-    """Success on val and test against the number of demonstrations, one dot per model."""
+    """Success on the selection suite and test against the number of demonstrations, one dot per model."""
     fig = _figure(5.0, 3.2)
     ax = fig.add_subplot(1, 1, 1)
     sizes = sorted({r["demos"] for r in rows})
-    for key, color in (("val_success", "tab:blue"), ("test_success", "tab:orange")):
+    for key, color in (("selection_success", "tab:blue"), ("test_success", "tab:orange")):
         ax.scatter([r["demos"] for r in rows], [r[key] for r in rows], color=color, alpha=0.5, s=18)
         ax.plot(
             sizes,
