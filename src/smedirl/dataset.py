@@ -206,6 +206,7 @@ def _window_samples(
                     log.dt,
                     options.feature_set,
                     w,
+                    log.human_heading[t],
                 )
                 for t in frames
             ]

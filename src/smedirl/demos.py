@@ -35,7 +35,6 @@ import dataclasses
 import io
 import itertools
 import json
-import math
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -53,7 +52,7 @@ from smedirl.parallel import LOCAL, Backend, parallel_map
 from smedirl.scene import Grid, Scene, shared_scene
 from smedirl.scene.model import FINE_RESOLUTION, MAX_COORDINATE
 from smedirl.sim import Policy, SimConfig, TrajectoryLog, human_solo_times, load_log, run_episode, save_log
-from smedirl.sim.log import ARRAYS, headings
+from smedirl.sim.log import ARRAYS, direction, headings, human_headings
 from smedirl.sim.run import finite_or_none
 
 MANIFEST = "manifest.json"
@@ -474,15 +473,14 @@ def _log_from_positions(
         "human_goal_time": hts,
         "human_solo_time": [finite_or_none(t) for t in human_solo_times(scene, episode, config)],
     }
-    human_heading = [headings(hv[:, k], _direction(h.start, h.goal)) for k, h in enumerate(episode.humans)]
     return TrajectoryLog(
         time,
         robot,
         rv,
-        headings(rv, _direction(episode.robot_start, episode.robot_goal)),
+        headings(rv, direction(episode.robot_start, episode.robot_goal)),
         humans,
         hv,
-        np.stack(human_heading, axis=1),
+        human_headings(hv, episode.humans),
         np.vstack([robot[1:], robot[-1:]]),
         meta,
     )
@@ -492,8 +490,3 @@ def _arrival(time: np.ndarray, positions: np.ndarray, goal: np.ndarray, toleranc
     """The first time (s) `positions` [S, 2] come within `tolerance` of `goal`; None if never."""
     hit = np.flatnonzero(np.linalg.norm(positions - goal, axis=1) <= tolerance)
     return float(time[hit[0]]) if len(hit) else None
-
-
-def _direction(start: np.ndarray, goal: np.ndarray) -> float:
-    """The heading (rad) from `start` to `goal`."""
-    return math.atan2(goal[1] - start[1], goal[0] - start[0])

@@ -1,7 +1,8 @@
 """Feature maps over the IRL window: one [C, H, W] stack per frame, for training and online.
 
 `rasterize` is the single function that turns a moment of an episode (the scene, the robot's
-and the N humans' position histories, the robot's goal) into the network's input; the dataset
+and the N humans' position histories, where the humans face, the robot's goal) into the
+network's input; the dataset
 builder and the online IRL policy both call it, so training and deployment cannot drift apart.
 
 Feature sets (channels in this order):
@@ -25,6 +26,12 @@ Feature sets (channels in this order):
     at the human's radius plus the robot's, so that it covers every cell where the robot's
     centre would touch the human (now, or later if it keeps its velocity), not only the cells
     of its body.
+
+`facing` (10 channels): the `contact` channels, then HUMAN_FACING: HUMAN_CONTACT's sweep for a
+    human walking at WALK_SPEED where it faces (`Observation.human_heading`: its direction of
+    motion, held while it stands, and before it first moves toward its goal). A standing human
+    shows in every other channel as a body and a trail; this one shows the way it will go when
+    it sets off, which a teacher that expects every standing human to set off now waits for.
 
 `guided` (10 channels): the `social` channels, then GOAL_PROGRESS, for scenes whose goals lie
     beyond the window (every suite scene but `doorway`): the goal disk at the window's exit is
@@ -78,6 +85,7 @@ class Channel(enum.Enum):
     HUMAN_VY = "human_vy"
     HUMAN_FUTURE = "human_future"
     HUMAN_CONTACT = "human_contact"
+    HUMAN_FACING = "human_facing"
     GOAL_DISTANCE = "goal_distance"
     GOAL_PROGRESS = "goal_progress"
     FREE = "free"
@@ -89,6 +97,7 @@ class FeatureSet(enum.Enum):
     PAPER = "paper"
     SOCIAL = "social"
     CONTACT = "contact"
+    FACING = "facing"
     GUIDED = "guided"
     IMPROVED = "improved"
 
@@ -103,6 +112,8 @@ class FeatureSet(enum.Enum):
             return (*paper, C.HUMAN_FUTURE)
         if self is FeatureSet.CONTACT:
             return (*paper, C.HUMAN_CONTACT)
+        if self is FeatureSet.FACING:
+            return (*paper, C.HUMAN_CONTACT, C.HUMAN_FACING)
         if self is FeatureSet.GUIDED:
             return (*paper, C.HUMAN_FUTURE, C.GOAL_PROGRESS)
         return (
@@ -124,6 +135,7 @@ RECENT_TAU = 2.0  # s
 FUTURE_SECONDS = 3.0  # s
 FUTURE_TAU = 1.5  # s
 FUTURE_STEP = 0.25  # s between the future's samples
+WALK_SPEED = 1.0  # m/s, HUMAN_FACING's walk (the suites' humans walk at 0.8-1.4 m/s)
 IRL_FREE_TOLERANCE = 0.05  # m: a cell is free for the IRL grid if clearance >= radius - this
 
 
@@ -281,6 +293,14 @@ def _future(scene: Scene, w: Grid, position: np.ndarray, velocity: np.ndarray, r
     return out
 
 
+def _facing(scene: Scene, w: Grid, humans: np.ndarray, heading: np.ndarray) -> np.ndarray:
+    """HUMAN_FACING of `humans` [N, 2] facing `heading` [N] (rad): each one's contact sweep
+    (`_future` at the human's plus the robot's radius) walking WALK_SPEED that way; max where shared."""
+    ahead = WALK_SPEED * np.stack([np.cos(heading), np.sin(heading)], axis=-1)
+    r = scene.human_radius + scene.robot_radius
+    return np.max([_future(scene, w, p, v, r) for p, v in zip(humans, ahead)], axis=0)
+
+
 def _trails(history: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
     """Every agent's past positions of `history` [S, N, 2] as points [S * N, 2], with each
     point's weight exp(-age / RECENT_TAU) [S * N]."""
@@ -306,16 +326,22 @@ def rasterize(
     dt: float,
     feature_set: FeatureSet = FeatureSet.PAPER,
     window: Grid | None = None,
+    human_heading: np.ndarray | None = None,
 ) -> np.ndarray:
     """The [C, H, W] float32 feature stack of one moment on an IRL window (default the door's;
     the policy and the dataset pass the frame's `Scene.window_at`).
 
     `robot_history` [S, 2] and `human_history` [S, N, 2] (N >= 1 humans): positions at every
-    simulator step so far (the last row is now), `dt` seconds apart; `robot_goal`: [2].
+    simulator step so far (the last row is now), `dt` seconds apart; `robot_goal`: [2];
+    `human_heading` [N] (rad, where each human faces now): needed by HUMAN_FACING only.
     Channels as documented above.
     """
     if human_history.ndim != 3 or human_history.shape[1] < 1 or human_history.shape[2] != 2:
         raise ValueError(f"human_history must be [S, N >= 1, 2], got {list(human_history.shape)}")
+    if Channel.HUMAN_FACING in feature_set.channels and (
+        human_heading is None or np.shape(human_heading) != human_history.shape[1:2]
+    ):
+        raise ValueError(f"the {feature_set.value!r} features need human_heading [N={human_history.shape[1]}]")
     w = window or scene.window
     st = _static(scene, w)
     humans = human_history[-1]
@@ -344,6 +370,8 @@ def rasterize(
         elif ch in (Channel.HUMAN_FUTURE, Channel.HUMAN_CONTACT):
             r = scene.human_radius + (scene.robot_radius if ch is Channel.HUMAN_CONTACT else 0.0)
             maps[ch] = np.max([_future(scene, w, p, v, r) for p, v in zip(humans, vel)], axis=0)
+        elif ch is Channel.HUMAN_FACING:
+            maps[ch] = _facing(scene, w, humans, np.asarray(human_heading, dtype=np.float64))
         elif ch is Channel.GOAL_PROGRESS:
             maps[ch] = _goal_progress(scene, w, np.asarray(robot_goal, dtype=np.float64), robot_history[-1])
         elif ch is Channel.GOAL_DISTANCE:

@@ -165,11 +165,13 @@ def test_labelled_span_keeps_only_its_frames_and_human_path_follows_the_log(demo
         read_demos(folder)
 
 
-def test_training_and_online_features_agree(demo_dir, scene):
-    """A sample's features equal what the online path (rasterize on a live observation) gives."""
+@pytest.mark.parametrize("features", [FeatureSet.PAPER, FeatureSet.FACING])
+def test_training_and_online_features_agree(demo_dir, scene, features):
+    """A sample's features equal what the online path (rasterize on a live observation) gives,
+    where the humans face included (the log's headings against the observation's)."""
 
     demo, log = read_demos(demo_dir)[0]
-    samples = demo_samples(scene, log, 0, DatasetOptions())
+    samples = demo_samples(scene, log, 0, DatasetOptions(features=features.value))
     k = int(np.flatnonzero((samples["frame"].numpy() % 2 == 0) & (samples["frame"].numpy() >= 20))[0])
     frame = int(samples["frame"][k])  # the online policy is asked every other step
     sim = Simulation(scene, jittered(FREE, scene, run_rng(demo.seed, demo.run, FREE.id)), SimConfig())
@@ -178,7 +180,9 @@ def test_training_and_online_features_agree(demo_dir, scene):
     while sim.step_index < frame:
         sim.advance(policy.act(sim.observation()))
     obs = sim.observation()
-    online = rasterize(scene, obs.robot_history, obs.human_history, FREE.robot_goal, 0.1, FeatureSet.PAPER)
+    online = rasterize(
+        scene, obs.robot_history, obs.human_history, FREE.robot_goal, 0.1, features, None, obs.human_heading
+    )
     assert np.array_equal(online, samples["features"][k].numpy())
 
 

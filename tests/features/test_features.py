@@ -65,6 +65,26 @@ def test_contact_draws_the_human_future_out_to_where_the_robots_centre_would_tou
     assert (contact[8] >= social[8]).all() and (contact[8] > social[8]).sum() > 50
 
 
+def test_facing_sweeps_the_contact_disk_where_a_standing_human_faces(scene):
+    """`facing`: the `contact` channels, then HUMAN_FACING: HUMAN_CONTACT's sweep of a human
+    walking WALK_SPEED along its heading, so a standing human shows the way it will go."""
+    assert FeatureSet.FACING.channels == (*FeatureSet.CONTACT.channels, Channel.HUMAN_FACING)
+    robot = np.array([[-2.0, -1.0], [-1.9, -1.0]])
+    standing = np.array([[[0.5, 0.2]], [[0.5, 0.2]]])
+    goal = np.array([2.0, -1.5])
+    contact = rasterize(scene, robot, standing, goal, 0.1, FeatureSet.CONTACT)
+    east = rasterize(scene, robot, standing, goal, 0.1, FeatureSet.FACING, None, np.array([0.0]))
+    assert np.array_equal(east[:9], contact)
+    walking = np.array([[[0.4, 0.2]], [[0.5, 0.2]]])  # 1 m/s toward +x
+    assert np.array_equal(east[9], rasterize(scene, robot, walking, goal, 0.1, FeatureSet.CONTACT)[8])
+    ahead, behind = _cell(scene, [1.5, 0.2]), _cell(scene, [-0.5, 0.2])
+    assert east[9][ahead] > 0 and east[9][behind] == 0
+    west = rasterize(scene, robot, standing, goal, 0.1, FeatureSet.FACING, None, np.array([np.pi]))
+    assert west[9][ahead] == 0 and west[9][behind] > 0
+    with pytest.raises(ValueError, match="human_heading"):
+        rasterize(scene, robot, standing, goal, 0.1, FeatureSet.FACING)
+
+
 def test_guided_adds_the_slope_toward_a_goal_beyond_the_window():
     """In an office window whose goal lies two rooms on, the goal progress rises along the
     corridor toward the goal, is 0 at the robot's cell and -1 off the free space."""
@@ -172,8 +192,9 @@ def test_a_human_outside_the_window_adds_nothing(scene):
     human = np.array([[[2.0, 0.5]], [[1.9, 0.5]]])
     away = np.concatenate([human, np.full_like(human, 40.0)], axis=1)  # a second human far off the window
     for fs in FeatureSet:
-        alone = rasterize(scene, robot, human, np.array([2.0, -1.5]), 0.1, fs)
-        assert np.array_equal(rasterize(scene, robot, away, np.array([2.0, -1.5]), 0.1, fs), alone)
+        alone = rasterize(scene, robot, human, np.array([2.0, -1.5]), 0.1, fs, None, np.array([np.pi]))
+        both = rasterize(scene, robot, away, np.array([2.0, -1.5]), 0.1, fs, None, np.array([np.pi, 0.0]))
+        assert np.array_equal(both, alone)
 
 
 def test_futures_and_disks_at_the_window_edge_follow_their_definition(scene):

@@ -65,6 +65,12 @@ def test_the_policy_observes_every_human_and_the_expert_its_privileged_facts(sce
     assert [p.start_time for p in obs.privileged] == [0.0, 0.5, 1.0]
     assert [p.speed for p in obs.privileged] == [1.0, 1.2, 0.8]
     assert sim.observation().privileged is None
+    waiting = THREE.humans[2]  # sets off at 1.0 s: it faces its goal meanwhile
+    assert sim.time < waiting.delay and np.array_equal(obs.human_velocity[2], [0.0, 0.0])
+    d = np.asarray(waiting.goal) - np.asarray(waiting.start)
+    assert obs.human_heading[2] == pytest.approx(np.arctan2(d[1], d[0]))
+    walking = obs.human_velocity[0]
+    assert obs.human_heading[0] == pytest.approx(np.arctan2(walking[1], walking[0]))
 
 
 def test_the_robot_touching_any_human_is_a_collision(scene):

@@ -143,6 +143,7 @@ class IRLPolicy:
             self.task.dt,
             self.feature_set,
             window,
+            obs.human_heading,
         )
         reward = predict_reward(m.net, torch.from_numpy(feats)[None])
         self.reward = reward[0].numpy()

@@ -35,6 +35,7 @@ from smedirl.episodes import HUMAN_MODELS, Episode, Human
 from smedirl.scene import PathField, Scene, path_field
 from smedirl.sim import socialforce
 from smedirl.sim.interface import Observation, Privileged, Task
+from smedirl.sim.log import human_headings
 from smedirl.sim.rvo import AgentParams, RVOWorld
 
 #: The "social-force" human's constants (Helbing & Molnar's, see `smedirl.sim.socialforce`).
@@ -208,6 +209,7 @@ class Simulation:
             robot[VELOCITY].copy(),
             humans[:, POSITION].copy(),
             humans[:, VELOCITY].copy(),
+            human_headings(self.human_states[: k + 1, :, VELOCITY], self.episode.humans)[-1],
             self.robot_states[: k + 1, POSITION],
             self.human_states[: k + 1, :, POSITION],
             extra,

@@ -50,6 +50,7 @@ class Observation:
     robot_velocity: np.ndarray  # [2] m/s
     human_position: np.ndarray  # [N, 2] metres, each human's
     human_velocity: np.ndarray  # [N, 2] m/s
+    human_heading: np.ndarray  # [N] rad, where each human faces (`smedirl.sim.log.human_headings`)
     robot_history: np.ndarray  # [step+1, 2] metres, robot position at every step so far
     human_history: np.ndarray  # [step+1, N, 2] metres, each human's position at every step so far
     privileged: tuple[Privileged, ...] | None = None  # per human; only for policies with `privileged = True`

@@ -30,15 +30,17 @@ from __future__ import annotations
 import dataclasses
 import io
 import json
+import math
 import zipfile
 import zlib
+from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
 
 import numpy as np
 
-from smedirl.episodes import Episode, episode_from_dict
+from smedirl.episodes import Episode, Human, episode_from_dict
 from smedirl.errors import InputError
 from smedirl.io_utils import write_atomic
 from smedirl.scene.grid import Grid
@@ -190,6 +192,18 @@ def headings(velocity: np.ndarray, initial: float, min_speed: float = 0.05) -> n
     angle[0] = initial if speed[0] <= min_speed else angle[0]
     idx = np.maximum.accumulate(np.where(moving, np.arange(len(angle)), 0))
     return angle[idx]
+
+
+def direction(start: np.ndarray, goal: np.ndarray) -> float:
+    """The heading (rad) from `start` to `goal`."""
+    return math.atan2(goal[1] - start[1], goal[0] - start[0])
+
+
+def human_headings(velocity: np.ndarray, humans: Sequence[Human]) -> np.ndarray:
+    """[S, N] rad: where each of an episode's `humans` faces at each row of their velocities
+    [S, N, 2] (`headings`): its direction of motion, held while it stands, and before it first
+    moves the straight line from its start to its goal (a waiting human faces where it will go)."""
+    return np.stack([headings(velocity[:, k], direction(h.start, h.goal)) for k, h in enumerate(humans)], axis=1)
 
 
 def save_log(log: TrajectoryLog, path: str | Path) -> None:

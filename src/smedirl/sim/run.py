@@ -13,7 +13,7 @@ from smedirl.episodes import Episode, jittered, run_rng, run_seed
 from smedirl.scene import Scene
 from smedirl.sim.core import POSITION, VELOCITY, SimConfig, Simulation, human_solo_times
 from smedirl.sim.interface import Observation, Policy, Task
-from smedirl.sim.log import Plans, TrajectoryLog, headings
+from smedirl.sim.log import Plans, TrajectoryLog, direction, headings, human_headings
 
 
 @dataclass(frozen=True)
@@ -109,24 +109,18 @@ def make_log(sim: Simulation, policy_name: str, seed: int, run: int, plans: Plan
         "human_goal_time": [finite_or_none(t) for t in sim.human_goal_times],
         "human_solo_time": [finite_or_none(t) for t in human_solo_times(scene, ep, sim.config)],
     }
-    human_heading = [headings(humans[:, k, VELOCITY], _direction(h.start, h.goal)) for k, h in enumerate(ep.humans)]
     return TrajectoryLog(
         time=np.arange(n) * dt,
         robot_position=robot[:, POSITION].copy(),
         robot_velocity=robot[:, VELOCITY].copy(),
-        robot_heading=headings(robot[:, VELOCITY], _direction(ep.robot_start, ep.robot_goal)),
+        robot_heading=headings(robot[:, VELOCITY], direction(ep.robot_start, ep.robot_goal)),
         human_position=humans[:, :, POSITION].copy(),
         human_velocity=humans[:, :, VELOCITY].copy(),
-        human_heading=np.stack(human_heading, axis=1),
+        human_heading=human_headings(humans[:, :, VELOCITY], ep.humans),
         waypoint=sim.waypoints[:n].copy(),
         meta=meta,
         plans=plans,
     )
-
-
-def _direction(start: np.ndarray, goal: np.ndarray) -> float:
-    """The heading (rad) from `start` to `goal`."""
-    return math.atan2(goal[1] - start[1], goal[0] - start[0])
 
 
 def finite_or_none(x: float) -> float | None:
