@@ -2,8 +2,8 @@
 
 `rasterize` is the single function that turns a moment of an episode (the scene, the robot's
 and the N humans' position histories, where the humans face, the robot's goal) into the
-network's input; the dataset
-builder and the online IRL policy both call it, so training and deployment cannot drift apart.
+network's input; the dataset builder and the online IRL policy both call it, so training and
+deployment cannot drift apart.
 
 Feature sets (channels in this order):
 

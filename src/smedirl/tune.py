@@ -11,10 +11,11 @@ Each trial is the study's own pipeline for one method (expert demonstrations, th
 per training seed: training, the correction rounds, checkpoint selection) and is scored by the
 closed-loop runs of each seed's selected model on the study's selection suite ("val" here:
 `val_episodes` x `val_runs`, by default the val-like `sel` x 2): success, contact rate and the
-median of the runs' minimum distance to the human. A trial's score is its worst seed's success (ties
-broken by that seed's lower contact rate): the worst seed is what counts. Seeds are trained
-one after the other and the score so far is reported after each, so that ASHA (successive
-halving over seeds) stops the trials whose first seeds already score worse than their peers'.
+median of the runs' minimum distance to the human. A trial's score is its worst seed's
+success (ties broken by that seed's lower contact rate): the worst seed is what counts. Seeds
+are trained one after the other and the score so far is reported after each, so that ASHA
+(successive halving over seeds) stops the trials whose first seeds already score worse than
+their peers'.
 After each seed the trial journals its per-seed results in its folder, so a killed search
 resumes (`Tuner.restore`, the same trials) without retraining finished seeds.
 """

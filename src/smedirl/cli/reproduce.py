@@ -4,8 +4,8 @@ Stages (each timed): expert demonstrations on the `train` configurations, the da
 MEDIRL and S-MEDIRL trained with several seeds in parallel, a round of expert corrections of
 each model and its retraining, each seed's checkpoint selected among all its epochs on the
 val-like `sel` suite x 2 runs, then all policies (orca, orca-backoff, expert and every trained
-model) on the `test` episodes x 5 runs, the figures and the report. Every `StudyConfig` setting (and its nested dataset and training
-settings) is a flag: `smedirl reproduce --help`.
+model) on the `test` episodes x 5 runs, the figures and the report. Every `StudyConfig`
+setting (and its nested dataset and training settings) is a flag: `smedirl reproduce --help`.
 """
 
 from __future__ import annotations
