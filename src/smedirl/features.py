@@ -293,12 +293,10 @@ def _future(scene: Scene, w: Grid, position: np.ndarray, velocity: np.ndarray, r
     return out
 
 
-def _facing(scene: Scene, w: Grid, humans: np.ndarray, heading: np.ndarray) -> np.ndarray:
-    """HUMAN_FACING of `humans` [N, 2] facing `heading` [N] (rad): each one's contact sweep
-    (`_future` at the human's plus the robot's radius) walking WALK_SPEED that way; max where shared."""
-    ahead = WALK_SPEED * np.stack([np.cos(heading), np.sin(heading)], axis=-1)
-    r = scene.human_radius + scene.robot_radius
-    return np.max([_future(scene, w, p, v, r) for p, v in zip(humans, ahead)], axis=0)
+def _futures(scene: Scene, w: Grid, humans: np.ndarray, velocities: np.ndarray, r: float) -> np.ndarray:
+    """Every human's `_future` (`humans` [N, 2] at `velocities` [N, 2], disks of radius `r`),
+    the maximum where they share a cell."""
+    return np.max([_future(scene, w, p, v, r) for p, v in zip(humans, velocities)], axis=0)
 
 
 def _trails(history: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
@@ -369,9 +367,11 @@ def rasterize(
             maps[ch] = _on_disks(owner, vel[:, 0 if ch is Channel.HUMAN_VX else 1])
         elif ch in (Channel.HUMAN_FUTURE, Channel.HUMAN_CONTACT):
             r = scene.human_radius + (scene.robot_radius if ch is Channel.HUMAN_CONTACT else 0.0)
-            maps[ch] = np.max([_future(scene, w, p, v, r) for p, v in zip(humans, vel)], axis=0)
+            maps[ch] = _futures(scene, w, humans, vel, r)
         elif ch is Channel.HUMAN_FACING:
-            maps[ch] = _facing(scene, w, humans, np.asarray(human_heading, dtype=np.float64))
+            heading = np.asarray(human_heading, dtype=np.float64)
+            ahead = WALK_SPEED * np.stack([np.cos(heading), np.sin(heading)], axis=-1)
+            maps[ch] = _futures(scene, w, humans, ahead, scene.human_radius + scene.robot_radius)
         elif ch is Channel.GOAL_PROGRESS:
             maps[ch] = _goal_progress(scene, w, np.asarray(robot_goal, dtype=np.float64), robot_history[-1])
         elif ch is Channel.GOAL_DISTANCE:

@@ -35,7 +35,7 @@ from smedirl.episodes import HUMAN_MODELS, Episode, Human
 from smedirl.scene import PathField, Scene, path_field
 from smedirl.sim import socialforce
 from smedirl.sim.interface import Observation, Privileged, Task
-from smedirl.sim.log import human_headings
+from smedirl.sim.log import HEADING_MIN_SPEED, direction
 from smedirl.sim.rvo import AgentParams, RVOWorld
 
 #: The "social-force" human's constants (Helbing & Molnar's, see `smedirl.sim.socialforce`).
@@ -153,6 +153,9 @@ class Simulation:
         self._pushed = [n for n, h in enumerate(self.walkers) if h.model == "social-force"]
         self._goals = [(float(h.goal[0]), float(h.goal[1])) for h in episode.humans]
         self._robot_goal = (float(episode.robot_goal[0]), float(episode.robot_goal[1]))
+        # Where each human faces as of row `_headed` (`human_headings`, kept up as rows arrive).
+        self._heading = np.array([direction(h.start, h.goal) for h in episode.humans])
+        self._headed = -1
 
     def _add_human(self, human: Human, model: str) -> _Walker:
         c, scene = self.config, self.scene
@@ -209,11 +212,25 @@ class Simulation:
             robot[VELOCITY].copy(),
             humans[:, POSITION].copy(),
             humans[:, VELOCITY].copy(),
-            human_headings(self.human_states[: k + 1, :, VELOCITY], self.episode.humans)[-1],
+            self._human_heading(),
             self.robot_states[: k + 1, POSITION],
             self.human_states[: k + 1, :, POSITION],
             extra,
         )
+
+    def _human_heading(self) -> np.ndarray:
+        """[N] rad: `smedirl.sim.log.human_headings` of the rows so far, at the last one. Only
+        the rows since the previous call are read: each human's last moving row among them sets
+        its heading, else it keeps the one it had (a hot path: one policy period's rows)."""
+        new = self.human_states[self._headed + 1 : self.step_index + 1, :, VELOCITY]
+        self._headed = self.step_index
+        moving = np.linalg.norm(new, axis=2) > HEADING_MIN_SPEED  # [R, N]
+        turned = np.flatnonzero(moving.any(axis=0))
+        if len(turned):
+            last = len(new) - 1 - np.argmax(moving[::-1, turned], axis=0)
+            v = new[last, turned]
+            self._heading[turned] = np.arctan2(v[:, 1], v[:, 0])
+        return self._heading.copy()
 
     def advance(self, waypoint: tuple[float, float]) -> None:
         """Run one policy period with the robot heading for `waypoint` (or until the end).

@@ -183,7 +183,11 @@ class TrajectoryLog:
         return self.meta["outcome"]["status"]
 
 
-def headings(velocity: np.ndarray, initial: float, min_speed: float = 0.05) -> np.ndarray:
+#: m/s: below this an agent stands, and keeps the heading it had (`headings`).
+HEADING_MIN_SPEED = 0.05
+
+
+def headings(velocity: np.ndarray, initial: float, min_speed: float = HEADING_MIN_SPEED) -> np.ndarray:
     """Direction of motion per row (rad); held from the last moving row while nearly still."""
     speed = np.linalg.norm(velocity, axis=1)
     angle = np.arctan2(velocity[:, 1], velocity[:, 0])
