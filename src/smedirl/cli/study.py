@@ -53,7 +53,8 @@ def register(sub: argparse._SubParsersAction) -> None:
         "--no-held-out",
         dest="held_out",
         action="store_false",
-        help="train no leave-one-scene-out models (the all-scenes models alone: a correction round's cost / 5)",
+        help="train no leave-one-scene-out models, only the all-scenes ones (a correction round's cost / 5; "
+        "default: both)",
     )
     add_backend_args(p)
     add_study_config_arg(p)
