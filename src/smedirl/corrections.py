@@ -4,13 +4,13 @@ Expert demonstrations never come near the humans, so a learned reward is unconst
 where the learner loses its distance. A correction round fixes that with the privileged
 expert: the learner drives a demonstration episode; at every `every` seconds while its surface
 distance to the nearest human (whichever it is at that moment, `smedirl.metrics.surface_gap`)
-is below `near` (up to its closest approach to any human, at most `max_takeovers`
-times), the expert takes over the learner's state (`smedirl.sim.Takeover`) and drives to the
-end. Each takeover that succeeds is a demonstration labelled over the `label_seconds` after
-the takeover only (`Demo.label_from`, `label_until`): before it the learner drove, and later
-frames are ordinary expert behaviour that the first demonstrations already show. The expert is
-a policy spec, the study's teacher (`smedirl.demos.TEACHER` unless `StudyConfig.teacher` says
-otherwise).
+is below `near` (the study's `correction_near`; up to its closest approach to any human, at
+most `max_takeovers` times), the expert takes over the learner's state (`smedirl.sim.Takeover`)
+and drives to the end. Each takeover that succeeds is a demonstration labelled over the
+`label_seconds` after the takeover only (`Demo.label_from`, `label_until`): before it the
+learner drove, and later frames are ordinary expert behaviour that the first demonstrations
+already show. The expert is a policy spec, the study's teacher (`smedirl.demos.TEACHER`
+unless `StudyConfig.teacher` says otherwise).
 
 A learner that freezes does so after its closest approach, where the first rule never looks:
 so the expert also takes over where the learner stands still after it (moved less than 0.1 m

@@ -31,7 +31,7 @@ import numpy as np
 from smedirl.agents import make_policy
 from smedirl.agents.spec import PolicySpec
 from smedirl.configs import check_settings, setting, updated
-from smedirl.corrections import record_corrections
+from smedirl.corrections import CorrectionConfig, record_corrections
 from smedirl.dataset import DatasetOptions, build_dataset
 from smedirl.demos import CONFLICT_SHARE, TEACHER, demo_episodes, read_demos, record_demos, write_manifest
 from smedirl.episodes import Episode, load_suite
@@ -99,6 +99,11 @@ class StudyConfig:
         CONFLICT_SHARE,
         "share of conflicts among those random configurations (the shipped suites' share by default)",
         within="[0, 1]",
+    )
+    correction_near: float = setting(
+        CorrectionConfig.near,
+        "m, surface distance to a human below which the teacher takes over the learner's runs",
+        within="(0, 20]",
     )
     val_episodes: str = setting("sel", "the suite checkpoints are selected on (never test)")
     val_runs: int = setting(2, "selection runs per episode of that suite", within="[1, 100]")
@@ -226,6 +231,7 @@ def correction_round(
                 irl_spec(run, cfg),
                 cfg.seed,
                 folder,
+                CorrectionConfig(near=cfg.correction_near),
                 config=sim,
                 workers=cfg.workers,
                 backend=backend,

@@ -90,6 +90,17 @@ def test_corrections_are_expert_runs_labelled_after_their_takeover(scene, close_
         assert (tmp_path / f.file).exists()
 
 
+def test_a_wider_near_distance_corrects_the_learner_earlier_in_its_approach(scene, close_call, tmp_path):
+    def first_takeover(near: float) -> float:
+        cfg = CorrectionConfig(runs=1, every=0.6, near=near, max_stall_takeovers=0)
+        return min(
+            f.label_from
+            for f in record_corrections(scene, [close_call], "orca", 0, tmp_path / str(near), cfg, workers=1)
+        )
+
+    assert first_takeover(3.5) < first_takeover(2.0) < first_takeover(1.0)
+
+
 def test_corrections_replay_the_learner_up_to_the_takeover_bit_for_bit(scene, close_call, tmp_path):
     cfg = CorrectionConfig(runs=1, every=1.0)
     fixes = record_corrections(scene, [close_call], "orca-backoff", 0, tmp_path, cfg, workers=1)
