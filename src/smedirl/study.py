@@ -105,6 +105,11 @@ class StudyConfig:
         "m, surface distance to a human below which the teacher takes over the learner's runs",
         within="(0, 20]",
     )
+    correction_label_seconds: float = setting(
+        CorrectionConfig.label_seconds,
+        "s of the teacher's continuation after each takeover that are labelled as demonstration",
+        within="(0, 600]",
+    )
     val_episodes: str = setting("sel", "the suite checkpoints are selected on (never test)")
     val_runs: int = setting(2, "selection runs per episode of that suite", within="[1, 100]")
     candidates: str = setting(
@@ -133,6 +138,11 @@ class StudyConfig:
     def seeds(self) -> range:
         """The training seeds: first_seed .. first_seed + train_seeds - 1."""
         return range(self.first_seed, self.first_seed + self.train_seeds)
+
+    @property
+    def correcting(self) -> CorrectionConfig:
+        """What the correction rounds' takeovers use: the study's distance and label window."""
+        return CorrectionConfig(near=self.correction_near, label_seconds=self.correction_label_seconds)
 
 
 def model_name(method: str, seed: int) -> str:
@@ -231,7 +241,7 @@ def correction_round(
                 irl_spec(run, cfg),
                 cfg.seed,
                 folder,
-                CorrectionConfig(near=cfg.correction_near),
+                cfg.correcting,
                 config=sim,
                 workers=cfg.workers,
                 backend=backend,

@@ -33,7 +33,13 @@ def _learner(root):
 
 @pytest.mark.slow
 def test_a_round_corrects_each_model_in_each_of_its_scenes_and_trains_it_on_all(tmp_path):
-    cfg = StudyConfig(dataset=DatasetOptions(features="paper"), train=TINY, workers=2, teacher="expert?starts=now")
+    cfg = StudyConfig(
+        dataset=DatasetOptions(features="paper"),
+        train=TINY,
+        workers=2,
+        teacher="expert?starts=now",
+        correction_label_seconds=3.0,
+    )
     scenes = {name: load_scene(name) for name in ("doorway", "hallway")}
     drives, folders = {}, {}
     for name, scene in scenes.items():
@@ -58,6 +64,7 @@ def test_a_round_corrects_each_model_in_each_of_its_scenes_and_trains_it_on_all(
             assert entries[0] == read_demos(folders[scene])[0][0]  # the scene's demonstration first
             fixes = entries[1:]
             assert fixes and all(d.policy.startswith("expert?starts=now>") and d.label_from > 0 for d in fixes)
+            assert all(d.label_until == pytest.approx(d.label_from + 3.0) for d in fixes)
             assert json.loads((folder / "manifest.json").read_text())["scene"]["name"] == scene
         provenance = read_dataset(out / "data" / name).meta.provenance
         assert provenance["scenes"] == sorted(per_scene)
