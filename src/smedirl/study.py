@@ -140,7 +140,7 @@ class StudyConfig:
         return range(self.first_seed, self.first_seed + self.train_seeds)
 
     @property
-    def correcting(self) -> CorrectionConfig:
+    def correction_config(self) -> CorrectionConfig:
         """What the correction rounds' takeovers use: the study's distance and label window."""
         return CorrectionConfig(near=self.correction_near, label_seconds=self.correction_label_seconds)
 
@@ -241,7 +241,7 @@ def correction_round(
                 irl_spec(run, cfg),
                 cfg.seed,
                 folder,
-                cfg.correcting,
+                cfg.correction_config,
                 config=sim,
                 workers=cfg.workers,
                 backend=backend,
