@@ -9,8 +9,8 @@ most `max_takeovers` times), the expert takes over the learner's state (`smedirl
 and drives to the end. Each takeover that succeeds is a demonstration labelled over the
 `label_seconds` after the takeover only (the study's `correction_label_seconds`;
 `Demo.label_from`, `label_until`): before it the learner drove, and later frames are ordinary
-expert behaviour that the first demonstrations already show. The expert is a policy spec, the study's teacher (`smedirl.demos.TEACHER`
-unless `StudyConfig.teacher` says otherwise).
+expert behaviour that the first demonstrations already show. The expert is a policy spec, the
+study's teacher (`smedirl.demos.TEACHER` unless `StudyConfig.teacher` says otherwise).
 
 A learner that freezes does so after its closest approach, where the first rule never looks:
 so the expert also takes over where the learner stands still after it (moved less than 0.1 m
