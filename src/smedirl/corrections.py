@@ -40,7 +40,7 @@ from smedirl.sim import SimConfig, Takeover, TrajectoryLog, WaypointReplay, run_
 class CorrectionConfig:
     """When the expert takes over, and which of its frames are kept."""
 
-    near: float = 2.0  # m, surface distance below which the learner's states are corrected
+    near: float = 3.5  # m, surface distance below which the learner's states are corrected
     every: float = 0.6  # s between two takeovers of one learner run
     label_seconds: float = 2.0  # s of the expert's continuation kept as demonstration
     runs: int = 3  # learner runs per episode
