@@ -254,6 +254,14 @@ def correction_round(
     return train_models(data, out / "runs", cfg, backend, trained), new_demos
 
 
+def selection_key(ms: list[EpisodeMetrics], epoch: int) -> tuple[float, float, int]:
+    """The selection rule's order of a candidate checkpoint whose runs are `ms`: its share of
+    polite successes (reaching the goal without contact), then its success rate, then the later
+    epoch; the largest key is selected."""
+    n = max(1, len(ms))
+    return sum(m.success and not m.contact for m in ms) / n, sum(m.success for m in ms) / n, epoch
+
+
 def _candidates(run: Path, which: str) -> list[tuple[int, Path, float]]:
     """(epoch, checkpoint, held-out stay accuracy) of every epoch, or (`which`="final-and-best")
     of the final epoch and of the best-stay epoch."""
@@ -304,23 +312,25 @@ def select_models(
             if model != name:
                 continue
             ms = [m for m in metrics if m.policy == policy_label(spec)]
+            key = selection_key(ms, epoch)
             rows.append(
                 {
                     "model": name,
                     "checkpoint": ckpt.name,
                     "epoch": epoch,
-                    "polite": sum(m.success and not m.contact for m in ms) / max(1, len(ms)),
-                    "success": sum(m.success for m in ms) / max(1, len(ms)),
+                    "polite": key[0],
+                    "success": key[1],
                     "contact": sum(m.contact for m in ms) / max(1, len(ms)),
                     "val_stay_accuracy": stay,
                     "staged": tmp,
+                    "key": key,
                 }
             )
-        best = max(rows, key=lambda r: (r["polite"], r["success"], r["epoch"]))
+        best = max(rows, key=lambda r: r["key"])
         best["selected"] = True
         shutil.move(best["staged"], models_dir / name)
         chosen[name] = models_dir / name
-        table += [{k: v for k, v in r.items() if k != "staged"} for r in rows]
+        table += [{k: v for k, v in r.items() if k not in ("staged", "key")} for r in rows]
     shutil.rmtree(models_dir / ".candidates")
     return chosen, table
 

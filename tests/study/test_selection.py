@@ -14,7 +14,7 @@ from smedirl.irl.net import RewardNetConfig
 from smedirl.irl.trainer import Trainer
 from smedirl.scene import load_scene
 from smedirl.sim import SimConfig
-from smedirl.study import StudyConfig, select_models
+from smedirl.study import StudyConfig, select_models, selection_key
 
 TINY = TrainConfig(epochs=3, net=RewardNetConfig(channels=(4, 8)))
 
@@ -54,3 +54,17 @@ def test_final_and_best_offers_the_final_epoch_and_the_best_stay_epoch(run, tmp_
     _, table = _select(run, tmp_path, "final-and-best")
     assert [r["epoch"] for r in table] == list(dict.fromkeys([3, best]))
     assert [r["epoch"] for r in table if r.get("selected")] == [max(3, best)]
+
+
+def _runs(*outcomes):
+    """EpisodeMetrics-like runs with the given (success, contact) pairs."""
+    return [type("Run", (), {"success": s, "contact": c})() for s, c in outcomes]
+
+
+def test_selection_key_ranks_polite_successes_then_success_then_the_later_epoch():
+    polite = selection_key(_runs((True, False), (False, False)), 1)
+    touching = selection_key(_runs((True, True), (True, True)), 2)
+    assert polite == (0.5, 0.5, 1) and touching == (0.0, 1.0, 2)
+    assert max([touching, polite]) == polite
+    assert max(selection_key(_runs((True, False)), 1), selection_key(_runs((True, False)), 3))[2] == 3
+    assert selection_key([], 4) == (0.0, 0.0, 4)
