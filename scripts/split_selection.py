@@ -123,6 +123,12 @@ def main(argv: list[str]) -> int:
     args = ap.parse_args(argv)
     if not 0 < args.fraction < 1 or args.splits < 1:
         ap.error("--fraction must lie in (0, 1) and --splits be at least 1")
+    try:
+        groups = set(re.compile(args.pattern).groupindex)
+    except re.error as err:
+        ap.error(f"--pattern: {err}")
+    if not {"model", "epoch"} <= groups:
+        ap.error("--pattern needs the named groups (?P<model>...) and (?P<epoch>...)")
     rng = np.random.default_rng(args.seed)
     print(
         "| recipe | model | pick: contact (late human / conflicts) | pick: failure | mean epoch: contact | mean epoch: failure |"

@@ -75,3 +75,10 @@ def test_the_command_prints_a_row_per_model_and_the_recipe(folder, capsys):
     out = capsys.readouterr().out
     assert "| r | a | 0.0 % (0.0 / 0.0) | 0.0 % |" in out
     assert "| r | all 2 |" in out and "| r | worst model |" in out
+
+
+@pytest.mark.parametrize("pattern", ["(?P<model>x", r"(?P<model>\w+)@epoch_\d+"])
+def test_a_pattern_without_both_groups_is_one_clear_error(folder, pattern, capsys):
+    with pytest.raises(SystemExit):
+        split_selection.main(["--pattern", pattern, f"r={folder}"])
+    assert "--pattern" in capsys.readouterr().err
