@@ -307,30 +307,28 @@ def select_models(
     ]
     table, chosen = [], {}
     for name in runs:
-        rows: list[dict[str, Any]] = []
+        scored: list[tuple[tuple[float, float, int], dict[str, Any]]] = []  # (selection key, row)
         for model, epoch, ckpt, stay, tmp, spec in candidates:
             if model != name:
                 continue
             ms = [m for m in metrics if m.policy == policy_label(spec)]
             key = selection_key(ms, epoch)
-            rows.append(
-                {
-                    "model": name,
-                    "checkpoint": ckpt.name,
-                    "epoch": epoch,
-                    "polite": key[0],
-                    "success": key[1],
-                    "contact": sum(m.contact for m in ms) / max(1, len(ms)),
-                    "val_stay_accuracy": stay,
-                    "staged": tmp,
-                    "key": key,
-                }
-            )
-        best = max(rows, key=lambda r: r["key"])
+            row = {
+                "model": name,
+                "checkpoint": ckpt.name,
+                "epoch": epoch,
+                "polite": key[0],
+                "success": key[1],
+                "contact": sum(m.contact for m in ms) / max(1, len(ms)),
+                "val_stay_accuracy": stay,
+                "staged": tmp,
+            }
+            scored.append((key, row))
+        best = max(scored, key=lambda kr: kr[0])[1]
         best["selected"] = True
         shutil.move(best["staged"], models_dir / name)
         chosen[name] = models_dir / name
-        table += [{k: v for k, v in r.items() if k not in ("staged", "key")} for r in rows]
+        table += [{k: v for k, v in r.items() if k != "staged"} for _, r in scored]
     shutil.rmtree(models_dir / ".candidates")
     return chosen, table
 
